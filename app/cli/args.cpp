@@ -1,0 +1,62 @@
+#include "app/cli/args.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+
+namespace continuum::cli {
+
+std::optional<std::string> ParsedArgs::value(const std::string& name) const {
+  auto it = values.find(name);
+  if (it == values.end()) return std::nullopt;
+  return it->second;
+}
+
+core::Result<ParsedArgs> parseArgs(const std::vector<std::string>& args, const std::set<std::string>& valued,
+                                   const std::set<std::string>& switches) {
+  ParsedArgs parsed;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "--help" || a == "-h") {
+      parsed.help = true;
+      continue;
+    }
+    if (a.size() < 2 || a[0] != '-' || a == "-") {
+      parsed.positional.push_back(a);
+      continue;
+    }
+    if (a.rfind("--", 0) != 0) return core::Error{"unknown option " + a};
+    std::string name = a.substr(2);
+    std::optional<std::string> inlineValue;
+    if (auto eq = name.find('='); eq != std::string::npos) {
+      inlineValue = name.substr(eq + 1);
+      name = name.substr(0, eq);
+    }
+    if (valued.count(name)) {
+      if (inlineValue) {
+        parsed.values[name] = *inlineValue;
+      } else if (i + 1 < args.size()) {
+        parsed.values[name] = args[++i];  // The value may begin with '-'.
+      } else {
+        return core::Error{"option --" + name + " needs a value"};
+      }
+    } else if (switches.count(name)) {
+      if (inlineValue) return core::Error{"option --" + name + " takes no value"};
+      parsed.flags.insert(name);
+    } else {
+      return core::Error{"unknown option --" + name};
+    }
+  }
+  return parsed;
+}
+
+std::optional<double> parseNumber(const std::string& text) {
+  if (text.empty()) return std::nullopt;
+  errno = 0;
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(v)) return std::nullopt;
+  return v;
+}
+
+}  // namespace continuum::cli

@@ -1,0 +1,33 @@
+// A small command-line reader shared by the verbs: `--opt value` and `--opt=value`, option values that begin
+// with '-' (`--view -1.5,-1,1.5,1`), flags without values, positional arguments, `-` for stdin.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "core/result.hpp"
+
+namespace continuum::cli {
+
+struct ParsedArgs {
+  std::vector<std::string> positional;
+  std::map<std::string, std::string> values;  ///< Options that take a value, by name without "--".
+  std::set<std::string> flags;                ///< Options without a value that were given.
+  bool help = false;                          ///< `--help` or `-h` was given.
+
+  std::optional<std::string> value(const std::string& name) const;
+  bool flag(const std::string& name) const { return flags.count(name) != 0; }
+};
+
+/// Reads args against the options a verb knows: `valued` take a value, `switches` take none. An unknown
+/// option, a missing value or a value given to a switch is an error naming the option.
+core::Result<ParsedArgs> parseArgs(const std::vector<std::string>& args, const std::set<std::string>& valued,
+                                   const std::set<std::string>& switches);
+
+/// Parses a finite double (the whole string); none for anything else.
+std::optional<double> parseNumber(const std::string& text);
+
+}  // namespace continuum::cli

@@ -1,0 +1,53 @@
+#include "app/cli/cli.hpp"
+
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <sstream>
+
+#include "app/cli/verbs.hpp"
+
+namespace continuum::cli {
+
+bool isVerb(std::string_view arg) { return arg == "check"; }
+
+std::string topLevelUsage() {
+  return "usage: continuum [DOC] [--size WxH] [--view x0,y0,x1,y1] [--presentation]\n"
+         "       continuum check [FILE|-] [--tol T]\n"
+         "       continuum VERB --help\n"
+         "\n"
+         "Without a verb, opens the editor on DOC (a .continuum.json document, or a spline or fit input,\n"
+         "which is imported). Verbs run headless and never open a window:\n"
+         "  check   classify every joint of a spline by its parametric (C) and geometric (G) continuity\n";
+}
+
+int runVerb(const std::vector<std::string>& args, std::istream& in, std::ostream& out, std::ostream& err) {
+  if (args.empty() || !isVerb(args[0])) {
+    err << "continuum: unknown verb\n";
+    return 2;
+  }
+  const std::vector<std::string> rest(args.begin() + 1, args.end());
+  try {
+    if (args[0] == "check") return runCheck(rest, in, out, err);
+  } catch (const std::exception& e) {
+    err << args[0] << ": internal error: " << e.what() << "\n";
+    return 1;
+  }
+  return 2;
+}
+
+core::Result<std::string> readInput(const std::string& path, std::istream& in) {
+  if (path.empty() || path == "-") {
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    if (in.bad()) return core::Error{"cannot read standard input"};
+    return ss.str();
+  }
+  std::ifstream f(path, std::ios::binary);
+  if (!f) return core::Error{"cannot open " + path};
+  std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  if (f.bad()) return core::Error{"cannot read " + path};
+  return text;
+}
+
+}  // namespace continuum::cli

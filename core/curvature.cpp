@@ -1,0 +1,229 @@
+#include "core/curvature.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "core/tolerances.hpp"
+
+namespace continuum::core {
+namespace {
+
+/// How far inside a segment samples move from an end where a retracted handle makes kappa unbounded.
+constexpr double kRetractedEndInset = 1e-3;
+
+double signedCross(const Vec2& a, const Vec2& b) { return a.x * b.y - a.y * b.x; }
+
+template <int D>
+double maxNorm(const Bezier<D>& b) {
+  double m = 0.0;
+  for (const auto& p : b.p) m = std::max(m, glm::length(p));
+  return m;
+}
+
+/// Keeps the roots where f changes sign (odd multiplicity), dropping touching roots of even multiplicity.
+std::vector<double> signChanges(const Bernstein& f, const std::vector<double>& candidates) {
+  std::vector<double> out;
+  for (double r : candidates) {
+    const double delta = 1e-7;
+    const double a = evaluate(f, std::max(0.0, r - delta)), b = evaluate(f, std::min(1.0, r + delta));
+    if ((a < 0 && b > 0) || (a > 0 && b < 0)) out.push_back(r);
+  }
+  return out;
+}
+
+/// A u at which the curvature of segment b is defined, as close to `u` as kRetractedEndInset allows.
+template <int D>
+double definedParameter(const Bezier<D>& b, double u) {
+  if (curvature(b, u)) return u;
+  if (u < 0.5) return kRetractedEndInset;
+  return 1.0 - kRetractedEndInset;
+}
+
+template <int D>
+struct SegmentLengths {
+  std::vector<double> cumulative;  // cumulative[i] = arc length up to the start of segment i.
+  double tolerance = 0.0;
+};
+
+template <int D>
+SegmentLengths<D> segmentLengths(const BezierSpline<D>& s) {
+  SegmentLengths<D> r;
+  r.tolerance = 1e-12 * std::max(controlBounds(s).extent(), 1e-300);
+  r.cumulative.push_back(0.0);
+  for (const auto& seg : s.segments) r.cumulative.push_back(r.cumulative.back() + arcLength(seg, r.tolerance));
+  return r;
+}
+
+template <int D>
+CurvatureSample<D> sampleAt(const BezierSpline<D>& s, int segment, double u, double arc) {
+  const auto& seg = s.segments[segment];
+  CurvatureSample<D> c;
+  c.segment = segment;
+  c.u = u;
+  c.t = globalParameter(s, SplineParam{segment, u});
+  c.arcLength = arc;
+  c.kappa = curvature(seg, u).value_or(0.0);
+  c.point = evaluate(seg, u);
+  return c;
+}
+
+}  // namespace
+
+template <int D>
+std::optional<double> curvature(const Bezier<D>& b, double u) {
+  const Vec<D> v = derivative(b, u, 1), a = derivative(b, u, 2);
+  const double speed = glm::length(v);
+  if (speed <= kCoincidentRelative * controlBounds(b).extent() || speed == 0.0) return std::nullopt;
+  if constexpr (D == 2) {
+    return signedCross(v, a) / (speed * speed * speed);
+  } else {
+    return glm::length(glm::cross(v, a)) / (speed * speed * speed);
+  }
+}
+
+template <int D>
+std::optional<Vec<D>> curvatureVector(const Bezier<D>& b, double u) {
+  const Vec<D> v = derivative(b, u, 1), a = derivative(b, u, 2);
+  const double vv = glm::dot(v, v);
+  if (std::sqrt(vv) <= kCoincidentRelative * controlBounds(b).extent() || vv == 0.0) return std::nullopt;
+  return (a - (glm::dot(a, v) / vv) * v) / vv;
+}
+
+template <int D>
+std::vector<CurvatureSample<D>> sampleCurvatureUniform(const BezierSpline<D>& s, int perSegment) {
+  assert(perSegment >= 1);
+  const SegmentLengths<D> lengths = segmentLengths(s);
+  std::vector<CurvatureSample<D>> out;
+  out.reserve(s.segments.size() * (perSegment + 1));
+  for (int i = 0; i < s.segmentCount(); ++i) {
+    const auto& seg = s.segments[i];
+    for (int j = 0; j <= perSegment; ++j) {
+      const double u = definedParameter(seg, static_cast<double>(j) / perSegment);
+      const double arc = lengths.cumulative[i] + (u > 0.0 ? arcLength(seg, lengths.tolerance, 0.0, u) : 0.0);
+      out.push_back(sampleAt(s, i, u, arc));
+    }
+  }
+  return out;
+}
+
+template <int D>
+std::vector<CurvatureSample<D>> sampleCurvatureByArcLength(const BezierSpline<D>& s, int count) {
+  assert(count >= 2);
+  const SegmentLengths<D> lengths = segmentLengths(s);
+  const double total = lengths.cumulative.back();
+  std::vector<CurvatureSample<D>> out;
+  out.reserve(count);
+  int segment = 0;
+  for (int k = 0; k < count; ++k) {
+    const double target = total * k / (count - 1);
+    while (segment + 1 < s.segmentCount() && lengths.cumulative[segment + 1] < target) ++segment;
+    const auto& seg = s.segments[segment];
+    const double local = target - lengths.cumulative[segment];
+    const double segLength = lengths.cumulative[segment + 1] - lengths.cumulative[segment];
+    // Solve length(0, u) = local by safeguarded Newton: the bracket [lo, hi] always holds the answer.
+    double lo = 0.0, hi = 1.0, u = segLength > 0 ? local / segLength : 0.0;
+    for (int it = 0; it < 60; ++it) {
+      const double f = arcLength(seg, lengths.tolerance, 0.0, std::max(u, 1e-300)) - local;
+      if (std::abs(f) <= 1e-10 * std::max(total, 1e-300)) break;
+      if (f > 0) hi = u; else lo = u;
+      const double speed = glm::length(derivative(seg, u, 1));
+      double next = speed > 0 ? u - f / speed : 0.5 * (lo + hi);
+      if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+      u = next;
+    }
+    u = std::clamp(u, 0.0, 1.0);
+    CurvatureSample<D> c = sampleAt(s, segment, definedParameter(seg, u), target);
+    out.push_back(c);
+  }
+  return out;
+}
+
+template <int D>
+Comb<D> curvatureComb(const BezierSpline<D>& s, double scale, int density) {
+  assert(density >= 1);
+  Comb<D> comb;
+  comb.base.reserve(s.segments.size() * (density + 1));
+  comb.tip.reserve(s.segments.size() * (density + 1));
+  for (int i = 0; i < s.segmentCount(); ++i) {
+    const auto& seg = s.segments[i];
+    comb.segmentStart.push_back(static_cast<int>(comb.base.size()));
+    for (int j = 0; j <= density; ++j) {
+      const double u = definedParameter(seg, static_cast<double>(j) / density);
+      const Vec<D> x = evaluate(seg, u);
+      const Vec<D> k = curvatureVector(seg, u).value_or(Vec<D>(0.0));
+      comb.base.push_back(x);
+      comb.tip.push_back(x - scale * k);
+    }
+    if (i > 0) comb.jointTicks.push_back(seg.p.front());
+  }
+  comb.segmentStart.push_back(static_cast<int>(comb.base.size()));
+  if (s.closed) comb.jointTicks.insert(comb.jointTicks.begin(), s.segments.front().p.front());
+  return comb;
+}
+
+template <int D>
+double autoCombScale(const BezierSpline<D>& s, int density, double fraction) {
+  const double extent = controlBounds(s).extent();
+  double maxKappa = 0.0;
+  for (const auto& c : sampleCurvatureUniform(s, density)) maxKappa = std::max(maxKappa, std::abs(c.kappa));
+  if (maxKappa <= 0.0) return fraction * extent * extent;
+  return fraction * extent / maxKappa;
+}
+
+std::vector<double> inflections(const Bezier<2>& b) {
+  if (b.degree() < 3) return {};  // x' x x'' is constant for a quadratic, zero for a line.
+  const Bezier<2> v = hodograph(b), a = hodograph(v);
+  const Bernstein cross = addScaled(multiply(coordinate(v, 0), coordinate(a, 1)), -1.0,
+                                    multiply(coordinate(v, 1), coordinate(a, 0)));
+  // Rounding of x' x x'' is about 1e-16 |x'| |x''|; anything within 1e-12 of that scale is zero (a
+  // straight segment has no inflections).
+  const double zero = 1e-12 * maxNorm(v) * maxNorm(a);
+  return signChanges(cross, roots(cross, zero));
+}
+
+template <int D>
+std::vector<double> curvatureExtrema(const Bezier<D>& b) {
+  if (b.degree() < 2) return {};
+  const Bezier<D> v = hodograph(b), a = hodograph(v), j = hodograph(a);
+  const double vmax = maxNorm(v), amax = maxNorm(a), jmax = maxNorm(j);
+  const Bernstein vv = dot(v, v), va = dot(v, a);
+  Bernstein numerator;
+  if constexpr (D == 2) {
+    // d kappa / du = (c' vv - 3 c va) / |v|^5 with c = v x a.
+    const Bernstein c = addScaled(multiply(coordinate(v, 0), coordinate(a, 1)), -1.0,
+                                  multiply(coordinate(v, 1), coordinate(a, 0)));
+    numerator = addScaled(multiply(derivative(c), vv), -3.0, multiply(c, va));
+  } else {
+    // d kappa^2 / du = (ww' vv - 3 ww vv') / |v|^8 with w = v x a, vv' = 2 v.a.
+    Bernstein ww{{0.0}};
+    for (int k = 0; k < 3; ++k) {
+      const int k1 = (k + 1) % 3, k2 = (k + 2) % 3;
+      const Bernstein wk = addScaled(multiply(coordinate(v, k1), coordinate(a, k2)), -1.0,
+                                     multiply(coordinate(v, k2), coordinate(a, k1)));
+      ww = addScaled(ww, 1.0, multiply(wk, wk));
+    }
+    numerator = addScaled(multiply(derivative(ww), vv), -6.0, multiply(ww, va));
+  }
+  // A bound on the magnitude of the terms of the numerator; below 1e-11 of it the numerator is rounding
+  // (a circle-like arc or a straight segment has no meaningful extrema).
+  double bound = vmax * vmax * (vmax * jmax + amax * amax) + 3.0 * vmax * vmax * amax * amax;
+  if constexpr (D == 3) bound *= 2.0 * vmax * amax;
+  return signChanges(numerator, roots(numerator, 1e-11 * bound));
+}
+
+#define CONTINUUM_INSTANTIATE_CURVATURE(D)                                                                 \
+  template std::optional<double> curvature(const Bezier<D>&, double);                                     \
+  template std::optional<Vec<D>> curvatureVector(const Bezier<D>&, double);                               \
+  template std::vector<CurvatureSample<D>> sampleCurvatureUniform(const BezierSpline<D>&, int);           \
+  template std::vector<CurvatureSample<D>> sampleCurvatureByArcLength(const BezierSpline<D>&, int);       \
+  template Comb<D> curvatureComb(const BezierSpline<D>&, double, int);                                    \
+  template double autoCombScale(const BezierSpline<D>&, int, double);                                     \
+  template std::vector<double> curvatureExtrema(const Bezier<D>&);
+
+CONTINUUM_INSTANTIATE_CURVATURE(2)
+CONTINUUM_INSTANTIATE_CURVATURE(3)
+
+}  // namespace continuum::core

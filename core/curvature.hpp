@@ -1,0 +1,73 @@
+// Curvature of Bezier curves and splines (MATH.md §7): kappa = |x' x x''| / |x'|^3, signed in 2D (positive
+// turning left), unsigned in 3D; the curvature vector K = (x'' - (x''.T)T) / |x'|^2; samples for plots;
+// comb teeth; inflections and curvature extrema. Curvature does not depend on the parameterization, so
+// local u serves as well as global t. Must never include GL, GLFW, glad or ImGui headers.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "core/spline.hpp"
+
+namespace continuum::core {
+
+/// Curvature at u: signed in 2D, unsigned (>= 0) in 3D, in 1 / world units. Where the velocity vanishes
+/// the curvature is undefined and this returns std::nullopt.
+template <int D>
+std::optional<double> curvature(const Bezier<D>& b, double u);
+
+/// Curvature vector K = (x'' - (x''.T) T) / |x'|^2 = kappa N (N the principal normal), 1 / world units; none
+/// where x' = 0. In 2D K = kappa_signed * (-T_y, T_x), so a comb tooth, which runs from x to x - s kappa n
+/// (MATH.md §7), is x - s K in 2D and 3D alike.
+template <int D>
+std::optional<Vec<D>> curvatureVector(const Bezier<D>& b, double u);
+
+template <int D>
+struct CurvatureSample {
+  int segment = 0;
+  double u = 0.0;         ///< Local parameter.
+  double t = 0.0;         ///< Global parameter.
+  double arcLength = 0.0; ///< Arc length from the start of the spline, world units.
+  double kappa = 0.0;     ///< Signed (2D) or unsigned (3D) curvature.
+  Vec<D> point{0.0};
+};
+
+/// Samples uniform in u, `perSegment` intervals per segment (perSegment + 1 samples on each segment; both
+/// ends of every segment are included so a plot shows jumps at joints). Where a retracted handle makes the
+/// curvature unbounded the end sample moves just inside the segment (u = 1e-3 from the end).
+template <int D>
+std::vector<CurvatureSample<D>> sampleCurvatureUniform(const BezierSpline<D>& s, int perSegment);
+
+/// `count` >= 2 samples equally spaced in arc length along the whole spline (to 1e-9 of the length).
+template <int D>
+std::vector<CurvatureSample<D>> sampleCurvatureByArcLength(const BezierSpline<D>& s, int count);
+
+/// A curvature comb: teeth from base[i] to tip[i] (world units); tips are joined per segment in order;
+/// a tick at every joint (index into teeth of the first tooth of each segment after the first, plus the
+/// closing one).
+template <int D>
+struct Comb {
+  std::vector<Vec<D>> base;
+  std::vector<Vec<D>> tip;
+  std::vector<int> segmentStart;  ///< segmentStart[i] = index of segment i's first tooth; size n + 1.
+  std::vector<Vec<D>> jointTicks; ///< The joint positions (interior joints, and the closing one).
+};
+
+/// Comb with `density` intervals per segment (density + 1 teeth on each segment), scale s in world units^2.
+template <int D>
+Comb<D> curvatureComb(const BezierSpline<D>& s, double scale, int density);
+
+/// A scale that makes the longest tooth `fraction` of the spline's control extent (the "auto" scale).
+template <int D>
+double autoCombScale(const BezierSpline<D>& s, int density, double fraction = 0.15);
+
+/// Inflection points of a 2D curve: parameters u in (0, 1) where the signed curvature changes sign
+/// (roots of x' x x'' of odd multiplicity). A straight segment has none.
+std::vector<double> inflections(const Bezier<2>& b);
+
+/// Parameters u in (0, 1) where the curvature has a local extremum (roots of d kappa / du; in 3D of
+/// d kappa^2 / du), in ascending order.
+template <int D>
+std::vector<double> curvatureExtrema(const Bezier<D>& b);
+
+}  // namespace continuum::core

@@ -1,0 +1,97 @@
+// The editable model: a document of curves made of knots with two handles and a mode each (FORMAT.md,
+// document version 1). A plain value: copyable, comparable, with stable ids. 2D, world units.
+// Must never include GL, GLFW, glad or ImGui headers.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/spline.hpp"
+
+namespace continuum::core {
+
+/// Per-knot handle mode (MATH.md §4). Break and join are actions, not modes.
+enum class KnotMode { C0, G1, C1, G2, C2 };
+enum class CurveKind { Handles, Interpolate };
+enum class Parameterization { Uniform, Chordal, Centripetal, Foley, Affine };
+enum class EndCondition { Natural, Bessel, Clamped, NotAKnot, Quadratic };
+
+/// File names of the enums ("c0", "handles", "chordal", "not-a-knot", ...).
+const char* name(KnotMode m);
+const char* name(CurveKind k);
+const char* name(Parameterization p);
+const char* name(EndCondition e);
+/// Parse a file name; accepts the aliases of FORMAT.md ("nielson", "not_a_knot").
+std::optional<KnotMode> parseKnotMode(std::string_view s);
+std::optional<CurveKind> parseCurveKind(std::string_view s);
+std::optional<Parameterization> parseParameterization(std::string_view s);
+std::optional<EndCondition> parseEndCondition(std::string_view s);
+
+/// A knot k_j with its handles: `in` is b-_2 of the segment ending here, `out` is b+_1 of the segment
+/// starting here (absolute world positions). t is the knot's global parameter.
+struct Knot {
+  std::int64_t id = 0;
+  Vec2 p{0.0};
+  Vec2 in{0.0};
+  Vec2 out{0.0};
+  double t = 0.0;
+  KnotMode mode = KnotMode::C1;
+  bool operator==(const Knot&) const = default;
+};
+
+struct InterpolationSettings {
+  Parameterization parameterization = Parameterization::Chordal;
+  EndCondition end[2] = {EndCondition::Natural, EndCondition::Natural};
+  std::optional<Vec2> startTangent;
+  std::optional<Vec2> endTangent;
+  bool operator==(const InterpolationSettings&) const = default;
+};
+
+struct CombSettings {
+  bool on = false;
+  std::optional<double> scale;  ///< World units^2; none means "auto".
+  int density = 16;             ///< Teeth intervals per segment.
+  bool operator==(const CombSettings&) const = default;
+};
+
+struct CurveStyle {
+  double width = 2.0;            ///< Stroke width in screen pixels.
+  std::string color = "#1f3a93"; ///< "#rrggbb".
+  bool operator==(const CurveStyle&) const = default;
+};
+
+struct Curve {
+  std::int64_t id = 0;
+  bool closed = false;
+  CurveKind kind = CurveKind::Handles;
+  std::vector<Knot> knots;
+  /// Parameter of the closing knot (k_0 reached again); meaningful only when closed, > knots.back().t.
+  double tClose = 0.0;
+  InterpolationSettings interpolation;
+  CombSettings comb;
+  CurveStyle style;
+  bool operator==(const Curve&) const = default;
+};
+
+/// The world rectangle the editor shows (x0 < x1, y0 < y1).
+struct WorldRect {
+  double x0 = -1.5, y0 = -1.0, x1 = 1.5, y1 = 1.0;
+  bool operator==(const WorldRect&) const = default;
+};
+
+struct Document {
+  WorldRect view;
+  std::vector<Curve> curves;
+  bool operator==(const Document&) const = default;
+
+  /// One more than the largest id in use (knots and curves share one id space).
+  std::int64_t nextId() const;
+};
+
+/// The cubic Bezier spline of a curve: segment j runs k_j, out_j, in_{j+1}, k_{j+1}; a closed curve adds
+/// the closing segment k_{n-1}, out_{n-1}, in_0, k_0 over [t_{n-1}, tClose].
+BezierSpline2 toSpline(const Curve& c);
+
+}  // namespace continuum::core

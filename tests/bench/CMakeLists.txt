@@ -1,0 +1,1 @@
+# benchmarks land with the fit and render issues
