@@ -27,6 +27,14 @@ Vec<D> bernsteinSum(const Bezier<D>& b, double u) {
   return sum;
 }
 
+/// Slow reference: the recursive definition b[i..j](u) = (1 - u) b[i..j-1](u) + u b[i+1..j](u),
+/// exponential in the degree.
+template <int D>
+Vec<D> recursive(const Bezier<D>& b, int i, int j, double u) {
+  if (i == j) return b.p[i];
+  return (1 - u) * recursive(b, i, j - 1, u) + u * recursive(b, i + 1, j, u);
+}
+
 template <int D>
 Bezier<D> randomBezier(std::mt19937& rng, int degree) {
   std::uniform_real_distribution<double> coord(-2.0, 2.0);
@@ -47,6 +55,9 @@ TEST(Bezier, EvaluateMatchesBernsteinSum) {
     for (double u = 0; u <= 1.0; u += 0.0625) {
       EXPECT_LT(glm::length(evaluate(b2, u) - bernsteinSum(b2, u)), 1e-12) << "degree " << degree << " u " << u;
       EXPECT_LT(glm::length(evaluate(b3, u) - bernsteinSum(b3, u)), 1e-12) << "degree " << degree << " u " << u;
+      if (degree <= 12) {
+        EXPECT_LT(glm::length(evaluate(b3, u) - recursive(b3, 0, degree, u)), 1e-13);
+      }
     }
     // The end points are interpolated exactly.
     EXPECT_EQ(evaluate(b2, 0.0), b2.p.front());
