@@ -1,0 +1,165 @@
+#include "core/parameterization.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include <glm/geometric.hpp>
+#include <glm/mat2x2.hpp>
+#include <glm/mat3x3.hpp>
+
+#include "core/tolerances.hpp"
+
+namespace continuum::core {
+namespace {
+
+template <int D>
+using Mat = glm::mat<D, D, double, glm::defaultp>;
+
+/// Eigen-decomposition of a symmetric D x D matrix by cyclic Jacobi rotations (D <= 3, converges in a few
+/// sweeps to rounding). Returns the pseudo-inverse with eigenvalues <= floor * max dropped.
+template <int D>
+Mat<D> pseudoInverse(Mat<D> a, double relativeFloor) {
+  Mat<D> v(1.0);
+  for (int sweep = 0; sweep < 50; ++sweep) {
+    double off = 0.0;
+    for (int p = 0; p < D; ++p)
+      for (int q = p + 1; q < D; ++q) off += a[q][p] * a[q][p];
+    if (off < 1e-300) break;
+    for (int p = 0; p < D; ++p) {
+      for (int q = p + 1; q < D; ++q) {
+        const double apq = a[q][p];
+        if (apq == 0.0) continue;
+        const double theta = (a[q][q] - a[p][p]) / (2.0 * apq);
+        const double t = (theta >= 0 ? 1.0 : -1.0) / (std::abs(theta) + std::sqrt(theta * theta + 1.0));
+        const double c = 1.0 / std::sqrt(t * t + 1.0), s = t * c;
+        Mat<D> j(1.0);
+        j[p][p] = c;
+        j[q][q] = c;
+        j[q][p] = s;   // column q, row p
+        j[p][q] = -s;  // column p, row q
+        a = glm::transpose(j) * a * j;
+        v = v * j;
+      }
+    }
+  }
+  double lmax = 0.0;
+  for (int i = 0; i < D; ++i) lmax = std::max(lmax, a[i][i]);
+  Mat<D> inv(0.0);
+  for (int i = 0; i < D; ++i) {
+    const double l = a[i][i];
+    if (l <= relativeFloor * lmax) continue;
+    const Vec<D> e = v[i];  // Column i is the eigenvector.
+    inv += (1.0 / l) * glm::outerProduct(e, e);
+  }
+  return inv;
+}
+
+/// Interior angle at b of the points a, b, c, in [0, pi].
+template <int D>
+double interiorAngle(const Vec<D>& a, const Vec<D>& b, const Vec<D>& c) {
+  const Vec<D> u = a - b, w = c - b;
+  const double nu = glm::length(u), nw = glm::length(w);
+  const double cosine = std::clamp(glm::dot(u, w) / (nu * nw), -1.0, 1.0);
+  return std::acos(cosine);
+}
+
+}  // namespace
+
+template <int D>
+Result<std::vector<double>> parameterIntervals(std::span<const Vec<D>> points, Parameterization p, bool closed) {
+  const int m = static_cast<int>(points.size());
+  const int n = closed ? m : m - 1;  // Number of intervals.
+  if (n < 1) return Error{"at least 2 points are needed"};
+  Box<D> box;
+  for (const auto& q : points) box.add(q);
+  const double eps = kFitCoincidentRelative * box.extent();
+  auto next = [&](int i) { return (i + 1) % m; };
+
+  std::vector<double> chord(n);
+  for (int i = 0; i < n; ++i) chord[i] = glm::length(points[next(i)] - points[i]);
+  if (p != Parameterization::Uniform) {
+    for (int i = 0; i < n; ++i)
+      if (chord[i] <= eps) {
+        if (closed && i == n - 1)
+          return Error{"points " + std::to_string(i) + " and 0 coincide (a closed curve lists each knot once)"};
+        return Error{"points " + std::to_string(i) + " and " + std::to_string(i + 1) + " coincide"};
+      }
+  }
+
+  std::vector<double> delta(n);
+  switch (p) {
+    case Parameterization::Uniform:
+      std::fill(delta.begin(), delta.end(), 1.0);
+      break;
+    case Parameterization::Chordal:
+      delta = chord;
+      break;
+    case Parameterization::Centripetal:
+      for (int i = 0; i < n; ++i) delta[i] = std::sqrt(chord[i]);
+      break;
+    case Parameterization::Foley: {
+      // alphaHat_i = min(pi - alpha_i, pi/2) at knot i; zero at open ends (MATH.md §6).
+      std::vector<double> alphaHat(m, 0.0);
+      for (int i = 0; i < m; ++i) {
+        if (!closed && (i == 0 || i == m - 1)) continue;
+        const double alpha = interiorAngle(points[(i + m - 1) % m], points[i], points[next(i)]);
+        alphaHat[i] = std::min(std::numbers::pi - alpha, std::numbers::pi / 2);
+      }
+      for (int i = 0; i < n; ++i) {
+        double f = 1.0;
+        const bool hasPrev = closed || i > 0, hasNext = closed || i + 1 < n;
+        if (hasPrev) {
+          const double dPrev = chord[(i + n - 1) % n];
+          f += 1.5 * alphaHat[i] * dPrev / (dPrev + chord[i]);
+        }
+        if (hasNext) {
+          const double dNext = chord[(i + 1) % n];
+          f += 1.5 * alphaHat[next(i)] * dNext / (chord[i] + dNext);
+        }
+        delta[i] = chord[i] * f;
+      }
+      break;
+    }
+    case Parameterization::Affine: {
+      Vec<D> mean(0.0);
+      for (const auto& q : points) mean += q;
+      mean /= static_cast<double>(m);
+      Mat<D> cov(0.0);
+      for (const auto& q : points) cov += glm::outerProduct(q - mean, q - mean);
+      cov *= 1.0 / m;
+      const Mat<D> metric = pseudoInverse<D>(cov, kAffineEigenFloor);
+      for (int i = 0; i < n; ++i) {
+        const Vec<D> d = points[next(i)] - points[i];
+        delta[i] = std::sqrt(std::max(0.0, glm::dot(d, metric * d)));
+      }
+      double largest = 0.0;
+      for (double d : delta) largest = std::max(largest, d);
+      if (largest == 0.0) return Error{"all points coincide"};
+      for (int i = 0; i < n; ++i)
+        if (!(delta[i] > 1e-14 * largest))
+          return Error{"points " + std::to_string(i) + " and " + std::to_string(next(i)) +
+                       " coincide in the affine metric"};
+      break;
+    }
+  }
+  return delta;
+}
+
+template <int D>
+Result<std::vector<double>> parameterize(std::span<const Vec<D>> points, Parameterization p, bool closed) {
+  auto delta = parameterIntervals(points, p, closed);
+  if (!delta) return delta.error();
+  std::vector<double> t(delta->size() + 1);
+  t[0] = 0.0;
+  for (size_t i = 0; i < delta->size(); ++i) t[i + 1] = t[i] + (*delta)[i];
+  return t;
+}
+
+template Result<std::vector<double>> parameterIntervals<2>(std::span<const Vec2>, Parameterization, bool);
+template Result<std::vector<double>> parameterIntervals<3>(std::span<const Vec3>, Parameterization, bool);
+template Result<std::vector<double>> parameterize<2>(std::span<const Vec2>, Parameterization, bool);
+template Result<std::vector<double>> parameterize<3>(std::span<const Vec3>, Parameterization, bool);
+
+}  // namespace continuum::core
