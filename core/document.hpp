@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/spline.hpp"
@@ -51,14 +52,14 @@ struct InterpolationSettings {
 
 struct CombSettings {
   bool on = false;
-  std::optional<double> scale;  ///< World units^2; none means "auto".
+  std::optional<double> scale;  ///< World units^2, > 0; none means "auto".
   int density = 16;             ///< Teeth intervals per segment.
   bool operator==(const CombSettings&) const = default;
 };
 
 struct CurveStyle {
-  double width = 2.0;            ///< Stroke width in screen pixels.
-  std::string color = "#1f3a93"; ///< "#rrggbb".
+  double width = 2.0;             ///< Stroke width in screen pixels.
+  std::string color = "#1f3a93";  ///< "#rrggbb".
   bool operator==(const CurveStyle&) const = default;
 };
 
@@ -90,8 +91,9 @@ struct Document {
   std::int64_t nextId() const;
 };
 
-/// The cubic Bezier spline of a curve: segment j runs k_j, out_j, in_{j+1}, k_{j+1}; a closed curve adds
-/// the closing segment k_{n-1}, out_{n-1}, in_0, k_0 over [t_{n-1}, tClose].
+/// The cubic Bezier spline of a curve: segment j runs k_j, out_j, in_{j+1}, k_{j+1} over [t_j, t_{j+1}]; a
+/// closed curve adds the closing segment k_{n-1}, out_{n-1}, in_0, k_0 over [t_{n-1}, tClose]. Knots are the
+/// knots' t (then tClose when closed). A curve with fewer knots than a segment needs gives no segments.
 BezierSpline2 toSpline(const Curve& c);
 
 }  // namespace continuum::core

@@ -4,7 +4,7 @@ include(GoogleTest)
 # Core unit and oracle tests: link nothing graphical.
 file(GLOB CONTINUUM_CORE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
 add_executable(core_tests ${CONTINUUM_CORE_TEST_SOURCES})
-target_link_libraries(core_tests PRIVATE continuum_core GTest::gtest_main continuum_warnings)
+target_link_libraries(core_tests PRIVATE continuum_core nlohmann_json::nlohmann_json GTest::gtest_main continuum_warnings)
 target_compile_definitions(core_tests PRIVATE CONTINUUM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                               CONTINUUM_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/assets/examples")
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
@@ -24,6 +24,11 @@ if(CONTINUUM_BUILD_APP)
                                                CONTINUUM_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/assets/examples")
   add_dependencies(cli_tests continuum)
   gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
+
+  # fit against scipy's CubicSpline, an independent implementation (Debian's python3-scipy).
+  add_test(NAME fit_matches_scipy COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/scipy_fit_check.py
+                                          $<TARGET_FILE:continuum>)
+  set_tests_properties(fit_matches_scipy PROPERTIES LABELS "cli;scipy" SKIP_RETURN_CODE 77)
 
   add_subdirectory(gl)
 endif()

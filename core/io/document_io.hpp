@@ -13,21 +13,35 @@ namespace continuum::core {
 
 inline constexpr int kDocumentVersion = 1;
 
-/// Parse and validate a document; refusals name the curve id and knot index (FORMAT.md).
+/// Parse and validate a document; refusals name the curve id and knot index (0-based), e.g.
+/// "curve 4, knot 2: t does not increase (1.5 after 2)". Unknown fields are ignored. Required: format,
+/// version, curves; per curve id, kind, knots (and t_close when closed); per knot id, p, t, and for `handles`
+/// curves in, out, mode. Optional with the defaults of document.hpp: view, closed, interpolation, comb,
+/// style; an `interpolate` curve's knots may omit in/out (then set to p) and mode (then c2).
 Result<Document> parseDocument(std::string_view json);
 
-/// The document as JSON text (shortest round-trip numbers; parseDocument(serialize(d)) == d).
-/// Refuses documents holding a non-finite number instead of writing `null`.
+/// The rules parseDocument enforces beyond JSON structure, on a Document value: ids positive, at most 1e15
+/// and unique (curves and knots share one space), at least 2 knots (3 when closed), t strictly increasing,
+/// t_close > last t when closed, every number finite with |x| <= 1e15, view x0 < x1 and y0 < y1, comb scale
+/// positive and density in [1, 4096], style width positive and color "#rrggbb".
+Status validateDocument(const Document& d);
+
+/// The document as JSON text (shortest round-trip numbers; parseDocument(serialize(d)) == d), one knot per
+/// line. Refuses (with validateDocument's message) a document the reader would refuse, e.g. one holding a
+/// non-finite number, instead of writing `null`. An open curve's t_close is written when it is not 0.
 Result<std::string> serializeDocument(const Document& d);
 
-/// Read a whole file (error names the path).
+/// Read a whole file (error names the path and the system's reason).
 Result<std::string> readFile(const std::string& path);
 
-/// Write `text` to `path` atomically: a temporary file in the same folder, flushed and synced, then renamed
-/// over `path`. On any failure the old file is untouched and the temporary is removed.
+/// Write `text` to `path` atomically: a temporary file "<path>.tmp-<pid>-<n>" in the same folder, written,
+/// fsync'ed and closed (every return checked), then renamed over `path`; a replaced file keeps its permission
+/// bits. On any failure the old file is untouched, the temporary is removed, and the error names `path` and
+/// the system's reason ("cannot save a.json: write failed: File too large").
 Status writeFileAtomic(const std::string& path, std::string_view text);
 
-/// Load / save a document file.
+/// Load / save a document file. loadDocument's parse errors are prefixed with the path; it reads documents
+/// only (openFile opens every input kind).
 Result<Document> loadDocument(const std::string& path);
 Status saveDocument(const Document& d, const std::string& path);
 
@@ -46,7 +60,21 @@ struct OpenedInput {
   bool imported = false;
 };
 
-/// Open any supported input. Errors: "unknown input kind", or the parser's message.
+/// Open any supported input. Errors: "unknown input kind", or the parser's message (text that is not JSON:
+/// "not valid JSON: parse error at line L, column C: ...").
+/// - A document opens as itself (imported = false).
+/// - A fit input opens as one `interpolate` curve through the points (2D only), with the file's
+///   parameterization, end conditions, closed flag and clamped tangents; t from chord lengths (t_i = i when
+///   uniform); in = out = p until the interpolation solver derives the handles; modes c2.
+/// - A spline (2D only, degree <= 3 per segment) opens as one `handles` curve per maximal run of segments
+///   that meet (gap <= kMeetRelative * extent of all control points), lower degrees elevated exactly; each
+///   joint's mode is what classifyJoints measures (C2 if C = 2, else G2 if G = 2, else C1, G1, C0); open ends
+///   get c0. A closed spline whose joints all meet stays closed (t_close = its last knot; with fewer than 3
+///   segments the longest is split in half until there are 3 knots).
+/// Imported documents get fresh ids 1, 2, ... and view = bounding box of knots and handles + 5 % margin.
 Result<OpenedInput> openInput(std::string_view json);
+
+/// readFile + openInput; errors are prefixed with the path.
+Result<OpenedInput> openFile(const std::string& path);
 
 }  // namespace continuum::core

@@ -1,0 +1,799 @@
+#include "core/io/document_io.hpp"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <map>
+#include <variant>
+
+#include <glm/geometric.hpp>
+#include <nlohmann/json.hpp>
+
+#include "core/continuity.hpp"
+#include "core/io/json_util.hpp"
+#include "core/tolerances.hpp"
+
+namespace continuum::core {
+
+using nlohmann::json;
+using namespace io_detail;
+
+namespace {
+
+constexpr const char* kFormatName = "continuum-document";
+/// Ids are positive integers no larger than any input number may be (FORMAT.md "Numbers").
+constexpr std::int64_t kMaxId = 1'000'000'000'000'000;
+/// Comb teeth intervals per segment: at least one; the cap keeps a typo from asking for millions of teeth.
+constexpr std::int64_t kMaxCombDensity = 4096;
+/// An imported input's view adds 5 % of the bounding box's larger side on each side (FORMAT.md `render`);
+/// dividing by 20 rather than multiplying by 0.05 keeps round sizes round (7 / 20 = 0.35 exactly rounded).
+constexpr double kViewMarginDivisor = 20.0;
+
+std::string curveWhere(std::int64_t id) {
+  return "curve " + std::to_string(id);
+}
+std::string knotWhere(std::int64_t curveId, std::size_t index) {
+  return curveWhere(curveId) + ", knot " + std::to_string(index);
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// Semantic validation of a Document value: the rules of FORMAT.md that do not depend on JSON. Shared by the
+// reader (after the structure is read) and the writer (so nothing is written that the reader would refuse).
+
+void checkNumber(double x, const std::string& what) {
+  if (!isAcceptableNumber(x)) {
+    fail(what + " must be finite and at most 1e15 in magnitude (got " +
+         (std::isfinite(x) ? formatNumber(x) : std::string(std::isnan(x) ? "NaN" : "infinity")) + ")");
+  }
+}
+
+void checkVec(const Vec2& v, const std::string& what) {
+  checkNumber(v.x, what + "[0]");
+  checkNumber(v.y, what + "[1]");
+}
+
+bool isColor(const std::string& s) {
+  if (s.size() != 7 || s[0] != '#') return false;
+  return std::all_of(s.begin() + 1, s.end(),
+                     [](char c) { return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f') || (c >= 'A' && c <= 'F'); });
+}
+
+void checkView(const WorldRect& v) {
+  checkNumber(v.x0, "view: x0");
+  checkNumber(v.y0, "view: y0");
+  checkNumber(v.x1, "view: x1");
+  checkNumber(v.y1, "view: y1");
+  if (!(v.x0 < v.x1))
+    fail("view: x0 must be less than x1 (got x0 = " + formatNumber(v.x0) + ", x1 = " + formatNumber(v.x1) + ")");
+  if (!(v.y0 < v.y1))
+    fail("view: y0 must be less than y1 (got y0 = " + formatNumber(v.y0) + ", y1 = " + formatNumber(v.y1) + ")");
+}
+
+void checkId(std::int64_t id, const std::string& where, std::map<std::int64_t, std::string>& seen) {
+  if (id < 1 || id > kMaxId) fail(where + ": id must be a positive integer (got " + std::to_string(id) + ")");
+  const auto [it, inserted] = seen.emplace(id, where);
+  if (!inserted) fail(where + ": id " + std::to_string(id) + " is already used by " + it->second);
+}
+
+void checkCurve(const Curve& c, std::map<std::int64_t, std::string>& seen) {
+  const std::string where = curveWhere(c.id);
+  checkId(c.id, where, seen);
+  const std::size_t minKnots = c.closed ? 3 : 2;
+  if (c.knots.size() < minKnots) {
+    fail(where + ": " + (c.closed ? "a closed" : "an open") + " curve needs at least " + std::to_string(minKnots) +
+         " knots (has " + std::to_string(c.knots.size()) + ")");
+  }
+  for (std::size_t i = 0; i < c.knots.size(); ++i) {
+    const Knot& k = c.knots[i];
+    const std::string kw = knotWhere(c.id, i);
+    checkId(k.id, kw, seen);
+    checkVec(k.p, kw + ": p");
+    checkVec(k.in, kw + ": in");
+    checkVec(k.out, kw + ": out");
+    checkNumber(k.t, kw + ": t");
+    if (i > 0 && !(k.t > c.knots[i - 1].t)) {
+      fail(kw + ": t does not increase (" + formatNumber(k.t) + " after " + formatNumber(c.knots[i - 1].t) + ")");
+    }
+  }
+  checkNumber(c.tClose, where + ": t_close");
+  if (c.closed && !(c.tClose > c.knots.back().t)) {
+    fail(where + ": t_close " + formatNumber(c.tClose) + " must be greater than the last knot's t (" +
+         formatNumber(c.knots.back().t) + ")");
+  }
+  if (c.interpolation.startTangent) checkVec(*c.interpolation.startTangent, where + ": start_tangent");
+  if (c.interpolation.endTangent) checkVec(*c.interpolation.endTangent, where + ": end_tangent");
+  if (c.comb.scale) {
+    checkNumber(*c.comb.scale, where + ": comb scale");
+    if (!(*c.comb.scale > 0.0))
+      fail(where + ": comb scale must be \"auto\" or positive (got " + formatNumber(*c.comb.scale) + ")");
+  }
+  if (c.comb.density < 1 || c.comb.density > kMaxCombDensity) {
+    fail(where + ": comb density must be between 1 and " + std::to_string(kMaxCombDensity) + " (got " +
+         std::to_string(c.comb.density) + ")");
+  }
+  checkNumber(c.style.width, where + ": style width");
+  if (!(c.style.width > 0.0)) fail(where + ": style width must be positive (got " + formatNumber(c.style.width) + ")");
+  if (!isColor(c.style.color)) fail(where + ": style color must be \"#rrggbb\" (got " + quote(c.style.color) + ")");
+}
+
+void checkDocument(const Document& d) {
+  checkView(d.view);
+  std::map<std::int64_t, std::string> seen;  // id -> where it was first used
+  for (const Curve& c : d.curves) checkCurve(c, seen);
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// Reading the JSON structure of a document.
+
+const json& requireObject(const json& value, const std::string& what) {
+  if (!value.is_object()) fail(what + " must be an object (got " + describe(value) + ")");
+  return value;
+}
+
+const json& requireArray(const json& value, const std::string& what) {
+  if (!value.is_array()) fail(what + " must be an array (got " + describe(value) + ")");
+  return value;
+}
+
+Vec2 readVec2(const json& value, const std::string& what) {
+  if (!value.is_array() || value.size() != 2) fail(what + " must be a point [x, y] (got " + describe(value) + ")");
+  return Vec2{readNumber(value[0], what + "[0]"), readNumber(value[1], what + "[1]")};
+}
+
+std::optional<Vec2> readOptionalVec2(const json& object, const char* key, const std::string& where) {
+  const json* v = member(object, key);
+  if (v == nullptr || v->is_null()) return std::nullopt;
+  return readVec2(*v, where + ": " + key);
+}
+
+std::int64_t readId(const json& value, const std::string& where) {
+  const bool integral =
+      value.is_number() && std::isfinite(value.get<double>()) && value.get<double>() == std::floor(value.get<double>());
+  if (!integral || value.get<double>() < 1.0 || value.get<double>() > static_cast<double>(kMaxId)) {
+    fail(where + ": id must be a positive integer (got " + describe(value) + ")");
+  }
+  return readInteger(value, where + ": id", 1, kMaxId);
+}
+
+constexpr const char* kExpectedModes = "c0, g1, c1, g2 or c2";
+constexpr const char* kExpectedKinds = "handles or interpolate";
+constexpr const char* kExpectedParameterizations = "uniform, chordal, centripetal, foley or affine";
+constexpr const char* kExpectedEnds = "natural, bessel, clamped, not-a-knot or quadratic";
+
+KnotMode readMode(const json& value, const std::string& where) {
+  const std::string s = readString(value, where + ": mode");
+  const auto m = parseKnotMode(s);
+  if (!m) fail(where + ": unknown mode " + quote(s) + " (expected " + kExpectedModes + ")");
+  return *m;
+}
+
+Parameterization readParameterization(const json& value, const std::string& what) {
+  const std::string s = readString(value, what);
+  const auto p = parseParameterization(s);
+  if (!p) fail(what + ": unknown parameterization " + quote(s) + " (expected " + kExpectedParameterizations + ")");
+  return *p;
+}
+
+EndCondition readEndCondition(const json& value, const std::string& what) {
+  const std::string s = readString(value, what);
+  const auto e = parseEndCondition(s);
+  if (!e) fail(what + ": unknown end condition " + quote(s) + " (expected " + kExpectedEnds + ")");
+  return *e;
+}
+
+/// `end`: one name for both ends, or [start, end].
+void readEnds(const json& value, const std::string& what, EndCondition (&end)[2]) {
+  if (value.is_string()) {
+    end[0] = end[1] = readEndCondition(value, what);
+  } else if (value.is_array() && value.size() == 2) {
+    end[0] = readEndCondition(value[0], what + "[0]");
+    end[1] = readEndCondition(value[1], what + "[1]");
+  } else {
+    fail(what + " must be an end condition or a pair of them (got " + describe(value) + ")");
+  }
+}
+
+InterpolationSettings readInterpolation(const json& value, const std::string& where) {
+  InterpolationSettings s;
+  requireObject(value, where + ": interpolation");
+  if (const json* p = member(value, "parameterization")) {
+    s.parameterization = readParameterization(*p, where + ": interpolation parameterization");
+  }
+  if (const json* e = member(value, "end")) readEnds(*e, where + ": interpolation end", s.end);
+  s.startTangent = readOptionalVec2(value, "start_tangent", where + ": interpolation");
+  s.endTangent = readOptionalVec2(value, "end_tangent", where + ": interpolation");
+  return s;
+}
+
+CombSettings readComb(const json& value, const std::string& where) {
+  CombSettings c;
+  requireObject(value, where + ": comb");
+  if (const json* on = member(value, "on")) c.on = readBool(*on, where + ": comb on");
+  if (const json* scale = member(value, "scale")) {
+    if (scale->is_string()) {
+      if (scale->get<std::string>() != "auto") {
+        fail(where + ": comb scale must be \"auto\" or a number (got " + describe(*scale) + ")");
+      }
+      c.scale = std::nullopt;
+    } else {
+      c.scale = readNumber(*scale, where + ": comb scale");
+    }
+  }
+  if (const json* density = member(value, "density")) {
+    c.density = static_cast<int>(readInteger(*density, where + ": comb density", 1, kMaxCombDensity));
+  }
+  return c;
+}
+
+CurveStyle readStyle(const json& value, const std::string& where) {
+  CurveStyle s;
+  requireObject(value, where + ": style");
+  if (const json* w = member(value, "width")) s.width = readNumber(*w, where + ": style width");
+  if (const json* c = member(value, "color")) s.color = readString(*c, where + ": style color");
+  return s;
+}
+
+Knot readKnot(const json& value, CurveKind kind, const std::string& where) {
+  requireObject(value, where);
+  Knot k;
+  k.id = readId(required(value, "id", where), where);
+  k.p = readVec2(required(value, "p", where), where + ": p");
+  k.t = readNumber(required(value, "t", where), where + ": t");
+  if (kind == CurveKind::Handles) {
+    k.in = readVec2(required(value, "in", where), where + ": in");
+    k.out = readVec2(required(value, "out", where), where + ": out");
+    k.mode = readMode(required(value, "mode", where), where);
+  } else {
+    // An interpolating curve derives its handles from the knots (the solver arrives with a later issue and
+    // then overwrites these); stored handles are read when present, otherwise they start on the knot.
+    const json* in = member(value, "in");
+    const json* out = member(value, "out");
+    k.in = in != nullptr ? readVec2(*in, where + ": in") : k.p;
+    k.out = out != nullptr ? readVec2(*out, where + ": out") : k.p;
+    // Every interior knot of an interpolating C² spline is C², which is the default here.
+    const json* mode = member(value, "mode");
+    k.mode = mode != nullptr ? readMode(*mode, where) : KnotMode::C2;
+  }
+  return k;
+}
+
+Curve readCurve(const json& value, std::size_t index) {
+  const std::string at = "curve at index " + std::to_string(index);
+  requireObject(value, at);
+  Curve c;
+  c.id = readId(required(value, "id", at), at);
+  const std::string where = curveWhere(c.id);
+  const std::string kind = readString(required(value, "kind", where), where + ": kind");
+  const auto parsedKind = parseCurveKind(kind);
+  if (!parsedKind) fail(where + ": unknown kind " + quote(kind) + " (expected " + kExpectedKinds + ")");
+  c.kind = *parsedKind;
+  if (const json* closed = member(value, "closed")) c.closed = readBool(*closed, where + ": closed");
+  const json& knots = requireArray(required(value, "knots", where), where + ": knots");
+  c.knots.reserve(knots.size());
+  for (std::size_t i = 0; i < knots.size(); ++i) c.knots.push_back(readKnot(knots[i], c.kind, knotWhere(c.id, i)));
+  // t_close is required when closed; an open curve may keep the value it had when it was last closed.
+  if (const json* tClose = member(value, "t_close")) {
+    c.tClose = readNumber(*tClose, where + ": t_close");
+  } else if (c.closed) {
+    fail(where + ": a closed curve needs t_close (the parameter at which knot 0 is reached again)");
+  }
+  if (const json* s = member(value, "interpolation")) c.interpolation = readInterpolation(*s, where);
+  if (const json* s = member(value, "comb")) c.comb = readComb(*s, where);
+  if (const json* s = member(value, "style")) c.style = readStyle(*s, where);
+  return c;
+}
+
+WorldRect readView(const json& value) {
+  requireObject(value, "view");
+  WorldRect v;
+  v.x0 = readNumber(required(value, "x0", "view"), "view: x0");
+  v.y0 = readNumber(required(value, "y0", "view"), "view: y0");
+  v.x1 = readNumber(required(value, "x1", "view"), "view: x1");
+  v.y1 = readNumber(required(value, "y1", "view"), "view: y1");
+  return v;
+}
+
+Document readDocument(const json& root) {
+  if (!root.is_object()) fail("a document must be a JSON object (got " + describe(root) + ")");
+  const json& format = required(root, "format", "document");
+  if (!format.is_string() || format.get<std::string>() != kFormatName) {
+    fail("not a Continuum document: format is " + describe(format) + ", expected \"" + kFormatName + "\"");
+  }
+  const json& versionJson = required(root, "version", "document");
+  const std::int64_t version = readInteger(versionJson, "version", -kMaxId, kMaxId);
+  if (version > kDocumentVersion) {
+    fail("document version " + std::to_string(version) + " is newer than this program's version " +
+         std::to_string(kDocumentVersion));
+  }
+  if (version < 1) fail("document version " + std::to_string(version) + " is not valid (versions start at 1)");
+
+  Document d;
+  if (const json* view = member(root, "view")) d.view = readView(*view);
+  const json& curves = requireArray(required(root, "curves", "document"), "curves");
+  d.curves.reserve(curves.size());
+  for (std::size_t i = 0; i < curves.size(); ++i) d.curves.push_back(readCurve(curves[i], i));
+  checkDocument(d);
+  return d;
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// Writing.
+
+std::string vec(const Vec2& v) {
+  // Appended piece by piece: GCC 12 reports a false -Wrestrict on "[" + std::string temporaries.
+  std::string s(1, '[');
+  s += formatNumber(v.x);
+  s += ", ";
+  s += formatNumber(v.y);
+  s += ']';
+  return s;
+}
+std::string optionalVec(const std::optional<Vec2>& v) {
+  return v ? vec(*v) : "null";
+}
+
+std::string writeDocument(const Document& d) {
+  std::string out;
+  out += "{\"format\": \"" + std::string(kFormatName) + "\", \"version\": " + std::to_string(kDocumentVersion) + ",\n";
+  out += " \"view\": {\"x0\": " + formatNumber(d.view.x0) + ", \"y0\": " + formatNumber(d.view.y0) +
+         ", \"x1\": " + formatNumber(d.view.x1) + ", \"y1\": " + formatNumber(d.view.y1) + "},\n";
+  out += " \"curves\": [";
+  for (std::size_t ci = 0; ci < d.curves.size(); ++ci) {
+    const Curve& c = d.curves[ci];
+    out += ci == 0 ? "\n" : ",\n";
+    out += "  {\"id\": " + std::to_string(c.id) + ", \"closed\": " + (c.closed ? "true" : "false") +
+           ", \"kind\": " + quote(name(c.kind)) + ",\n";
+    out += "   \"knots\": [";
+    for (std::size_t ki = 0; ki < c.knots.size(); ++ki) {
+      const Knot& k = c.knots[ki];
+      out += ki == 0 ? "\n" : ",\n";
+      out += "    {\"id\": " + std::to_string(k.id) + ", \"p\": " + vec(k.p) + ", \"in\": " + vec(k.in) +
+             ", \"out\": " + vec(k.out) + ", \"t\": " + formatNumber(k.t) + ", \"mode\": " + quote(name(k.mode)) + "}";
+    }
+    out += c.knots.empty() ? "],\n" : "\n   ],\n";
+    // An open curve keeps a t_close it had when it was closed (so a document reads back equal).
+    if (c.closed || c.tClose != 0.0 || std::signbit(c.tClose))
+      out += "   \"t_close\": " + formatNumber(c.tClose) + ",\n";
+    const InterpolationSettings& s = c.interpolation;
+    out += "   \"interpolation\": {\"parameterization\": " + quote(name(s.parameterization)) + ", \"end\": [" +
+           quote(name(s.end[0])) + ", " + quote(name(s.end[1])) +
+           "], \"start_tangent\": " + optionalVec(s.startTangent) + ", \"end_tangent\": " + optionalVec(s.endTangent) +
+           "},\n";
+    out += "   \"comb\": {\"on\": " + std::string(c.comb.on ? "true" : "false") +
+           ", \"scale\": " + (c.comb.scale ? formatNumber(*c.comb.scale) : std::string("\"auto\"")) +
+           ", \"density\": " + std::to_string(c.comb.density) + "},\n";
+    out += "   \"style\": {\"width\": " + formatNumber(c.style.width) + ", \"color\": " + quote(c.style.color) + "}}";
+  }
+  out += d.curves.empty() ? "]}\n" : "\n ]}\n";
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// Other inputs opened as documents.
+
+InputKind kindOf(const json& root) {
+  if (!root.is_object()) return InputKind::Unknown;
+  if (const json* f = member(root, "format"); f != nullptr && f->is_string() && f->get<std::string>() == kFormatName) {
+    return InputKind::Document;
+  }
+  if (member(root, "points") != nullptr) return InputKind::FitInput;
+  if (member(root, "control_points") != nullptr || member(root, "segments") != nullptr) return InputKind::Spline;
+  return InputKind::Unknown;
+}
+
+/// [lo - m, hi + m] clamped to the numbers a document may hold, and never empty.
+void expand(double lo, double hi, double margin, double& outLo, double& outHi) {
+  outLo = std::max(lo - margin, -kMaxInputMagnitude);
+  outHi = std::min(hi + margin, kMaxInputMagnitude);
+  if (!(outLo < outHi)) {  // a zero-size axis at a magnitude where the margin is below rounding
+    if (outLo > -kMaxInputMagnitude) {
+      outLo = std::nextafter(outLo, -kMaxInputMagnitude);
+    } else {
+      outHi = std::nextafter(outHi, kMaxInputMagnitude);
+    }
+  }
+}
+
+/// The bounding box of every knot and handle plus a 5 % margin of its larger side on each side (a zero-size
+/// box gets ±1 world unit).
+WorldRect viewAround(const Document& d) {
+  Box<2> box;
+  for (const Curve& c : d.curves) {
+    for (const Knot& k : c.knots) {
+      box.add(k.p);
+      box.add(k.in);
+      box.add(k.out);
+    }
+  }
+  if (box.empty()) return WorldRect{};
+  const double w = box.hi.x - box.lo.x;
+  const double h = box.hi.y - box.lo.y;
+  const double size = std::max(w, h);
+  const double margin = size > 0.0 ? size / kViewMarginDivisor : 1.0;
+  WorldRect v;
+  expand(box.lo.x, box.hi.x, margin, v.x0, v.x1);
+  expand(box.lo.y, box.hi.y, margin, v.y0, v.y1);
+  return v;
+}
+
+/// A fit input (FORMAT.md `fit`) as one `interpolate` curve through the points.
+Document fitInputAsDocument(const json& root) {
+  const json& points = required(root, "points", "fit input");
+  if (!points.is_array()) fail("points must be an array of points (got " + describe(points) + ")");
+  Curve c;
+  c.kind = CurveKind::Interpolate;
+  if (const json* closed = member(root, "closed")) c.closed = readBool(*closed, "closed");
+  std::vector<Vec2> p;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const json& pj = points[i];
+    const std::string what = "points[" + std::to_string(i) + "]";
+    if (pj.is_array() && pj.size() == 3) fail("a 3D fit input cannot be opened as a document (documents are 2D)");
+    p.push_back(readVec2(pj, what));
+  }
+  InterpolationSettings& s = c.interpolation;
+  if (const json* param = member(root, "parameterization"))
+    s.parameterization = readParameterization(*param, "parameterization");
+  if (const json* end = member(root, "end")) readEnds(*end, "end", s.end);
+  // Tangents matter only at clamped ends of open curves (FORMAT.md `fit`: otherwise they are ignored).
+  if (!c.closed && s.end[0] == EndCondition::Clamped) {
+    if (member(root, "start_tangent") == nullptr || (*member(root, "start_tangent")).is_null()) {
+      fail("a clamped start needs start_tangent [x, y]");
+    }
+    s.startTangent = readOptionalVec2(root, "start_tangent", "fit input");
+  }
+  if (!c.closed && s.end[1] == EndCondition::Clamped) {
+    if (member(root, "end_tangent") == nullptr || (*member(root, "end_tangent")).is_null()) {
+      fail("a clamped end needs end_tangent [x, y]");
+    }
+    s.endTangent = readOptionalVec2(root, "end_tangent", "fit input");
+  }
+  // `knots` is not read: a document's interpolating curve stores its parameterization, and the solver
+  // (a later issue) derives t from it.
+
+  const std::size_t n = p.size();
+  if (n < (c.closed ? 3u : 2u)) {
+    fail(std::string(c.closed ? "a closed curve needs at least 3 points" : "a curve needs at least 2 points") +
+         " (got " + std::to_string(n) + ")");
+  }
+  Box<2> box;
+  for (const Vec2& q : p) box.add(q);
+  const double coincident = kFitCoincidentRelative * box.extent();
+  if (c.closed && glm::length(p.back() - p.front()) <= coincident) {
+    fail("closed input repeats its first point; list each knot once");
+  }
+  const bool uniform = s.parameterization == Parameterization::Uniform;
+  // Knot parameters: chord lengths (t_0 = 0, t_{i+1} = t_i + |k_{i+1} - k_i|), or t_i = i when uniform. They
+  // are provisional: the interpolation solver, when it lands, re-derives t and the handles from the settings.
+  auto step = [&](std::size_t i, std::size_t j) {
+    const double chord = glm::length(p[j] - p[i]);
+    if (!uniform && chord <= coincident) {
+      fail("points " + std::to_string(i) + " and " + std::to_string(j) + " coincide");
+    }
+    return uniform ? 1.0 : chord;
+  };
+  double t = 0.0;
+  std::int64_t nextId = 1;
+  c.id = nextId++;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i > 0) t += step(i - 1, i);
+    Knot k;
+    k.id = nextId++;
+    k.p = k.in = k.out = p[i];  // handles are derived once interpolation lands
+    k.t = t;
+    k.mode = KnotMode::C2;
+    c.knots.push_back(k);
+  }
+  if (c.closed) c.tClose = t + step(n - 1, 0);
+  Document d;
+  d.curves.push_back(std::move(c));
+  d.view = viewAround(d);
+  return d;
+}
+
+/// The mode of what a joint is (FORMAT.md "Other inputs").
+KnotMode modeOf(const JointReport& r) {
+  if (r.C == 2) return KnotMode::C2;
+  if (r.G == 2) return KnotMode::G2;
+  if (r.C == 1) return KnotMode::C1;
+  if (r.G == 1) return KnotMode::G1;
+  return KnotMode::C0;
+}
+
+struct Piece {
+  Bezier2 cubic;
+  double t0 = 0.0, t1 = 0.0;
+};
+
+/// Give each interior joint (and the closing joint when closed) the mode of what it measures as.
+void assignModes(Curve& c) {
+  const BezierSpline2 s = toSpline(c);
+  for (const JointReport& r : classifyJoints(s)) {
+    if (r.index >= 0 && static_cast<std::size_t>(r.index) < c.knots.size()) c.knots[r.index].mode = modeOf(r);
+  }
+}
+
+/// One curve from consecutive pieces that meet. A closed curve's pieces also meet around the end.
+Curve curveFromPieces(const std::vector<Piece>& pieces, bool closed, std::int64_t& nextId) {
+  Curve c;
+  c.id = nextId++;
+  c.kind = CurveKind::Handles;
+  c.closed = closed;
+  const std::size_t m = pieces.size();
+  auto addKnot = [&](Vec2 p, Vec2 in, Vec2 out, double t) {
+    Knot k;
+    k.id = nextId++;
+    k.p = p;
+    k.in = in;
+    k.out = out;
+    k.t = t;
+    k.mode = KnotMode::C0;  // ends of open curves; joints get their measured mode below
+    c.knots.push_back(k);
+  };
+  for (std::size_t i = 0; i < m; ++i) {
+    const Bezier2& b = pieces[i].cubic;
+    if (i == 0 && !closed) {
+      addKnot(b.p[0], b.p[0], b.p[1], pieces[i].t0);
+    } else {
+      const Bezier2& a = pieces[i == 0 ? m - 1 : i - 1].cubic;
+      // The two ends meet to kMeetRelative; the knot takes their midpoint (exactly either when they agree).
+      addKnot(0.5 * (a.p[3] + b.p[0]), a.p[2], b.p[1], pieces[i].t0);
+    }
+  }
+  if (closed) {
+    c.tClose = pieces.back().t1;
+  } else {
+    const Bezier2& b = pieces.back().cubic;
+    addKnot(b.p[3], b.p[2], b.p[3], pieces.back().t1);
+  }
+  assignModes(c);
+  return c;
+}
+
+/// A spline in `check` form as `handles` curves: one per maximal run of pieces that meet.
+Document splineAsDocument(const json& root) {
+  auto parsed = splineFromJson(root);
+  if (!parsed) fail(parsed.error().message);
+  if (std::holds_alternative<BezierSpline3>(*parsed)) {
+    fail("a 3D spline cannot be opened as a document (documents are 2D)");
+  }
+  const BezierSpline2& s = std::get<BezierSpline2>(*parsed);
+  const std::size_t n = s.segments.size();
+
+  Box<2> box;
+  for (const Bezier2& b : s.segments) {
+    for (const Vec2& q : b.p) box.add(q);
+  }
+  const double meet = kMeetRelative * box.extent();
+
+  std::vector<Piece> pieces;
+  pieces.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    Bezier2 b = s.segments[i];
+    if (b.degree() > 3) {
+      fail("segment " + std::to_string(i) + " has degree " + std::to_string(b.degree()) +
+           "; documents hold cubic segments (degree ≤ 3)");
+    }
+    while (b.degree() < 3) b = elevate(b);  // exact up to rounding
+    pieces.push_back(Piece{std::move(b), s.knots[i], s.knots[i + 1]});
+  }
+  // meets[i]: piece i ends where piece i + 1 (i + 1 = n: piece 0, closed only) starts.
+  std::vector<bool> meets(n, false);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i + 1 < n || s.closed) {
+      meets[i] = glm::length(pieces[(i + 1) % n].cubic.p[0] - pieces[i].cubic.p[3]) <= meet;
+    }
+  }
+
+  Document d;
+  std::int64_t nextId = 1;
+  const bool allMeet = std::all_of(meets.begin(), meets.end(), [](bool b) { return b; });
+  if (s.closed && allMeet) {
+    // A closed curve needs 3 knots: split the longest pieces in half (de Casteljau; the shape is unchanged).
+    while (pieces.size() < 3) {
+      const auto longest = std::max_element(pieces.begin(), pieces.end(),
+                                            [](const Piece& a, const Piece& b) { return a.t1 - a.t0 < b.t1 - b.t0; });
+      const auto [left, right] = split(longest->cubic, 0.5);
+      const double tm = 0.5 * (longest->t0 + longest->t1);
+      const Piece second{right, tm, longest->t1};
+      *longest = Piece{left, longest->t0, tm};
+      pieces.insert(longest + 1, second);
+    }
+    d.curves.push_back(curveFromPieces(pieces, true, nextId));
+  } else {
+    // Walk the pieces in order; when the closing joint meets, start after the first gap so that the run across
+    // the end of a closed spline becomes one curve (its wrapped pieces shifted by the period).
+    std::size_t start = 0;
+    if (s.closed && meets[n - 1]) {
+      start = static_cast<std::size_t>(std::find(meets.begin(), meets.end(), false) - meets.begin()) + 1;
+    }
+    const double period = s.knots.back() - s.knots.front();
+    std::vector<Piece> run;
+    for (std::size_t step = 0; step < n; ++step) {
+      const std::size_t i = (start + step) % n;
+      Piece piece = pieces[i];
+      if (i < start) {
+        piece.t0 += period;
+        piece.t1 += period;
+      }
+      run.push_back(std::move(piece));
+      if (!meets[i] || step + 1 == n) {
+        d.curves.push_back(curveFromPieces(run, false, nextId));
+        run.clear();
+      }
+    }
+  }
+  d.view = viewAround(d);
+  return d;
+}
+
+template <class F>
+auto guarded(F&& f) -> Result<decltype(f())> {
+  try {
+    return f();
+  } catch (const InputError& e) {
+    return Error{e.message};
+  } catch (const json::exception& e) {
+    return Error{std::string("malformed input: ") + e.what()};
+  }
+}
+
+}  // namespace
+
+Status validateDocument(const Document& d) {
+  return guarded([&] {
+    checkDocument(d);
+    return Ok{};
+  });
+}
+
+Result<Document> parseDocument(std::string_view text) {
+  auto root = parseJson(text);
+  if (!root) return root.error();
+  return guarded([&] { return readDocument(*root); });
+}
+
+Result<std::string> serializeDocument(const Document& d) {
+  return guarded([&] {
+    checkDocument(d);
+    return writeDocument(d);
+  });
+}
+
+Result<std::string> readFile(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return Error{"cannot read " + path + ": " + std::strerror(errno)};
+  struct stat st {};
+  if (::fstat(fd, &st) == 0 && S_ISDIR(st.st_mode)) {
+    ::close(fd);
+    return Error{"cannot read " + path + ": " + std::strerror(EISDIR)};
+  }
+  std::string text;
+  char buffer[1 << 16];
+  for (;;) {
+    const ssize_t r = ::read(fd, buffer, sizeof buffer);
+    if (r < 0) {
+      if (errno == EINTR) continue;
+      const int e = errno;
+      ::close(fd);
+      return Error{"cannot read " + path + ": " + std::strerror(e)};
+    }
+    if (r == 0) break;
+    text.append(buffer, static_cast<std::size_t>(r));
+  }
+  ::close(fd);  // read-only: nothing can be lost when close fails
+  return text;
+}
+
+Status writeFileAtomic(const std::string& path, std::string_view text) {
+  static std::atomic<unsigned> counter{0};
+  const std::string temp = path + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
+  int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+  if (fd < 0) return Error{"cannot save " + path + ": cannot create " + temp + ": " + std::strerror(errno)};
+
+  // Every failure below closes and removes the temporary and leaves the old file as it was.
+  auto failure = [&](const char* step) -> Status {
+    const int e = errno;
+    if (fd >= 0) ::close(fd);
+    ::unlink(temp.c_str());
+    return Error{"cannot save " + path + ": " + step + ": " + std::strerror(e)};
+  };
+
+  // A replaced file keeps its permission bits.
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode)) {
+    if (::fchmod(fd, st.st_mode & 07777) != 0) return failure("setting permissions failed");
+  }
+  const char* data = text.data();
+  std::size_t left = text.size();
+  while (left > 0) {
+    const ssize_t w = ::write(fd, data, left);
+    if (w < 0) {
+      if (errno == EINTR) continue;
+      return failure("write failed");
+    }
+    if (w == 0) {
+      errno = EIO;
+      return failure("write failed");
+    }
+    data += w;
+    left -= static_cast<std::size_t>(w);
+  }
+  if (::fsync(fd) != 0) return failure("fsync failed");
+  const int closed = ::close(fd);
+  fd = -1;
+  if (closed != 0) return failure("close failed");
+  if (::rename(temp.c_str(), path.c_str()) != 0) return failure("rename failed");
+
+  // Make the rename itself durable. Best effort: some file systems refuse fsync on a directory, and the new
+  // content is already in place, so a failure here is not reported.
+  const auto slash = path.rfind('/');
+  const std::string dir = slash == std::string::npos ? "." : (slash == 0 ? "/" : path.substr(0, slash));
+  const int dirFd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dirFd >= 0) {
+    (void)::fsync(dirFd);
+    ::close(dirFd);
+  }
+  return Ok{};
+}
+
+Result<Document> loadDocument(const std::string& path) {
+  auto text = readFile(path);
+  if (!text) return text.error();
+  auto d = parseDocument(*text);
+  if (!d) return Error{path + ": " + d.error().message};
+  return d;
+}
+
+Status saveDocument(const Document& d, const std::string& path) {
+  auto text = serializeDocument(d);
+  if (!text) return Error{"cannot save " + path + ": " + text.error().message};
+  return writeFileAtomic(path, *text);
+}
+
+InputKind detectInputKind(std::string_view text) {
+  auto root = parseJson(text);
+  if (!root) return InputKind::Unknown;
+  return kindOf(*root);
+}
+
+Result<OpenedInput> openInput(std::string_view text) {
+  auto root = parseJson(text);
+  if (!root) return root.error();
+  const InputKind kind = kindOf(*root);
+  return guarded([&]() -> OpenedInput {
+    switch (kind) {
+      case InputKind::Document:
+        return OpenedInput{readDocument(*root), kind, false};
+      case InputKind::FitInput: {
+        Document d = fitInputAsDocument(*root);
+        checkDocument(d);
+        return OpenedInput{std::move(d), kind, true};
+      }
+      case InputKind::Spline: {
+        Document d = splineAsDocument(*root);
+        checkDocument(d);
+        return OpenedInput{std::move(d), kind, true};
+      }
+      case InputKind::Unknown:
+        break;
+    }
+    fail("unknown input kind");
+  });
+}
+
+Result<OpenedInput> openFile(const std::string& path) {
+  auto text = readFile(path);
+  if (!text) return text.error();
+  auto opened = openInput(*text);
+  if (!opened) return Error{path + ": " + opened.error().message};
+  return opened;
+}
+
+}  // namespace continuum::core

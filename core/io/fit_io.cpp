@@ -1,0 +1,186 @@
+#include "core/io/fit_io.hpp"
+
+#include <cmath>
+
+#include <glm/geometric.hpp>
+#include <nlohmann/json.hpp>
+
+#include "core/io/json_util.hpp"
+#include "core/parameterization.hpp"
+#include "core/tolerances.hpp"
+
+namespace continuum::core {
+
+using nlohmann::json;
+using namespace io_detail;
+
+namespace {
+
+template <int D>
+std::vector<Vec<D>> readPoints(const json& array) {
+  std::vector<Vec<D>> pts;
+  pts.reserve(array.size());
+  for (std::size_t i = 0; i < array.size(); ++i) {
+    const json& p = array[i];
+    if (!p.is_array() || p.size() != static_cast<std::size_t>(D))
+      fail("points[" + std::to_string(i) + "] must have " + std::to_string(D) +
+           " coordinates like points[0] (points must be all 2D or all 3D), got " + describe(p));
+    Vec<D> v;
+    for (int k = 0; k < D; ++k) {
+      // Fast path for the common case; readNumber builds the message when something is wrong.
+      const json& c = p[k];
+      if (c.is_number() && !c.is_boolean() && isAcceptableNumber(c.get<double>())) {
+        v[k] = c.get<double>();
+      } else {
+        v[k] = readNumber(c, "points[" + std::to_string(i) + "][" + std::to_string(k) + "]");
+      }
+    }
+    pts.push_back(v);
+  }
+  return pts;
+}
+
+std::vector<double> readNumbers(const json& value, const std::string& what) {
+  if (!value.is_array()) fail(what + " must be an array of numbers (got " + describe(value) + ")");
+  std::vector<double> out;
+  out.reserve(value.size());
+  for (std::size_t i = 0; i < value.size(); ++i)
+    out.push_back(readNumber(value[i], what + "[" + std::to_string(i) + "]"));
+  return out;
+}
+
+EndCondition readEnd(const json& value, const std::string& what) {
+  const std::string s = readString(value, what);
+  if (auto e = parseEndCondition(s)) return *e;
+  fail("unknown end condition '" + s + "' in " + what + " (known: natural, bessel, clamped, not-a-knot, quadratic)");
+}
+
+template <int D>
+Result<CubicSpline<D>> fitPoints(const std::vector<Vec<D>>& pts, const FitInput& input, const FitSettings& s) {
+  const int m = static_cast<int>(pts.size());
+  if (m < 2) return Error{"at least 2 points are needed, got " + std::to_string(m)};
+  Box<D> box;
+  for (const auto& p : pts) box.add(p);
+  const double extent = box.extent();
+  if (s.closed) {
+    if (glm::length(pts.back() - pts.front()) <= kFitCoincidentRelative * extent)
+      return Error{"closed input repeats its first point; list each knot once"};
+    // Three distinct points are needed for a closed curve.
+    int distinct = 1;
+    Vec<D> second = pts[0];
+    for (const auto& p : pts) {
+      if (distinct == 1 && glm::length(p - pts[0]) > kFitCoincidentRelative * extent) {
+        second = p;
+        distinct = 2;
+      } else if (distinct == 2 && glm::length(p - pts[0]) > kFitCoincidentRelative * extent &&
+                 glm::length(p - second) > kFitCoincidentRelative * extent) {
+        distinct = 3;
+        break;
+      }
+    }
+    if (distinct < 3) return Error{"a closed curve needs at least 3 distinct points"};
+  }
+  EndSpec<D> ends[2];
+  const std::optional<std::vector<double>>* tangents[2] = {&input.startTangent, &input.endTangent};
+  const char* names[2] = {"start_tangent", "end_tangent"};
+  for (int e = 0; e < 2; ++e) {
+    ends[e].condition = s.end[e];
+    if (s.closed || s.end[e] != EndCondition::Clamped) continue;
+    if (!*tangents[e])
+      return Error{std::string("clamped ") + (e == 0 ? "start" : "end") + " needs " + names[e] + " (dx/dt)"};
+    const auto& raw = **tangents[e];
+    if (raw.size() != static_cast<std::size_t>(D))
+      return Error{std::string(names[e]) + " has " + std::to_string(raw.size()) + " coordinates; the points have " +
+                   std::to_string(D)};
+    Vec<D> v;
+    for (int k = 0; k < D; ++k) v[k] = raw[k];
+    ends[e].tangent = v;
+  }
+  if (s.knots) return interpolateCubic<D>(pts, *s.knots, ends[0], ends[1], s.closed);  // Echoed verbatim.
+  auto delta = parameterIntervals<D>(pts, s.parameterization, s.closed);
+  if (!delta) return delta.error();
+  return interpolateCubicIntervals<D>(pts, *delta, ends[0], ends[1], s.closed);
+}
+
+}  // namespace
+
+Result<FitInput> parseFitInput(std::string_view text) {
+  auto parsed = parseJson(text);
+  if (!parsed) return parsed.error();
+  const json& root = *parsed;
+  try {
+    if (!root.is_object()) fail("a fit input must be a JSON object with a points array");
+    FitInput in;
+    const json& pts = required(root, "points", "fit input");
+    if (!pts.is_array()) fail("points must be an array of points (got " + describe(pts) + ")");
+    const std::size_t dim = !pts.empty() && pts[0].is_array() ? pts[0].size() : 2;
+    if (dim == 3) {
+      in.points = readPoints<3>(pts);
+    } else {
+      in.points = readPoints<2>(pts);
+    }
+    if (const json* p = member(root, "parameterization"); p && !p->is_null()) {
+      const std::string s = readString(*p, "parameterization");
+      in.parameterization = parseParameterization(s);
+      if (!in.parameterization)
+        fail("unknown parameterization '" + s + "' (known: uniform, chordal, centripetal, foley, affine)");
+    }
+    if (const json* e = member(root, "end"); e && !e->is_null()) {
+      if (e->is_array()) {
+        if (e->size() != 2) fail("end must be a name or a pair [start, end] (got " + describe(*e) + ")");
+        in.end[0] = readEnd((*e)[0], "end[0]");
+        in.end[1] = readEnd((*e)[1], "end[1]");
+      } else {
+        in.end[0] = in.end[1] = readEnd(*e, "end");
+      }
+    }
+    if (const json* c = member(root, "closed"); c && !c->is_null()) in.closed = readBool(*c, "closed");
+    if (const json* k = member(root, "knots"); k && !k->is_null()) in.knots = readNumbers(*k, "knots");
+    if (const json* t = member(root, "start_tangent"); t && !t->is_null())
+      in.startTangent = readNumbers(*t, "start_tangent");
+    if (const json* t = member(root, "end_tangent"); t && !t->is_null()) in.endTangent = readNumbers(*t, "end_tangent");
+    return in;
+  } catch (const InputError& e) {
+    return Error{e.message};
+  }
+}
+
+Result<std::variant<CubicSpline<2>, CubicSpline<3>>> fit(const FitInput& input, const FitSettings& settings) {
+  if (input.points.index() == 0) {
+    auto r = fitPoints<2>(std::get<0>(input.points), input, settings);
+    if (!r) return r.error();
+    return std::variant<CubicSpline<2>, CubicSpline<3>>(std::move(*r));
+  }
+  auto r = fitPoints<3>(std::get<1>(input.points), input, settings);
+  if (!r) return r.error();
+  return std::variant<CubicSpline<2>, CubicSpline<3>>(std::move(*r));
+}
+
+template <int D>
+std::string splineJson(const CubicSpline<D>& c) {
+  std::string out;
+  out.reserve(64 + c.points.size() * D * 24 + c.knots.size() * 24);
+  out += "{\"degree\": 3, \"knots\": [";
+  for (std::size_t i = 0; i < c.knots.size(); ++i) {
+    if (i) out += ", ";
+    out += formatNumber(c.knots[i]);
+  }
+  out += "], \"control_points\": [";
+  for (std::size_t i = 0; i < c.points.size(); ++i) {
+    out += i ? ", [" : "[";
+    for (int k = 0; k < D; ++k) {
+      if (k) out += ", ";
+      out += formatNumber(c.points[i][k]);
+    }
+    out += "]";
+  }
+  out += "], \"closed\": ";
+  out += c.closed ? "true" : "false";
+  out += "}";
+  return out;
+}
+
+template std::string splineJson(const CubicSpline<2>&);
+template std::string splineJson(const CubicSpline<3>&);
+
+}  // namespace continuum::core
