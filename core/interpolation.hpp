@@ -34,8 +34,8 @@ struct CubicSpline {
 /// Scratch memory of the solver, reusable between solves so that repeated solves allocate nothing.
 template <int D>
 struct InterpolationWorkspace {
-  std::vector<double> lower, diag, upper, cprime;
-  std::vector<Vec<D>> rhs, velocity, aux;
+  std::vector<double> delta, cprime, z;  ///< Intervals, Thomas factors, Sherman-Morrison vector.
+  std::vector<Vec<D>> rhs, velocity;     ///< Thomas right-hand sides, the velocities m_i.
 };
 
 /// Interpolates `points` at `knots` (knots.size() == points.size() open, points.size() + 1 closed, finite,
@@ -48,10 +48,17 @@ template <int D>
 Result<CubicSpline<D>> interpolateCubic(std::span<const Vec<D>> points, std::span<const double> knots,
                                         const EndSpec<D>& start, const EndSpec<D>& end, bool closed);
 
-/// The same solve into `out` (3n + 1 points, preallocated), with scratch in `work`: no allocation once the
-/// workspace has grown to size. Inputs are assumed valid (interpolateCubic checks them).
+/// The same from the intervals Delta_i (n of them) instead of knots; the result's knots are the prefix sums
+/// from t_0 = 0. Prefer this whenever the intervals are what is known (a parameterization): differences of
+/// large t lose the digits of short intervals, the intervals themselves do not.
 template <int D>
-void interpolateCubicInto(std::span<const Vec<D>> points, std::span<const double> knots, const EndSpec<D>& start,
+Result<CubicSpline<D>> interpolateCubicIntervals(std::span<const Vec<D>> points, std::span<const double> delta,
+                                                 const EndSpec<D>& start, const EndSpec<D>& end, bool closed);
+
+/// The solve from intervals into `out` (3n + 1 points, preallocated), with scratch in `work`: no allocation
+/// once the workspace has grown to size. Inputs are assumed valid (the functions above check them).
+template <int D>
+void interpolateCubicInto(std::span<const Vec<D>> points, std::span<const double> delta, const EndSpec<D>& start,
                           const EndSpec<D>& end, bool closed, InterpolationWorkspace<D>& work, std::span<Vec<D>> out);
 
 /// The general spline form of a cubic spline (for classification and curvature).

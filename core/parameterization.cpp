@@ -1,6 +1,7 @@
 #include "core/parameterization.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -68,6 +69,44 @@ double interiorAngle(const Vec<D>& a, const Vec<D>& b, const Vec<D>& c) {
 }  // namespace
 
 template <int D>
+double parameterInterval(std::span<const Vec<D>> points, Parameterization p, bool closed, int i) {
+  const int m = static_cast<int>(points.size());
+  const int n = closed ? m : m - 1;
+  auto chord = [&](int j) { return glm::length(points[(j + 1) % m] - points[j]); };
+  switch (p) {
+    case Parameterization::Uniform:
+      return 1.0;
+    case Parameterization::Chordal:
+      return chord(i);
+    case Parameterization::Centripetal:
+      return std::sqrt(chord(i));
+    case Parameterization::Foley: {
+      // alphaHat_j = min(pi - alpha_j, pi/2) at knot j; zero at open ends (MATH.md §6).
+      auto alphaHat = [&](int j) {
+        if (!closed && (j == 0 || j == m - 1)) return 0.0;
+        const double alpha = interiorAngle(points[(j + m - 1) % m], points[j], points[(j + 1) % m]);
+        return std::min(std::numbers::pi - alpha, std::numbers::pi / 2);
+      };
+      const double d = chord(i);
+      double f = 1.0;
+      if (closed || i > 0) {
+        const double dPrev = chord((i + n - 1) % n);
+        f += 1.5 * alphaHat(i) * dPrev / (dPrev + d);
+      }
+      if (closed || i + 1 < n) {
+        const double dNext = chord((i + 1) % n);
+        f += 1.5 * alphaHat((i + 1) % m) * dNext / (d + dNext);
+      }
+      return d * f;
+    }
+    case Parameterization::Affine:
+      break;
+  }
+  assert(false && "the affine parameterization depends on every point: use parameterIntervals");
+  return 0.0;
+}
+
+template <int D>
 Result<std::vector<double>> parameterIntervals(std::span<const Vec<D>> points, Parameterization p, bool closed) {
   const int m = static_cast<int>(points.size());
   const int n = closed ? m : m - 1;  // Number of intervals.
@@ -76,74 +115,36 @@ Result<std::vector<double>> parameterIntervals(std::span<const Vec<D>> points, P
   for (const auto& q : points) box.add(q);
   const double eps = kFitCoincidentRelative * box.extent();
   auto next = [&](int i) { return (i + 1) % m; };
-
-  std::vector<double> chord(n);
-  for (int i = 0; i < n; ++i) chord[i] = glm::length(points[next(i)] - points[i]);
   if (p != Parameterization::Uniform) {
     for (int i = 0; i < n; ++i)
-      if (chord[i] <= eps) {
+      if (glm::length(points[next(i)] - points[i]) <= eps) {
         if (closed && i == n - 1)
           return Error{"points " + std::to_string(i) + " and 0 coincide (a closed curve lists each knot once)"};
         return Error{"points " + std::to_string(i) + " and " + std::to_string(i + 1) + " coincide"};
       }
   }
-
   std::vector<double> delta(n);
-  switch (p) {
-    case Parameterization::Uniform:
-      std::fill(delta.begin(), delta.end(), 1.0);
-      break;
-    case Parameterization::Chordal:
-      delta = chord;
-      break;
-    case Parameterization::Centripetal:
-      for (int i = 0; i < n; ++i) delta[i] = std::sqrt(chord[i]);
-      break;
-    case Parameterization::Foley: {
-      // alphaHat_i = min(pi - alpha_i, pi/2) at knot i; zero at open ends (MATH.md §6).
-      std::vector<double> alphaHat(m, 0.0);
-      for (int i = 0; i < m; ++i) {
-        if (!closed && (i == 0 || i == m - 1)) continue;
-        const double alpha = interiorAngle(points[(i + m - 1) % m], points[i], points[next(i)]);
-        alphaHat[i] = std::min(std::numbers::pi - alpha, std::numbers::pi / 2);
-      }
-      for (int i = 0; i < n; ++i) {
-        double f = 1.0;
-        const bool hasPrev = closed || i > 0, hasNext = closed || i + 1 < n;
-        if (hasPrev) {
-          const double dPrev = chord[(i + n - 1) % n];
-          f += 1.5 * alphaHat[i] * dPrev / (dPrev + chord[i]);
-        }
-        if (hasNext) {
-          const double dNext = chord[(i + 1) % n];
-          f += 1.5 * alphaHat[next(i)] * dNext / (chord[i] + dNext);
-        }
-        delta[i] = chord[i] * f;
-      }
-      break;
-    }
-    case Parameterization::Affine: {
-      Vec<D> mean(0.0);
-      for (const auto& q : points) mean += q;
-      mean /= static_cast<double>(m);
-      Mat<D> cov(0.0);
-      for (const auto& q : points) cov += glm::outerProduct(q - mean, q - mean);
-      cov *= 1.0 / m;
-      const Mat<D> metric = pseudoInverse<D>(cov, kAffineEigenFloor);
-      for (int i = 0; i < n; ++i) {
-        const Vec<D> d = points[next(i)] - points[i];
-        delta[i] = std::sqrt(std::max(0.0, glm::dot(d, metric * d)));
-      }
-      double largest = 0.0;
-      for (double d : delta) largest = std::max(largest, d);
-      if (largest == 0.0) return Error{"all points coincide"};
-      for (int i = 0; i < n; ++i)
-        if (!(delta[i] > 1e-14 * largest))
-          return Error{"points " + std::to_string(i) + " and " + std::to_string(next(i)) +
-                       " coincide in the affine metric"};
-      break;
-    }
+  if (p != Parameterization::Affine) {
+    for (int i = 0; i < n; ++i) delta[i] = parameterInterval(points, p, closed, i);
+    return delta;
   }
+  Vec<D> mean(0.0);
+  for (const auto& q : points) mean += q;
+  mean /= static_cast<double>(m);
+  Mat<D> cov(0.0);
+  for (const auto& q : points) cov += glm::outerProduct(q - mean, q - mean);
+  cov *= 1.0 / m;
+  const Mat<D> metric = pseudoInverse<D>(cov, kAffineEigenFloor);
+  double largest = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const Vec<D> d = points[next(i)] - points[i];
+    delta[i] = std::sqrt(std::max(0.0, glm::dot(d, metric * d)));
+    largest = std::max(largest, delta[i]);
+  }
+  if (largest == 0.0) return Error{"all points coincide"};
+  for (int i = 0; i < n; ++i)
+    if (!(delta[i] > 1e-14 * largest))
+      return Error{"points " + std::to_string(i) + " and " + std::to_string(next(i)) + " coincide in the affine metric"};
   return delta;
 }
 
@@ -159,6 +160,8 @@ Result<std::vector<double>> parameterize(std::span<const Vec<D>> points, Paramet
 
 template Result<std::vector<double>> parameterIntervals<2>(std::span<const Vec2>, Parameterization, bool);
 template Result<std::vector<double>> parameterIntervals<3>(std::span<const Vec3>, Parameterization, bool);
+template double parameterInterval<2>(std::span<const Vec2>, Parameterization, bool, int);
+template double parameterInterval<3>(std::span<const Vec3>, Parameterization, bool, int);
 template Result<std::vector<double>> parameterize<2>(std::span<const Vec2>, Parameterization, bool);
 template Result<std::vector<double>> parameterize<3>(std::span<const Vec3>, Parameterization, bool);
 

@@ -20,6 +20,12 @@ namespace continuum::core {
 template <int D>
 Result<std::vector<double>> parameterIntervals(std::span<const Vec<D>> points, Parameterization p, bool closed);
 
+/// Delta_i alone, for incremental updates (uniform, chordal, centripetal, Foley; the affine metric depends on
+/// every point). No checks: the caller has refused coincident points. Moving k_j changes Delta_{j-1} and
+/// Delta_j (chordal, centripetal) or Delta_{j-2} ... Delta_{j+1} (Foley).
+template <int D>
+double parameterInterval(std::span<const Vec<D>> points, Parameterization p, bool closed, int i);
+
 /// The knots t_0 = 0, t_{i+1} = t_i + Delta_i from parameterIntervals.
 template <int D>
 Result<std::vector<double>> parameterize(std::span<const Vec<D>> points, Parameterization p, bool closed);

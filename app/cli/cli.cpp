@@ -9,16 +9,18 @@
 
 namespace continuum::cli {
 
-bool isVerb(std::string_view arg) { return arg == "check"; }
+bool isVerb(std::string_view arg) { return arg == "check" || arg == "fit"; }
 
 std::string topLevelUsage() {
   return "usage: continuum [DOC] [--size WxH] [--view x0,y0,x1,y1] [--presentation]\n"
          "       continuum check [FILE|-] [--tol T]\n"
+         "       continuum fit [FILE|-] [--param P] [--end E | --end E0,E1] [--closed | --open]\n"
          "       continuum VERB --help\n"
          "\n"
          "Without a verb, opens the editor on DOC (a .continuum.json document, or a spline or fit input,\n"
          "which is imported). Verbs run headless and never open a window:\n"
-         "  check   classify every joint of a spline by its parametric (C) and geometric (G) continuity\n";
+         "  check   classify every joint of a spline by its parametric (C) and geometric (G) continuity\n"
+         "  fit     the C2 cubic spline through given points (parameterization, end conditions, closed)\n";
 }
 
 int runVerb(const std::vector<std::string>& args, std::istream& in, std::ostream& out, std::ostream& err) {
@@ -29,6 +31,7 @@ int runVerb(const std::vector<std::string>& args, std::istream& in, std::ostream
   const std::vector<std::string> rest(args.begin() + 1, args.end());
   try {
     if (args[0] == "check") return runCheck(rest, in, out, err);
+    if (args[0] == "fit") return runFit(rest, in, out, err);
   } catch (const std::exception& e) {
     err << args[0] << ": internal error: " << e.what() << "\n";
     return 1;

@@ -1,0 +1,68 @@
+// An interpolating C² cubic spline kept up to date while its knots move one at a time (dragging in the
+// editor, `bench drag`). The influence of one knot on the velocities decays geometrically along the curve
+// (about x0.27 per segment for even spacing, more slowly for very uneven spacing), so a move re-solves only a
+// window of rows around the knot with the velocities outside held fixed, doubling the window until two
+// successive windows agree to kIncrementalEdgeRelative of the extent: the result then equals a full re-solve
+// to 1e-12 x extent at a cost that does not grow with n (it grows only where the spacing slows the decay).
+// Intervals Delta_i are stored, not knots t_i, so a move rewrites only the few Delta it changes; t comes
+// from prefix sums on demand.
+// Under the affine (Nielson) parameterization every Delta depends on every point: a move re-solves fully.
+// Must never include GL, GLFW, glad or ImGui headers.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "core/interpolation.hpp"
+
+namespace continuum::core {
+
+/// Window criterion: two successive windows (half-widths w and 2w) must agree on every velocity to this times
+/// the extent, measured in world units as the motion of the handles it sets (Delta |dm| / 3). Ten times below
+/// the 1e-12 promise; the larger window's own error is smaller still (the influence decays geometrically).
+inline constexpr double kIncrementalEdgeRelative = 1e-13;
+
+template <int D>
+class IncrementalSpline {
+ public:
+  /// What a move recomputed.
+  struct Update {
+    int firstSegment = 0;  ///< First segment whose Bezier points changed (closed: may wrap past the end).
+    int segmentCount = 0;  ///< Number of segments rewritten, starting at firstSegment (mod n when closed).
+    bool full = false;     ///< A full re-solve was done.
+    int rows = 0;          ///< Rows of the velocity system solved (window size, summed over retries).
+  };
+
+  /// Fits `points` (full solve). Errors as parameterIntervals and interpolateCubic.
+  static Result<IncrementalSpline> create(std::vector<Vec<D>> points, Parameterization p, EndSpec<D> start,
+                                          EndSpec<D> end, bool closed);
+
+  /// Moves knot j to p and brings the spline up to date. Refuses (and changes nothing) a position that makes
+  /// consecutive knots coincide under a parameterization other than uniform, or a non-finite one.
+  Result<Update> moveKnot(int j, const Vec<D>& p);
+
+  int segmentCount() const { return static_cast<int>(delta_.size()); }
+  std::span<const Vec<D>> knotPoints() const { return k_; }
+  /// The 3n + 1 Bezier points (closed: the last equals the first).
+  std::span<const Vec<D>> bezierPoints() const { return b_; }
+  std::span<const double> intervals() const { return delta_; }
+  /// t_0 = 0 and t_{i+1} = t_i + Delta_i (O(n)).
+  std::vector<double> knots() const;
+  bool closed() const { return closed_; }
+
+ private:
+  void solveFully();
+  void writeSegments(int first, int count);
+
+  std::vector<Vec<D>> k_, m_, b_;
+  std::vector<double> delta_;
+  Parameterization param_ = Parameterization::Chordal;
+  EndSpec<D> start_, end_;
+  bool closed_ = false;
+  double extent_ = 0.0;
+  InterpolationWorkspace<D> work_;
+  std::vector<double> cp_;
+  std::vector<Vec<D>> dp_, saved_, previous_;
+};
+
+}  // namespace continuum::core
