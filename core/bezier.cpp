@@ -31,7 +31,8 @@ template <int D>
 double gaussSpeed(const Bezier<D>& h, double a, double b) {
   const double mid = 0.5 * (a + b), half = 0.5 * (b - a);
   double sum = 0.0;
-  for (size_t i = 0; i < kGaussNodes.size(); ++i) sum += kGaussWeights[i] * glm::length(evaluate(h, mid + half * kGaussNodes[i]));
+  for (size_t i = 0; i < kGaussNodes.size(); ++i)
+    sum += kGaussWeights[i] * glm::length(evaluate(h, mid + half * kGaussNodes[i]));
   return sum * half;
 }
 
@@ -68,7 +69,9 @@ double evaluateCoefficients(const std::vector<double>& c, double u) {
   return w[0];
 }
 
-int signOf(double v, double zero) { return v > zero ? 1 : (v < -zero ? -1 : 0); }
+int signOf(double v, double zero) {
+  return v > zero ? 1 : (v < -zero ? -1 : 0);
+}
 
 /// Root of a Bernstein polynomial on its local [0, 1] known to have exactly one sign change between the
 /// ends, by the Illinois variant of regula falsi (bracketing, so it cannot leave the interval).
@@ -257,7 +260,9 @@ NearestPoint nearestPoint(const Bezier<D>& b, const Vec<D>& q) {
 
 // ---- Scalar Bernstein polynomials ----
 
-double evaluate(const Bernstein& f, double u) { return evaluateCoefficients(f.c, u); }
+double evaluate(const Bernstein& f, double u) {
+  return evaluateCoefficients(f.c, u);
+}
 
 Bernstein derivative(const Bernstein& f) {
   const int n = f.degree();
@@ -350,18 +355,18 @@ std::vector<double> roots(const Bernstein& f, double zeroTolerance) {
   return unique;
 }
 
-#define CONTINUUM_INSTANTIATE_BEZIER(D)                                                     \
-  template Vec<D> evaluate(const Bezier<D>&, double);                                       \
-  template Bezier<D> hodograph(const Bezier<D>&);                                           \
-  template Vec<D> derivative(const Bezier<D>&, double, int);                                \
-  template std::pair<Bezier<D>, Bezier<D>> split(const Bezier<D>&, double);                 \
-  template Bezier<D> portion(const Bezier<D>&, double, double);                             \
-  template Bezier<D> elevate(const Bezier<D>&);                                             \
-  template Box<D> bounds(const Bezier<D>&);                                                 \
-  template Box<D> controlBounds(const Bezier<D>&);                                          \
-  template double arcLength(const Bezier<D>&, double, double, double);                      \
-  template NearestPoint nearestPoint(const Bezier<D>&, const Vec<D>&);                      \
-  template Bernstein coordinate(const Bezier<D>&, int);                                     \
+#define CONTINUUM_INSTANTIATE_BEZIER(D)                                     \
+  template Vec<D> evaluate(const Bezier<D>&, double);                       \
+  template Bezier<D> hodograph(const Bezier<D>&);                           \
+  template Vec<D> derivative(const Bezier<D>&, double, int);                \
+  template std::pair<Bezier<D>, Bezier<D>> split(const Bezier<D>&, double); \
+  template Bezier<D> portion(const Bezier<D>&, double, double);             \
+  template Bezier<D> elevate(const Bezier<D>&);                             \
+  template Box<D> bounds(const Bezier<D>&);                                 \
+  template Box<D> controlBounds(const Bezier<D>&);                          \
+  template double arcLength(const Bezier<D>&, double, double, double);      \
+  template NearestPoint nearestPoint(const Bezier<D>&, const Vec<D>&);      \
+  template Bernstein coordinate(const Bezier<D>&, int);                     \
   template Bernstein dot(const Bezier<D>&, const Bezier<D>&);
 
 CONTINUUM_INSTANTIATE_BEZIER(2)

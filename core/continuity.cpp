@@ -8,8 +8,12 @@
 namespace continuum::core {
 namespace {
 
-double crossNorm(const Vec2& a, const Vec2& b) { return std::abs(a.x * b.y - a.y * b.x); }
-double crossNorm(const Vec3& a, const Vec3& b) { return glm::length(glm::cross(a, b)); }
+double crossNorm(const Vec2& a, const Vec2& b) {
+  return std::abs(a.x * b.y - a.y * b.x);
+}
+double crossNorm(const Vec3& a, const Vec3& b) {
+  return glm::length(glm::cross(a, b));
+}
 
 /// Index of the first control point, counted from the given end, that does not coincide with that end
 /// point (kCoincidentRelative of the curve's control extent); -1 when all coincide.
@@ -50,49 +54,77 @@ std::optional<Vec<D>> endTangent(const Bezier<D>& b, bool atEnd) {
 template <int D>
 JointReport classifyJoint(const Bezier<D>& left, double dtLeft, const Bezier<D>& right, double dtRight,
                           double tolerance) {
-  Box<D> box = controlBounds(left);
-  box.add(controlBounds(right));
+  // Work in units where the control points are O(1) and the two intervals have geometric mean 1, so that
+  // neither tiny nor huge coordinates or knot intervals overflow or underflow (x^(k) = y^(k) / Delta^k alone
+  // would overflow for Delta = 1e-100). The tests of FORMAT.md are homogeneous in both scalings:
+  // multiplying the C^k test by h^k gives |B_k - A_k| <= T max(|A_k|, |B_k|, S) with
+  // A_k = y-^(k) (Delta+ / Delta-)^(k/2) and B_k = y+^(k) (Delta- / Delta+)^(k/2).
+  double magnitude = 0.0;
+  for (const auto* b : {&left, &right})
+    for (const auto& p : b->p)
+      for (int k = 0; k < D; ++k) magnitude = std::max(magnitude, std::abs(p[k]));
+  // A power of two, so that scaling is exact.
+  const double scale = magnitude > 0.0 ? std::exp2(std::round(std::log2(magnitude))) : 1.0;
+  Bezier<D> l = left, r = right;
+  for (auto& p : l.p) p /= scale;
+  for (auto& p : r.p) p /= scale;
+  Box<D> box = controlBounds(l);
+  box.add(controlBounds(r));
   const double extent = box.extent();
-  const double h = std::sqrt(dtLeft * dtRight);
+  const double ratio = std::sqrt(dtRight / dtLeft);  // (Delta+ / Delta-)^(1/2)
 
-  Vec<D> minus[3], plus[3];
+  Vec<D> minus[3], plus[3];  // A_k and B_k.
   for (int k = 0; k < 3; ++k) {
-    minus[k] = derivative(left, 1.0, k) / std::pow(dtLeft, k);
-    plus[k] = derivative(right, 0.0, k) / std::pow(dtRight, k);
+    minus[k] = derivative(l, 1.0, k) * std::pow(ratio, k);
+    plus[k] = derivative(r, 0.0, k) / std::pow(ratio, k);
   }
   auto orderHolds = [&](int k) {
     const double jump = glm::length(plus[k] - minus[k]);
-    const double floor = std::max({glm::length(minus[k]), glm::length(plus[k]), extent / std::pow(h, k)});
-    return jump <= tolerance * floor;
+    return jump <= tolerance * std::max({glm::length(minus[k]), glm::length(plus[k]), extent});
   };
 
-  JointReport r;
-  r.positionGap = glm::length(plus[0] - minus[0]);
-  r.C = -1;
-  for (int k = 0; k <= 2 && orderHolds(k); ++k) r.C = k;
+  JointReport report;
+  report.positionGap = glm::length(plus[0] - minus[0]) * scale;
+  report.C = -1;
+  for (int k = 0; k <= 2 && orderHolds(k); ++k) report.C = k;
 
-  const bool retractedLeft = retractedAt(left, true), retractedRight = retractedAt(right, false);
-  r.retracted = retractedLeft || retractedRight;
-  const auto tangentLeft = endTangent(left, true), tangentRight = endTangent(right, false);
+  const bool retractedLeft = retractedAt(l, true), retractedRight = retractedAt(r, false);
+  report.retracted = retractedLeft || retractedRight;
+  const auto tangentLeft = endTangent(l, true), tangentRight = endTangent(r, false);
+  std::optional<double> angle;
   if (tangentLeft && tangentRight)
-    r.tangentAngle = std::atan2(crossNorm(*tangentLeft, *tangentRight), glm::dot(*tangentLeft, *tangentRight));
+    angle = std::atan2(crossNorm(*tangentLeft, *tangentRight), glm::dot(*tangentLeft, *tangentRight));
+  report.tangentAngle = angle;
+  // |x'+| / |x'-| = (|y'+| / Delta+) / (|y'-| / Delta-) = |B_1| / |A_1|.
   const double speedLeft = glm::length(minus[1]);
-  if (!retractedLeft && speedLeft > 0.0) r.speedRatio = glm::length(plus[1]) / speedLeft;
-  if (!r.retracted) {
-    const Vec<D> kMinus = curvatureVectorOf(minus[1], minus[2]), kPlus = curvatureVectorOf(plus[1], plus[2]);
-    r.curvatureJump = glm::length(kPlus - kMinus);
-    const double floor = std::max({glm::length(kMinus), glm::length(kPlus), extent > 0 ? 1.0 / extent : 0.0});
-    const bool g1 = r.tangentAngle && *r.tangentAngle <= tolerance;
-    r.G = r.C < 0 ? -1 : (g1 ? (*r.curvatureJump <= tolerance * floor ? 2 : 1) : 0);
-    // C^r with non-zero velocity implies G^r (MATH.md §1); the tolerances above are scaled differently, so
-    // keep the implication exact rather than let rounding near the floors contradict it.
-    if (r.C >= 1) r.G = std::max(r.G, r.C);
-  } else {
-    // At a retracted handle the curvature is unbounded: at most G^1 (FORMAT.md).
-    const bool g1 = r.tangentAngle && *r.tangentAngle <= tolerance;
-    r.G = r.C < 0 ? -1 : (g1 ? 1 : 0);
+  if (!retractedLeft && speedLeft > 0.0) report.speedRatio = glm::length(plus[1]) / speedLeft;
+  // Curvature vectors from the u-derivatives (curvature does not depend on the parameterization); unbounded
+  // at a retracted handle, so none there.
+  double curvatureFloor = 0.0;
+  if (!report.retracted) {
+    const Vec<D> kMinus = curvatureVectorOf(derivative(l, 1.0, 1), derivative(l, 1.0, 2));
+    const Vec<D> kPlus = curvatureVectorOf(derivative(r, 0.0, 1), derivative(r, 0.0, 2));
+    report.curvatureJump = glm::length(kPlus - kMinus);
+    curvatureFloor = std::max({glm::length(kMinus), glm::length(kPlus), extent > 0 ? 1.0 / extent : 0.0});
   }
-  return r;
+  if (report.C < 0) {
+    report.G = -1;
+  } else {
+    // C^r with non-zero velocity implies G^r (MATH.md §1). The G tests measure normalized quantities that
+    // amplify rounding (a correct fit with very uneven spacing has relative curvature residuals of a few
+    // 1e-8), so a joint that passes the C test is granted the looser tolerance sqrt(T) for the same order
+    // of G; a real geometric break (a corner with tiny handles, a curvature jump hidden by the C floors)
+    // lies far beyond it and is still reported.
+    const double loose = std::sqrt(tolerance);
+    const bool g1 = angle && (*angle <= tolerance || (report.C >= 1 && !report.retracted && *angle <= loose));
+    report.G = g1 ? 1 : 0;
+    if (g1 && report.curvatureJump) {
+      const double jump = *report.curvatureJump;
+      if (jump <= tolerance * curvatureFloor || (report.C >= 2 && jump <= loose * curvatureFloor)) report.G = 2;
+    }
+  }
+  if (report.curvatureJump) *report.curvatureJump /= scale;
+  return report;
 }
 
 template <int D>
@@ -110,9 +142,9 @@ std::vector<JointReport> classifyJoints(const BezierSpline<D>& s, double toleran
   return joints;
 }
 
-#define CONTINUUM_INSTANTIATE_CONTINUITY(D)                                                            \
-  template JointReport classifyJoint(const Bezier<D>&, double, const Bezier<D>&, double, double);     \
-  template std::vector<JointReport> classifyJoints(const BezierSpline<D>&, double);                   \
+#define CONTINUUM_INSTANTIATE_CONTINUITY(D)                                                       \
+  template JointReport classifyJoint(const Bezier<D>&, double, const Bezier<D>&, double, double); \
+  template std::vector<JointReport> classifyJoints(const BezierSpline<D>&, double);               \
   template std::optional<Vec<D>> endTangent(const Bezier<D>&, bool);
 
 CONTINUUM_INSTANTIATE_CONTINUITY(2)

@@ -13,14 +13,14 @@ namespace continuum::core {
 
 /// One joint: x- is the end of the left piece, x+ the start of the right piece, derivatives in global t.
 struct JointReport {
-  int index = 0;  ///< 1 ... n-1 for interior joints; 0 for the closing joint of a closed spline.
-  int C = -1;     ///< Highest r in {0, 1, 2} with C^0 ... C^r; -1 for a gap.
-  int G = -1;     ///< Highest r in {0, 1, 2} with G^0 ... G^r; -1 for a gap.
-  double positionGap = 0.0;                  ///< |x+ - x-|, world units.
-  std::optional<double> tangentAngle;        ///< Angle between one-sided unit tangents, radians in [0, pi].
-  std::optional<double> speedRatio;          ///< |x'+| / |x'-|; none when |x'-| = 0.
-  std::optional<double> curvatureJump;       ///< |K+ - K-| (curvature vectors); none at a retracted handle.
-  bool retracted = false;                    ///< A one-sided velocity is zero (handle on the knot).
+  int index = 0;                        ///< 1 ... n-1 for interior joints; 0 for the closing joint of a closed spline.
+  int C = -1;                           ///< Highest r in {0, 1, 2} with C^0 ... C^r; -1 for a gap.
+  int G = -1;                           ///< Highest r in {0, 1, 2} with G^0 ... G^r; -1 for a gap.
+  double positionGap = 0.0;             ///< |x+ - x-|, world units.
+  std::optional<double> tangentAngle;   ///< Angle between one-sided unit tangents, radians in [0, pi].
+  std::optional<double> speedRatio;     ///< |x'+| / |x'-|; none when |x'-| = 0.
+  std::optional<double> curvatureJump;  ///< |K+ - K-| (curvature vectors); none at a retracted handle.
+  bool retracted = false;               ///< A one-sided velocity is zero (handle on the knot).
 };
 
 /// The two sides of a joint: the left piece (ending at the joint) over an interval of length dtLeft and

@@ -14,7 +14,9 @@ namespace {
 /// How far inside a segment samples move from an end where a retracted handle makes kappa unbounded.
 constexpr double kRetractedEndInset = 1e-3;
 
-double signedCross(const Vec2& a, const Vec2& b) { return a.x * b.y - a.y * b.x; }
+double signedCross(const Vec2& a, const Vec2& b) {
+  return a.x * b.y - a.y * b.x;
+}
 
 template <int D>
 double maxNorm(const Bezier<D>& b) {
@@ -128,7 +130,10 @@ std::vector<CurvatureSample<D>> sampleCurvatureByArcLength(const BezierSpline<D>
     for (int it = 0; it < 60; ++it) {
       const double f = arcLength(seg, lengths.tolerance, 0.0, std::max(u, 1e-300)) - local;
       if (std::abs(f) <= 1e-10 * std::max(total, 1e-300)) break;
-      if (f > 0) hi = u; else lo = u;
+      if (f > 0)
+        hi = u;
+      else
+        lo = u;
       const double speed = glm::length(derivative(seg, u, 1));
       double next = speed > 0 ? u - f / speed : 0.5 * (lo + hi);
       if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
@@ -176,8 +181,8 @@ double autoCombScale(const BezierSpline<D>& s, int density, double fraction) {
 std::vector<double> inflections(const Bezier<2>& b) {
   if (b.degree() < 3) return {};  // x' x x'' is constant for a quadratic, zero for a line.
   const Bezier<2> v = hodograph(b), a = hodograph(v);
-  const Bernstein cross = addScaled(multiply(coordinate(v, 0), coordinate(a, 1)), -1.0,
-                                    multiply(coordinate(v, 1), coordinate(a, 0)));
+  const Bernstein cross =
+      addScaled(multiply(coordinate(v, 0), coordinate(a, 1)), -1.0, multiply(coordinate(v, 1), coordinate(a, 0)));
   // Rounding of x' x x'' is about 1e-16 |x'| |x''|; anything within 1e-12 of that scale is zero (a
   // straight segment has no inflections).
   const double zero = 1e-12 * maxNorm(v) * maxNorm(a);
@@ -193,8 +198,8 @@ std::vector<double> curvatureExtrema(const Bezier<D>& b) {
   Bernstein numerator;
   if constexpr (D == 2) {
     // d kappa / du = (c' vv - 3 c va) / |v|^5 with c = v x a.
-    const Bernstein c = addScaled(multiply(coordinate(v, 0), coordinate(a, 1)), -1.0,
-                                  multiply(coordinate(v, 1), coordinate(a, 0)));
+    const Bernstein c =
+        addScaled(multiply(coordinate(v, 0), coordinate(a, 1)), -1.0, multiply(coordinate(v, 1), coordinate(a, 0)));
     numerator = addScaled(multiply(derivative(c), vv), -3.0, multiply(c, va));
   } else {
     // d kappa^2 / du = (ww' vv - 3 ww vv') / |v|^8 with w = v x a, vv' = 2 v.a.
@@ -214,13 +219,13 @@ std::vector<double> curvatureExtrema(const Bezier<D>& b) {
   return signChanges(numerator, roots(numerator, 1e-11 * bound));
 }
 
-#define CONTINUUM_INSTANTIATE_CURVATURE(D)                                                                 \
-  template std::optional<double> curvature(const Bezier<D>&, double);                                     \
-  template std::optional<Vec<D>> curvatureVector(const Bezier<D>&, double);                               \
-  template std::vector<CurvatureSample<D>> sampleCurvatureUniform(const BezierSpline<D>&, int);           \
-  template std::vector<CurvatureSample<D>> sampleCurvatureByArcLength(const BezierSpline<D>&, int);       \
-  template Comb<D> curvatureComb(const BezierSpline<D>&, double, int);                                    \
-  template double autoCombScale(const BezierSpline<D>&, int, double);                                     \
+#define CONTINUUM_INSTANTIATE_CURVATURE(D)                                                          \
+  template std::optional<double> curvature(const Bezier<D>&, double);                               \
+  template std::optional<Vec<D>> curvatureVector(const Bezier<D>&, double);                         \
+  template std::vector<CurvatureSample<D>> sampleCurvatureUniform(const BezierSpline<D>&, int);     \
+  template std::vector<CurvatureSample<D>> sampleCurvatureByArcLength(const BezierSpline<D>&, int); \
+  template Comb<D> curvatureComb(const BezierSpline<D>&, double, int);                              \
+  template double autoCombScale(const BezierSpline<D>&, int, double);                               \
   template std::vector<double> curvatureExtrema(const Bezier<D>&);
 
 CONTINUUM_INSTANTIATE_CURVATURE(2)

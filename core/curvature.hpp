@@ -25,10 +25,10 @@ std::optional<Vec<D>> curvatureVector(const Bezier<D>& b, double u);
 template <int D>
 struct CurvatureSample {
   int segment = 0;
-  double u = 0.0;         ///< Local parameter.
-  double t = 0.0;         ///< Global parameter.
-  double arcLength = 0.0; ///< Arc length from the start of the spline, world units.
-  double kappa = 0.0;     ///< Signed (2D) or unsigned (3D) curvature.
+  double u = 0.0;          ///< Local parameter.
+  double t = 0.0;          ///< Global parameter.
+  double arcLength = 0.0;  ///< Arc length from the start of the spline, world units.
+  double kappa = 0.0;      ///< Signed (2D) or unsigned (3D) curvature.
   Vec<D> point{0.0};
 };
 
@@ -49,8 +49,8 @@ template <int D>
 struct Comb {
   std::vector<Vec<D>> base;
   std::vector<Vec<D>> tip;
-  std::vector<int> segmentStart;  ///< segmentStart[i] = index of segment i's first tooth; size n + 1.
-  std::vector<Vec<D>> jointTicks; ///< The joint positions (interior joints, and the closing one).
+  std::vector<int> segmentStart;   ///< segmentStart[i] = index of segment i's first tooth; size n + 1.
+  std::vector<Vec<D>> jointTicks;  ///< The joint positions (interior joints, and the closing one).
 };
 
 /// Comb with `density` intervals per segment (density + 1 teeth on each segment), scale s in world units^2.

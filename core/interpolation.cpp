@@ -23,8 +23,8 @@ using detail::Row;
 namespace detail {
 
 template <int D>
-void solveOpen(std::span<const Vec<D>> k, std::span<const double> delta, const EndSpec<D>& start,
-               const EndSpec<D>& end, InterpolationWorkspace<D>& w, Vec<D>* out) {
+void solveOpen(std::span<const Vec<D>> k, std::span<const double> delta, const EndSpec<D>& start, const EndSpec<D>& end,
+               InterpolationWorkspace<D>& w, Vec<D>* out) {
   const int n = static_cast<int>(k.size()) - 1;
   w.cprime.resize(n + 1);
   w.rhs.resize(n + 1);
@@ -45,8 +45,7 @@ void solveOpen(std::span<const Vec<D>> k, std::span<const double> delta, const E
 }
 
 template <int D>
-void solveClosed(std::span<const Vec<D>> k, std::span<const double> delta, InterpolationWorkspace<D>& w,
-                 Vec<D>* out) {
+void solveClosed(std::span<const Vec<D>> k, std::span<const double> delta, InterpolationWorkspace<D>& w, Vec<D>* out) {
   const int n = static_cast<int>(k.size());  // Segments = points.
   // Row i is the C² condition at k_i with indices mod n. The corners are A[0][n-1] = beta = Delta_0 and
   // A[n-1][0] = alpha = Delta_{n-2}. Sherman-Morrison: solve the tridiagonal T (corners removed, diagonal
@@ -188,13 +187,13 @@ BezierSpline<D> toBezierSpline(const CubicSpline<D>& c) {
   return fromControlPoints<D>(3, std::span<const Vec<D>>(c.points), c.knots, c.closed);
 }
 
-#define CONTINUUM_INSTANTIATE_INTERPOLATION(D)                                                                   \
-  template Result<CubicSpline<D>> interpolateCubic(std::span<const Vec<D>>, std::span<const double>,              \
-                                                   const EndSpec<D>&, const EndSpec<D>&, bool);                  \
-  template Result<CubicSpline<D>> interpolateCubicIntervals(std::span<const Vec<D>>, std::span<const double>,     \
-                                                            const EndSpec<D>&, const EndSpec<D>&, bool);         \
-  template void interpolateCubicInto(std::span<const Vec<D>>, std::span<const double>, const EndSpec<D>&,         \
-                                     const EndSpec<D>&, bool, InterpolationWorkspace<D>&, std::span<Vec<D>>);    \
+#define CONTINUUM_INSTANTIATE_INTERPOLATION(D)                                                                \
+  template Result<CubicSpline<D>> interpolateCubic(std::span<const Vec<D>>, std::span<const double>,          \
+                                                   const EndSpec<D>&, const EndSpec<D>&, bool);               \
+  template Result<CubicSpline<D>> interpolateCubicIntervals(std::span<const Vec<D>>, std::span<const double>, \
+                                                            const EndSpec<D>&, const EndSpec<D>&, bool);      \
+  template void interpolateCubicInto(std::span<const Vec<D>>, std::span<const double>, const EndSpec<D>&,     \
+                                     const EndSpec<D>&, bool, InterpolationWorkspace<D>&, std::span<Vec<D>>); \
   template BezierSpline<D> toBezierSpline(const CubicSpline<D>&);
 
 CONTINUUM_INSTANTIATE_INTERPOLATION(2)

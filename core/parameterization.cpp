@@ -108,6 +108,15 @@ double parameterInterval(std::span<const Vec<D>> points, Parameterization p, boo
 
 template <int D>
 Result<std::vector<double>> parameterIntervals(std::span<const Vec<D>> points, Parameterization p, bool closed) {
+  std::vector<double> delta;
+  auto st = parameterIntervalsInto(points, p, closed, delta);
+  if (!st) return st.error();
+  return delta;
+}
+
+template <int D>
+Status parameterIntervalsInto(std::span<const Vec<D>> points, Parameterization p, bool closed,
+                              std::vector<double>& delta) {
   const int m = static_cast<int>(points.size());
   const int n = closed ? m : m - 1;  // Number of intervals.
   if (n < 1) return Error{"at least 2 points are needed"};
@@ -115,18 +124,32 @@ Result<std::vector<double>> parameterIntervals(std::span<const Vec<D>> points, P
   for (const auto& q : points) box.add(q);
   const double eps = kFitCoincidentRelative * box.extent();
   auto next = [&](int i) { return (i + 1) % m; };
-  if (p != Parameterization::Uniform) {
+  auto coincidentError = [](int i, bool closing) {
+    if (closing) return Error{"points " + std::to_string(i) + " and 0 coincide (a closed curve lists each knot once)"};
+    return Error{"points " + std::to_string(i) + " and " + std::to_string(i + 1) + " coincide"};
+  };
+  if (p == Parameterization::Foley || p == Parameterization::Affine) {
     for (int i = 0; i < n; ++i)
-      if (glm::length(points[next(i)] - points[i]) <= eps) {
-        if (closed && i == n - 1)
-          return Error{"points " + std::to_string(i) + " and 0 coincide (a closed curve lists each knot once)"};
-        return Error{"points " + std::to_string(i) + " and " + std::to_string(i + 1) + " coincide"};
-      }
+      if (glm::length(points[next(i)] - points[i]) <= eps) return coincidentError(i, closed && i == n - 1);
   }
-  std::vector<double> delta(n);
-  if (p != Parameterization::Affine) {
+  delta.resize(n);
+  if (p == Parameterization::Uniform) {
+    std::fill(delta.begin(), delta.end(), 1.0);
+    return Ok{};
+  }
+  if (p == Parameterization::Chordal || p == Parameterization::Centripetal) {
+    // The hot path of large fits: one pass that also checks coincidence.
+    const bool root = p == Parameterization::Centripetal;
+    for (int i = 0; i < n; ++i) {
+      const double d = glm::length(points[next(i)] - points[i]);
+      if (d <= eps) return coincidentError(i, closed && i == n - 1);
+      delta[i] = root ? std::sqrt(d) : d;
+    }
+    return Ok{};
+  }
+  if (p == Parameterization::Foley) {
     for (int i = 0; i < n; ++i) delta[i] = parameterInterval(points, p, closed, i);
-    return delta;
+    return Ok{};
   }
   Vec<D> mean(0.0);
   for (const auto& q : points) mean += q;
@@ -144,8 +167,9 @@ Result<std::vector<double>> parameterIntervals(std::span<const Vec<D>> points, P
   if (largest == 0.0) return Error{"all points coincide"};
   for (int i = 0; i < n; ++i)
     if (!(delta[i] > 1e-14 * largest))
-      return Error{"points " + std::to_string(i) + " and " + std::to_string(next(i)) + " coincide in the affine metric"};
-  return delta;
+      return Error{"points " + std::to_string(i) + " and " + std::to_string(next(i)) +
+                   " coincide in the affine metric"};
+  return Ok{};
 }
 
 template <int D>
@@ -158,6 +182,8 @@ Result<std::vector<double>> parameterize(std::span<const Vec<D>> points, Paramet
   return t;
 }
 
+template Status parameterIntervalsInto<2>(std::span<const Vec2>, Parameterization, bool, std::vector<double>&);
+template Status parameterIntervalsInto<3>(std::span<const Vec3>, Parameterization, bool, std::vector<double>&);
 template Result<std::vector<double>> parameterIntervals<2>(std::span<const Vec2>, Parameterization, bool);
 template Result<std::vector<double>> parameterIntervals<3>(std::span<const Vec3>, Parameterization, bool);
 template double parameterInterval<2>(std::span<const Vec2>, Parameterization, bool, int);

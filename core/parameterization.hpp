@@ -20,6 +20,11 @@ namespace continuum::core {
 template <int D>
 Result<std::vector<double>> parameterIntervals(std::span<const Vec<D>> points, Parameterization p, bool closed);
 
+/// The same into `delta`, reusing its capacity (no allocation once it has grown): the path of `bench fit`.
+template <int D>
+Status parameterIntervalsInto(std::span<const Vec<D>> points, Parameterization p, bool closed,
+                              std::vector<double>& delta);
+
 /// Delta_i alone, for incremental updates (uniform, chordal, centripetal, Foley; the affine metric depends on
 /// every point). No checks: the caller has refused coincident points. Moving k_j changes Delta_{j-1} and
 /// Delta_j (chordal, centripetal) or Delta_{j-2} ... Delta_{j+1} (Foley).

@@ -29,8 +29,7 @@ Status validate(const BezierSpline<D>& s) {
 }
 
 template <int D>
-BezierSpline<D> fromControlPoints(int degree, std::span<const Vec<D>> points, std::vector<double> knots,
-                                  bool closed) {
+BezierSpline<D> fromControlPoints(int degree, std::span<const Vec<D>> points, std::vector<double> knots, bool closed) {
   assert(degree >= 1 && !knots.empty());
   const size_t n = knots.size() - 1;
   assert(points.size() == n * degree + 1);
@@ -88,14 +87,14 @@ Box<D> controlBounds(const BezierSpline<D>& s) {
   return box;
 }
 
-#define CONTINUUM_INSTANTIATE_SPLINE(D)                                                                  \
-  template Status validate(const BezierSpline<D>&);                                                      \
-  template BezierSpline<D> fromControlPoints(int, std::span<const Vec<D>>, std::vector<double>, bool);   \
-  template SplineParam locate(const BezierSpline<D>&, double);                                           \
-  template double globalParameter(const BezierSpline<D>&, SplineParam);                                  \
-  template Vec<D> derivative(const BezierSpline<D>&, SplineParam, int);                                  \
-  template Vec<D> derivative(const BezierSpline<D>&, double, int);                                       \
-  template Vec<D> evaluate(const BezierSpline<D>&, double);                                              \
+#define CONTINUUM_INSTANTIATE_SPLINE(D)                                                                \
+  template Status validate(const BezierSpline<D>&);                                                    \
+  template BezierSpline<D> fromControlPoints(int, std::span<const Vec<D>>, std::vector<double>, bool); \
+  template SplineParam locate(const BezierSpline<D>&, double);                                         \
+  template double globalParameter(const BezierSpline<D>&, SplineParam);                                \
+  template Vec<D> derivative(const BezierSpline<D>&, SplineParam, int);                                \
+  template Vec<D> derivative(const BezierSpline<D>&, double, int);                                     \
+  template Vec<D> evaluate(const BezierSpline<D>&, double);                                            \
   template Box<D> controlBounds(const BezierSpline<D>&);
 
 CONTINUUM_INSTANTIATE_SPLINE(2)

@@ -41,8 +41,7 @@ Status validate(const BezierSpline<D>& s);
 
 /// The spline whose segments share end points: degree d, control points b_0 ... b_{nd}.
 template <int D>
-BezierSpline<D> fromControlPoints(int degree, std::span<const Vec<D>> points, std::vector<double> knots,
-                                  bool closed);
+BezierSpline<D> fromControlPoints(int degree, std::span<const Vec<D>> points, std::vector<double> knots, bool closed);
 
 /// The segment containing global t: [t_i, t_{i+1}) with the last segment closed at t_n. t outside
 /// [t_0, t_n] is clamped (open) or wrapped periodically (closed).

@@ -1,26 +1,29 @@
 #include "app/cli/cli.hpp"
 
-#include <fstream>
 #include <iostream>
-#include <iterator>
 #include <sstream>
 
 #include "app/cli/verbs.hpp"
+#include "core/io/document_io.hpp"
 
 namespace continuum::cli {
 
-bool isVerb(std::string_view arg) { return arg == "check" || arg == "fit"; }
+bool isVerb(std::string_view arg) {
+  return arg == "check" || arg == "fit" || arg == "bench";
+}
 
 std::string topLevelUsage() {
   return "usage: continuum [DOC] [--size WxH] [--view x0,y0,x1,y1] [--presentation]\n"
          "       continuum check [FILE|-] [--tol T]\n"
          "       continuum fit [FILE|-] [--param P] [--end E | --end E0,E1] [--closed | --open]\n"
+         "       continuum bench fit|drag FILE [--param P] [--end E] [--closed]\n"
          "       continuum VERB --help\n"
          "\n"
          "Without a verb, opens the editor on DOC (a .continuum.json document, or a spline or fit input,\n"
          "which is imported). Verbs run headless and never open a window:\n"
          "  check   classify every joint of a spline by its parametric (C) and geometric (G) continuity\n"
-         "  fit     the C2 cubic spline through given points (parameterization, end conditions, closed)\n";
+         "  fit     the C2 cubic spline through given points (parameterization, end conditions, closed)\n"
+         "  bench   timings of fit and of an incremental drag against a full re-solve\n";
 }
 
 int runVerb(const std::vector<std::string>& args, std::istream& in, std::ostream& out, std::ostream& err) {
@@ -32,6 +35,7 @@ int runVerb(const std::vector<std::string>& args, std::istream& in, std::ostream
   try {
     if (args[0] == "check") return runCheck(rest, in, out, err);
     if (args[0] == "fit") return runFit(rest, in, out, err);
+    if (args[0] == "bench") return runBench(rest, in, out, err);
   } catch (const std::exception& e) {
     err << args[0] << ": internal error: " << e.what() << "\n";
     return 1;
@@ -46,11 +50,8 @@ core::Result<std::string> readInput(const std::string& path, std::istream& in) {
     if (in.bad()) return core::Error{"cannot read standard input"};
     return ss.str();
   }
-  std::ifstream f(path, std::ios::binary);
-  if (!f) return core::Error{"cannot open " + path};
-  std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-  if (f.bad()) return core::Error{"cannot read " + path};
-  return text;
+  // core::readFile names the path and the system's reason (a directory, a missing file, no permission).
+  return core::readFile(path);
 }
 
 }  // namespace continuum::cli

@@ -12,6 +12,8 @@ namespace continuum::cli {
 /// The whole input: FILE, or stdin when path is empty or "-".
 core::Result<std::string> readInput(const std::string& path, std::istream& in);
 
+int runBench(const std::vector<std::string>& args, std::istream& in, std::ostream& out, std::ostream& err);
+
 int runFit(const std::vector<std::string>& args, std::istream& in, std::ostream& out, std::ostream& err);
 
 int runCheck(const std::vector<std::string>& args, std::istream& in, std::ostream& out, std::ostream& err);

@@ -126,8 +126,8 @@ inline void writeSegment(Vec<D>* out, int i, const Vec<D>& k0, const Vec<D>& k1,
 /// Whole solves from the intervals (defined in interpolation.cpp). The velocities are left in w.velocity
 /// (n + 1 of them open, n closed); the 3n + 1 Bezier points are written to out unless it is null.
 template <int D>
-void solveOpen(std::span<const Vec<D>> k, std::span<const double> delta, const EndSpec<D>& start,
-               const EndSpec<D>& end, InterpolationWorkspace<D>& w, Vec<D>* out);
+void solveOpen(std::span<const Vec<D>> k, std::span<const double> delta, const EndSpec<D>& start, const EndSpec<D>& end,
+               InterpolationWorkspace<D>& w, Vec<D>* out);
 template <int D>
 void solveClosed(std::span<const Vec<D>> k, std::span<const double> delta, InterpolationWorkspace<D>& w, Vec<D>* out);
 
