@@ -1,0 +1,639 @@
+#include "app/editor.hpp"
+
+#include <algorithm>
+#include <cinttypes>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <iterator>
+
+#include <imgui.h>
+
+#include "core/bezier.hpp"
+#include "core/io/document_io.hpp"
+#include "core/spline.hpp"
+
+namespace continuum::app {
+
+namespace {
+
+ImU32 toImU32(render::Rgb c, float alpha = 1.0f) {
+  return IM_COL32(c[0], c[1], c[2], static_cast<int>(std::lround(alpha * 255.0f)));
+}
+
+ImVec4 toImVec4(render::Rgb c) {
+  return ImVec4(c[0] / 255.0f, c[1] / 255.0f, c[2] / 255.0f, 1.0f);
+}
+
+render::Rgb mix(render::Rgb a, render::Rgb b, double t) {
+  render::Rgb out{};
+  for (int i = 0; i < 3; ++i) out[i] = static_cast<std::uint8_t>(std::lround(a[i] + (b[i] - a[i]) * t));
+  return out;
+}
+
+ImVec2 toImVec2(core::Vec2 p) {
+  return ImVec2(static_cast<float>(p.x), static_cast<float>(p.y));
+}
+
+core::Box<2> toBox(const core::WorldRect& r) {
+  core::Box<2> box;
+  box.add(core::Vec2{r.x0, r.y0});
+  box.add(core::Vec2{r.x1, r.y1});
+  return box;
+}
+
+std::string fileName(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+std::string formatNumber(double v, int digits = 4) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*g", digits, v);
+  return buffer;
+}
+
+// `text` cut at a UTF-8 character boundary and ended with an ellipsis so that it is at most `width` wide.
+std::string fitText(const std::string& text, float width) {
+  if (ImGui::CalcTextSize(text.c_str()).x <= width) return text;
+  std::size_t keep = text.size();
+  while (keep > 0) {
+    --keep;
+    while (keep > 0 && (static_cast<unsigned char>(text[keep]) & 0xC0) == 0x80) --keep;
+    const std::string cut = text.substr(0, keep) + "\u2026";
+    if (ImGui::CalcTextSize(cut.c_str()).x <= width) return cut;
+  }
+  return {};
+}
+
+// ---- Knot glyphs: one shape and colour per mode (UX.md), with a dark outline for contrast. ----
+
+struct ModeStyle {
+  const char* label;  // The maths' name, then the designer's word.
+  render::Rgb fill;
+};
+
+const char* modeSymbol(core::KnotMode mode) {
+  switch (mode) {
+    case core::KnotMode::C0:
+      return "C\u2070";
+    case core::KnotMode::G1:
+      return "G\u00b9";
+    case core::KnotMode::C1:
+      return "C\u00b9";
+    case core::KnotMode::G2:
+      return "G\u00b2";
+    case core::KnotMode::C2:
+      return "C\u00b2";
+  }
+  return "?";
+}
+
+ModeStyle modeStyle(core::KnotMode mode) {
+  switch (mode) {
+    case core::KnotMode::C0:
+      return {"C\u2070 corner", {232, 89, 12}};
+    case core::KnotMode::G1:
+      return {"G\u00b9 smooth", {12, 140, 110}};
+    case core::KnotMode::C1:
+      return {"C\u00b9 symmetric", {28, 110, 214}};
+    case core::KnotMode::G2:
+      return {"G\u00b2", {150, 50, 180}};
+    case core::KnotMode::C2:
+      return {"C\u00b2 auto", {30, 140, 50}};
+  }
+  return {"?", {0, 0, 0}};
+}
+
+constexpr render::Rgb kGlyphOutline{20, 20, 20};
+
+void drawKnotGlyph(ImDrawList& list, ImVec2 c, core::KnotMode mode, float r) {
+  const ImU32 fill = toImU32(modeStyle(mode).fill);
+  const ImU32 outline = toImU32(kGlyphOutline);
+  switch (mode) {
+    case core::KnotMode::C0: {  // Square: a corner.
+      const float h = 0.85f * r;
+      list.AddRectFilled(ImVec2(c.x - h, c.y - h), ImVec2(c.x + h, c.y + h), fill);
+      list.AddRect(ImVec2(c.x - h, c.y - h), ImVec2(c.x + h, c.y + h), outline);
+      break;
+    }
+    case core::KnotMode::G1: {  // Diamond.
+      const float d = 1.15f * r;
+      const ImVec2 a(c.x, c.y - d), b(c.x + d, c.y), e(c.x, c.y + d), f(c.x - d, c.y);
+      list.AddQuadFilled(a, b, e, f, fill);
+      list.AddQuad(a, b, e, f, outline);
+      break;
+    }
+    case core::KnotMode::C1:  // Filled circle.
+      list.AddCircleFilled(c, r, fill, 16);
+      list.AddCircle(c, r, outline, 16);
+      break;
+    case core::KnotMode::G2: {  // Triangle.
+      const float d = 1.2f * r;
+      const ImVec2 a(c.x, c.y - d), b(c.x + 0.87f * d, c.y + 0.5f * d), e(c.x - 0.87f * d, c.y + 0.5f * d);
+      list.AddTriangleFilled(a, b, e, fill);
+      list.AddTriangle(a, b, e, outline);
+      break;
+    }
+    case core::KnotMode::C2:  // Ring: a circle with a white centre.
+      list.AddCircleFilled(c, r, fill, 16);
+      list.AddCircleFilled(c, 0.4f * r, IM_COL32_WHITE, 12);
+      list.AddCircle(c, r, outline, 16);
+      break;
+  }
+}
+
+// Screen-space flattening of one cubic: enough samples that chords stay within a fraction of a pixel.
+int sampleCount(const core::Bezier2& screenPolygon) {
+  double length = 0.0;
+  for (std::size_t i = 1; i < screenPolygon.p.size(); ++i) {
+    const core::Vec2 d = screenPolygon.p[i] - screenPolygon.p[i - 1];
+    length += std::sqrt(d.x * d.x + d.y * d.y);
+  }
+  return std::clamp(static_cast<int>(std::ceil(length / 4.0)), 2, 256);
+}
+
+}  // namespace
+
+Editor::Editor(UiMetrics metrics, KeyCodes keys) : metrics_(metrics), keys_(keys) {
+  message_ = {"Ready. Press ? for the keys.", Severity::Info, 0.0};
+  pendingView_ = document_.view;
+}
+
+void Editor::setDocument(core::Document document, std::string path, bool imported) {
+  document_ = std::move(document);
+  path_ = std::move(path);
+  imported_ = imported;
+}
+
+void Editor::requestView(const core::WorldRect& rect) {
+  pendingView_ = rect;
+  pendingFitAll_ = false;
+}
+
+void Editor::fitAll() {
+  pendingFitAll_ = true;
+  pendingView_.reset();
+}
+
+void Editor::setPresentation(bool on) {
+  presentation_ = on;
+}
+
+void Editor::post(std::string text, Severity severity) {
+  message_ = {std::move(text), severity, time_};
+}
+
+std::string Editor::title() const {
+  return std::string("Continuum \u2014 ") + (path_.empty() ? std::string("untitled") : fileName(path_)) +
+         (imported_ ? " (imported)" : "");
+}
+
+void Editor::buildFrame() {
+  ImGuiIO& io = ImGui::GetIO();
+  time_ += io.DeltaTime;
+  layout_ = computeLayout(io.DisplaySize.x, io.DisplaySize.y, presentation_, metrics_);
+  if (pendingFitAll_) {
+    core::Box<2> bounds;
+    for (const core::Curve& curve : document_.curves) {
+      if (curve.knots.size() < 2) {
+        for (const core::Knot& k : curve.knots) bounds.add(k.p);
+        continue;
+      }
+      for (const core::Bezier2& segment : core::toSpline(curve).segments) bounds.add(core::bounds(segment));
+    }
+    if (bounds.empty()) {
+      view_ = render::View::fitting(toBox(core::WorldRect{}), layout_.canvas);
+    } else {
+      const core::Vec2 size = bounds.hi - bounds.lo;
+      const double margin = kFitMargin * std::max(size.x, size.y);
+      bounds.lo -= core::Vec2{margin, margin};
+      bounds.hi += core::Vec2{margin, margin};
+      view_ = render::View::fitting(bounds, layout_.canvas);
+    }
+    pendingFitAll_ = false;
+  } else if (pendingView_) {
+    view_ = render::View::fitting(toBox(*pendingView_), layout_.canvas);
+    pendingView_.reset();
+  } else {
+    view_.setCanvas(layout_.canvas);
+  }
+
+  handleCanvasInput();
+  handleKeys();
+  // The layout may have changed by a key (F5); draw with the current one.
+  layout_ = computeLayout(io.DisplaySize.x, io.DisplaySize.y, presentation_, metrics_);
+  if (!pendingFitAll_) view_.setCanvas(layout_.canvas);
+
+  drawCanvas();
+  if (!presentation_) {
+    drawSidePanel();
+    drawStatusBar();
+  }
+  if (showHelp_) drawHelp();
+}
+
+void Editor::handleCanvasInput() {
+  ImGuiIO& io = ImGui::GetIO();
+  const core::Vec2 mouse{io.MousePos.x, io.MousePos.y};
+  const bool overCanvas = ImGui::IsMousePosValid() && !io.WantCaptureMouse && layout_.canvas.contains(mouse);
+  const bool spaceHeld = !io.WantCaptureKeyboard && ImGui::IsKeyDown(keys_.space);
+
+  if (!panning_ && overCanvas) {
+    if (ImGui::IsMouseClicked(ImGuiMouseButton_Middle)) {
+      panning_ = true;
+      panButton_ = ImGuiMouseButton_Middle;
+    } else if (spaceHeld && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+      panning_ = true;
+      panButton_ = ImGuiMouseButton_Left;
+    }
+  }
+  if (panning_) {
+    if (!ImGui::IsMouseDown(panButton_)) {
+      panning_ = false;
+    } else if (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f) {
+      view_.panBy({io.MouseDelta.x, io.MouseDelta.y});
+    }
+  }
+  // Wheel and Ctrl+wheel both zoom: a curve editor has no page to scroll.
+  if (overCanvas && io.MouseWheel != 0.0f) view_.zoomAt(mouse, std::pow(kWheelZoomStep, io.MouseWheel));
+
+  if (panning_) {
+    ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeAll);
+  } else if (overCanvas && spaceHeld) {
+    ImGui::SetMouseCursor(ImGuiMouseCursor_Hand);
+  }
+  cursorWorld_ = overCanvas ? std::optional<core::Vec2>(view_.toWorld(mouse)) : std::nullopt;
+}
+
+core::Vec2 Editor::zoomAnchor() const {
+  const ImGuiIO& io = ImGui::GetIO();
+  const core::Vec2 mouse{io.MousePos.x, io.MousePos.y};
+  if (ImGui::IsMousePosValid() && layout_.canvas.contains(mouse)) return mouse;
+  return layout_.canvas.centre();
+}
+
+void Editor::handleKeys() {
+  ImGuiIO& io = ImGui::GetIO();
+  std::vector<KeyPress> presses;
+  presses.swap(pendingKeys_);
+  bool digitShortcut = false;
+  for (const KeyPress& press : presses) {
+    const KeyMods& m = press.mods;
+    // Quitting works even while a text field has focus.
+    if (press.key == keys_.q && m.ctrl && !m.alt && !press.repeat) quit_ = true;
+    if (io.WantCaptureKeyboard || press.repeat) continue;
+    const bool noCommand = !m.ctrl && !m.alt && !m.super;
+    if (press.key == keys_.f5 && noCommand) {
+      setPresentation(!presentation_);
+    } else if (noCommand && (press.key == keys_.home || (m.shift && press.key == keys_.digit1))) {
+      fitAll();
+      digitShortcut = digitShortcut || press.key == keys_.digit1;
+    } else if (noCommand && m.shift && press.key == keys_.digit0) {
+      view_.setScaleAt(zoomAnchor(), render::View::kPixelsPerUnitAt100);
+      digitShortcut = true;
+    } else if (press.key == keys_.escape && noCommand) {
+      showHelp_ = false;
+    }
+  }
+  if (io.WantCaptureKeyboard || io.WantTextInput) return;
+  // Typed characters, not key codes: '=' and '-' sit on different keys in different layouts. On layouts
+  // where Shift+0 or Shift+1 types one of them, the digit shortcut wins.
+  if (digitShortcut || io.KeyCtrl || io.KeyAlt || io.KeySuper) return;
+  for (const ImWchar c : io.InputQueueCharacters) {
+    if (c == '=' || c == '+') {
+      view_.zoomAt(zoomAnchor(), kKeyZoomStep);
+    } else if (c == '-') {
+      view_.zoomAt(zoomAnchor(), 1.0 / kKeyZoomStep);
+    } else if (c == '?') {
+      showHelp_ = !showHelp_;
+    }
+  }
+}
+
+void Editor::drawCanvas() {
+  ImDrawList& list = *ImGui::GetBackgroundDrawList();
+  const render::ScreenRect& c = layout_.canvas;
+  const ImVec2 lo(static_cast<float>(c.x), static_cast<float>(c.y));
+  const ImVec2 hi(static_cast<float>(c.x + c.width), static_cast<float>(c.y + c.height));
+  list.PushClipRect(lo, hi, false);
+  list.AddRectFilled(lo, hi, toImU32(colours::kCanvas));
+  drawGrid(list);
+  drawCurves(list);
+  if (presentation_) drawPresentationMessage(list);
+  list.PopClipRect();
+}
+
+void Editor::drawGrid(ImDrawList& list) const {
+  // Two decades of lines, each fading in with its on-screen spacing, so zooming never pops. Lines sit on
+  // pixel centres so that they are one crisp pixel wide.
+  constexpr double kMinSpacing = 8.0;    // px: finer lines are not drawn.
+  constexpr double kFullSpacing = 48.0;  // px: from here on a level has its full colour.
+  const render::ScreenRect& c = layout_.canvas;
+  const core::Box<2> world = view_.visibleWorld();
+  const double fine = std::pow(10.0, std::ceil(std::log10(kMinSpacing / view_.scale())));
+  const auto drawLevel = [&](double step, render::Rgb colour) {
+    const double x0 = std::ceil(world.lo.x / step);
+    const double x1 = std::floor(world.hi.x / step);
+    const double y0 = std::ceil(world.lo.y / step);
+    const double y1 = std::floor(world.hi.y / step);
+    if (x1 - x0 > 4000 || y1 - y0 > 4000) return;
+    const ImU32 col = toImU32(colour);
+    for (double i = x0; i <= x1; ++i) {
+      const float x = static_cast<float>(std::floor(view_.toScreen({i * step, 0.0}).x) + 0.5);
+      list.AddLine(ImVec2(x, static_cast<float>(c.y)), ImVec2(x, static_cast<float>(c.y + c.height)), col);
+    }
+    for (double j = y0; j <= y1; ++j) {
+      const float y = static_cast<float>(std::floor(view_.toScreen({0.0, j * step}).y) + 0.5);
+      list.AddLine(ImVec2(static_cast<float>(c.x), y), ImVec2(static_cast<float>(c.x + c.width), y), col);
+    }
+  };
+  const double t = std::clamp((fine * view_.scale() - kMinSpacing) / (kFullSpacing - kMinSpacing), 0.0, 1.0);
+  drawLevel(fine, mix(colours::kCanvas, colours::kGridMinor, t));
+  drawLevel(10.0 * fine, mix(colours::kGridMinor, colours::kGridMajor, t));
+  // Axes.
+  const ImU32 axis = toImU32(colours::kAxis);
+  const core::Vec2 origin = view_.toScreen({0.0, 0.0});
+  if (origin.x >= c.x && origin.x < c.x + c.width) {
+    const float x = static_cast<float>(std::floor(origin.x) + 0.5);
+    list.AddLine(ImVec2(x, static_cast<float>(c.y)), ImVec2(x, static_cast<float>(c.y + c.height)), axis);
+  }
+  if (origin.y >= c.y && origin.y < c.y + c.height) {
+    const float y = static_cast<float>(std::floor(origin.y) + 0.5);
+    list.AddLine(ImVec2(static_cast<float>(c.x), y), ImVec2(static_cast<float>(c.x + c.width), y), axis);
+  }
+}
+
+void Editor::drawCurves(ImDrawList& list) const {
+  const render::ScreenRect& c = layout_.canvas;
+  std::vector<ImVec2> polyline;
+  for (const core::Curve& curve : document_.curves) {
+    if (curve.knots.size() < 2) continue;
+    const ImU32 colour = toImU32(parseHexColour(curve.style.color).value_or(colours::kDefaultCurve));
+    const float width = static_cast<float>(std::clamp(curve.style.width, 0.5, 64.0));
+    const double pad = width + 2.0;
+    const core::BezierSpline2 spline = core::toSpline(curve);
+    bool culled = false;
+    polyline.clear();
+    const auto flush = [&](ImDrawFlags flags) {
+      if (polyline.size() >= 2)
+        list.AddPolyline(polyline.data(), static_cast<int>(polyline.size()), colour, flags, width);
+      polyline.clear();
+    };
+    for (const core::Bezier2& segment : spline.segments) {
+      core::Bezier2 screen = segment;
+      core::Box<2> box;
+      for (core::Vec2& p : screen.p) {
+        p = view_.toScreen(p);
+        box.add(p);
+      }
+      if (box.hi.x < c.x - pad || box.lo.x > c.x + c.width + pad || box.hi.y < c.y - pad ||
+          box.lo.y > c.y + c.height + pad) {
+        culled = true;
+        flush(ImDrawFlags_None);
+        continue;
+      }
+      const int n = sampleCount(screen);
+      if (polyline.empty()) polyline.push_back(toImVec2(screen.p.front()));
+      for (int i = 1; i <= n; ++i) polyline.push_back(toImVec2(core::evaluate(screen, static_cast<double>(i) / n)));
+    }
+    if (curve.closed && !culled && polyline.size() > 2) {
+      polyline.pop_back();  // The closing segment ends where the first begins.
+      flush(ImDrawFlags_Closed);
+    } else {
+      flush(ImDrawFlags_None);
+    }
+  }
+  const float r = metrics_.knotRadius();
+  for (const core::Curve& curve : document_.curves) {
+    for (const core::Knot& knot : curve.knots) {
+      const core::Vec2 p = view_.toScreen(knot.p);
+      if (p.x < c.x - r || p.x > c.x + c.width + r || p.y < c.y - r || p.y > c.y + c.height + r) continue;
+      drawKnotGlyph(list, toImVec2(p), knot.mode, r);
+    }
+  }
+}
+
+void Editor::drawPresentationMessage(ImDrawList& list) const {
+  if (message_.severity == Severity::Info || time_ - message_.time > kPresentationMessageSeconds) return;
+  const render::ScreenRect& c = layout_.canvas;
+  const float pad = 8.0f * metrics_.scale;
+  const float wrap = std::max(100.0f, static_cast<float>(c.width) - 6 * pad);
+  const ImVec2 size = ImGui::CalcTextSize(message_.text.c_str(), nullptr, false, wrap);
+  const ImVec2 at(static_cast<float>(c.x) + 2 * pad, static_cast<float>(c.y + c.height) - size.y - 3 * pad);
+  list.AddRectFilled(ImVec2(at.x - pad, at.y - pad), ImVec2(at.x + size.x + pad, at.y + size.y + pad),
+                     toImU32(colours::kPanel));
+  list.AddText(ImGui::GetFont(), ImGui::GetFontSize(), at,
+               toImU32(message_.severity == Severity::Error ? colours::kError : colours::kWarning),
+               message_.text.c_str(), nullptr, wrap);
+}
+
+void Editor::drawSidePanel() {
+  const render::ScreenRect& p = layout_.panel;
+  ImGui::SetNextWindowPos(ImVec2(static_cast<float>(p.x), static_cast<float>(p.y)), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(static_cast<float>(p.width), static_cast<float>(p.height)), ImGuiCond_Always);
+  constexpr ImGuiWindowFlags kFlags = ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize |
+                                      ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse |
+                                      ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus;
+  if (ImGui::Begin("##side panel", nullptr, kFlags)) {
+    ImGui::TextUnformatted(path_.empty() ? "untitled" : fileName(path_).c_str());
+    if (imported_) {
+      ImGui::SameLine();
+      ImGui::TextDisabled("(imported)");
+    }
+    std::size_t knotCount = 0;
+    for (const core::Curve& curve : document_.curves) knotCount += curve.knots.size();
+    if (message_.severity == Severity::Error) {
+      ImGui::PushStyleColor(ImGuiCol_Text, toImVec4(colours::kError));
+      ImGui::TextWrapped("%s", message_.text.c_str());
+      ImGui::PopStyleColor();
+    }
+    ImGui::TextDisabled("%zu curve%s, %zu knot%s", document_.curves.size(), document_.curves.size() == 1 ? "" : "s",
+                        knotCount, knotCount == 1 ? "" : "s");
+    ImGui::Separator();
+
+    if (ImGui::CollapsingHeader("Knot modes", ImGuiTreeNodeFlags_DefaultOpen)) {
+      const float r = metrics_.knotRadius();
+      const float h = ImGui::GetTextLineHeight();
+      constexpr core::KnotMode kModes[] = {core::KnotMode::C0, core::KnotMode::G1, core::KnotMode::C1,
+                                           core::KnotMode::G2, core::KnotMode::C2};
+      float widest = 0.0f;
+      for (core::KnotMode mode : kModes) widest = std::max(widest, ImGui::CalcTextSize(modeStyle(mode).label).x);
+      const ImGuiStyle& style = ImGui::GetStyle();
+      const float entry = h + style.ItemSpacing.x + widest + 2.0f * style.ItemSpacing.x;
+      const float column = ImGui::GetCursorPosX() + entry;
+      const bool twoColumns = 2.0f * entry <= ImGui::GetContentRegionAvail().x;
+      int i = 0;
+      for (core::KnotMode mode : kModes) {
+        if (twoColumns && i++ % 2 == 1) ImGui::SameLine(column);
+        const ImVec2 at = ImGui::GetCursorScreenPos();
+        drawKnotGlyph(*ImGui::GetWindowDrawList(), ImVec2(at.x + h * 0.5f, at.y + h * 0.5f), mode, r);
+        ImGui::Dummy(ImVec2(h, h));
+        ImGui::SameLine();
+        ImGui::TextUnformatted(modeStyle(mode).label);
+      }
+    }
+    if (ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen)) {
+      const core::Box<2> visible = view_.visibleWorld();
+      ImGui::Text("Zoom %s %%  (1 unit = %s px)", formatNumber(100.0 * view_.zoom()).c_str(),
+                  formatNumber(view_.scale()).c_str());
+      ImGui::Text("x %s \u2026 %s", formatNumber(visible.lo.x).c_str(), formatNumber(visible.hi.x).c_str());
+      ImGui::Text("y %s \u2026 %s", formatNumber(visible.lo.y).c_str(), formatNumber(visible.hi.y).c_str());
+    }
+
+    if (ImGui::CollapsingHeader("Curves", ImGuiTreeNodeFlags_DefaultOpen)) {
+      if (document_.curves.empty()) ImGui::TextDisabled("No curves");
+      for (const core::Curve& curve : document_.curves) {
+        ImGui::PushID(static_cast<int>(curve.id));
+        const render::Rgb rgb = parseHexColour(curve.style.color).value_or(colours::kDefaultCurve);
+        ImGui::ColorButton("##colour", toImVec4(rgb), ImGuiColorEditFlags_NoTooltip | ImGuiColorEditFlags_NoPicker,
+                           ImVec2(ImGui::GetFrameHeight() * 0.6f, ImGui::GetFrameHeight() * 0.6f));
+        ImGui::SameLine();
+        if (document_.curves.size() <= 3) ImGui::SetNextItemOpen(true, ImGuiCond_Once);
+        const bool open = ImGui::TreeNode("curve", "Curve %" PRId64 " \u00b7 %s \u00b7 %zu knots", curve.id,
+                                          curve.closed ? "closed" : "open", curve.knots.size());
+        if (open) {
+          if (curve.kind == core::CurveKind::Interpolate) {
+            ImGui::TextDisabled("interpolated, %s", core::name(curve.interpolation.parameterization));
+          }
+          constexpr ImGuiTableFlags kTable =
+              ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingStretchProp;
+          if (ImGui::BeginTable("knots", 4, kTable)) {
+            ImGui::TableSetupColumn("id");
+            ImGui::TableSetupColumn("mode");
+            ImGui::TableSetupColumn("x");
+            ImGui::TableSetupColumn("y");
+            ImGui::TableHeadersRow();
+            ImGuiListClipper clipper;
+            clipper.Begin(static_cast<int>(curve.knots.size()));
+            while (clipper.Step()) {
+              for (int i = clipper.DisplayStart; i < clipper.DisplayEnd; ++i) {
+                const core::Knot& k = curve.knots[static_cast<std::size_t>(i)];
+                ImGui::TableNextRow();
+                ImGui::TableNextColumn();
+                ImGui::Text("%" PRId64, k.id);
+                ImGui::TableNextColumn();
+                ImGui::TextUnformatted(modeSymbol(k.mode));
+                ImGui::TableNextColumn();
+                ImGui::TextUnformatted(formatNumber(k.p.x).c_str());
+                ImGui::TableNextColumn();
+                ImGui::TextUnformatted(formatNumber(k.p.y).c_str());
+              }
+            }
+            ImGui::EndTable();
+          }
+          ImGui::TreePop();
+        }
+        ImGui::PopID();
+      }
+    }
+  }
+  ImGui::End();
+}
+
+void Editor::drawStatusBar() {
+  const render::ScreenRect& s = layout_.statusBar;
+  ImGui::SetNextWindowPos(ImVec2(static_cast<float>(s.x), static_cast<float>(s.y)), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(static_cast<float>(s.width), static_cast<float>(s.height)), ImGuiCond_Always);
+  constexpr ImGuiWindowFlags kFlags =
+      ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse |
+      ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoBringToFrontOnFocus;
+  const float padY = std::max(0.0f, 0.5f * (static_cast<float>(s.height) - ImGui::GetTextLineHeight()));
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(10.0f * metrics_.scale, padY));
+  if (ImGui::Begin("##status bar", nullptr, kFlags)) {
+    // Right: zoom, cursor position and hints, as much as fits; left: the message, cut to the rest.
+    const float gap = 24.0f * metrics_.scale;
+    const float width = ImGui::GetContentRegionAvail().x;
+    std::string right = "zoom " + formatNumber(100.0 * view_.zoom()) + " %";
+    if (cursorWorld_) right += "   x " + formatNumber(cursorWorld_->x) + "  y " + formatNumber(cursorWorld_->y);
+    if (const std::string hinted = right + "   F5 presentation   ? keys";
+        ImGui::CalcTextSize(hinted.c_str()).x < 0.5f * width) {
+      right = hinted;
+    }
+    const float rightWidth = ImGui::CalcTextSize(right.c_str()).x;
+    const render::Rgb colour = message_.severity == Severity::Error     ? colours::kError
+                               : message_.severity == Severity::Warning ? colours::kWarning
+                                                                        : colours::kText;
+    const float startX = ImGui::GetCursorPosX();
+    ImGui::PushStyleColor(ImGuiCol_Text, toImVec4(colour));
+    ImGui::TextUnformatted(fitText(message_.text, std::max(0.0f, width - rightWidth - gap)).c_str());
+    ImGui::PopStyleColor();
+    ImGui::SameLine(startX + std::max(0.0f, width - rightWidth));
+    ImGui::TextDisabled("%s", right.c_str());
+    if (ImGui::IsWindowHovered() && ImGui::CalcTextSize(message_.text.c_str()).x > width - rightWidth - gap) {
+      ImGui::SetTooltip("%s", message_.text.c_str());
+    }
+  }
+  ImGui::End();
+  ImGui::PopStyleVar();
+}
+
+void Editor::drawHelp() {
+  const ImGuiIO& io = ImGui::GetIO();
+  ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.5f), ImGuiCond_Appearing,
+                          ImVec2(0.5f, 0.5f));
+  constexpr ImGuiWindowFlags kFlags =
+      ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings;
+  if (ImGui::Begin("Keys (? or Esc closes)", &showHelp_, kFlags)) {
+    static const char* const kBindings[][2] = {
+        {"Zoom at the cursor", "wheel, Ctrl+wheel, = / -"},
+        {"Pan", "middle-drag, Space+left-drag"},
+        {"Fit all", "Home, Shift+1"},
+        {"Zoom 100 % (1 unit = 100 px)", "Shift+0"},
+        {"Presentation mode (hides panels)", "F5"},
+        {"This help", "?"},
+        {"Quit", "Ctrl+Q"},
+    };
+    if (ImGui::BeginTable("bindings", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit)) {
+      for (const auto& binding : kBindings) {
+        ImGui::TableNextRow();
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted(binding[0]);
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted(binding[1]);
+      }
+      ImGui::EndTable();
+    }
+  }
+  ImGui::End();
+}
+
+bool openDocument(Editor& editor, const std::string& path, std::istream& standardInput) {
+  core::Result<std::string> text = std::string();
+  if (path == "-") {
+    text = std::string(std::istreambuf_iterator<char>(standardInput), std::istreambuf_iterator<char>());
+  } else {
+    text = core::readFile(path);
+  }
+  const std::string shown = path == "-" ? std::string("standard input") : path;
+  if (!text) {
+    editor.setDocument(core::Document{}, "", false);
+    editor.post("Could not open " + shown + ": " + text.error().message + " \u2014 started with an empty document",
+                Severity::Error);
+    return false;
+  }
+  core::Result<core::OpenedInput> opened = core::openInput(*text);
+  if (!opened) {
+    editor.setDocument(core::Document{}, "", false);
+    editor.post("Could not open " + shown + ": " + opened.error().message + " \u2014 started with an empty document",
+                Severity::Error);
+    return false;
+  }
+  // Standard input has no file to save back to: Save behaves as Save As, as for an import.
+  const bool imported = opened->imported || path == "-";
+  editor.setDocument(std::move(opened->document), path == "-" ? std::string() : path, imported);
+  const std::string name = path == "-" ? shown : fileName(path);
+  editor.post(opened->imported ? "Imported " + name + " (Save will ask for a document name)" : "Opened " + name,
+              Severity::Info);
+  return true;
+}
+
+void startEditor(Editor& editor, const EditorOptions& options, std::istream& standardInput, std::ostream& err) {
+  if (options.document && !openDocument(editor, *options.document, standardInput)) {
+    err << "continuum: " << editor.message().text << "\n";
+  }
+  editor.requestView(options.view.value_or(editor.document().view));
+  editor.setPresentation(options.presentation);
+}
+
+}  // namespace continuum::app

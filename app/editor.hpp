@@ -1,0 +1,122 @@
+// The editor's UI for one frame, shared by the window and the offscreen paths: the canvas (grid, axes,
+// curves, knot glyphs), the side panel (curves and knots), the status bar (the message line) and the help
+// overlay. It reads input only through ImGui's io (mouse, wheel, typed characters) and the key presses
+// queued with keyPressed(), so it never includes GLFW: tests drive it offscreen.
+//
+// Coordinates: ImGui's screen coordinates (pixels, y down) on the canvas; world units (y up) in the
+// document; render::View converts. The canvas takes the mouse only when ImGui does not want it
+// (!io.WantCaptureMouse) and keys only when no text field has focus (!io.WantCaptureKeyboard).
+#pragma once
+
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/keys.hpp"
+#include "app/options.hpp"
+#include "app/ui_style.hpp"
+#include "core/document.hpp"
+#include "render/view.hpp"
+
+struct ImDrawList;
+
+namespace continuum::app {
+
+enum class Severity { Info, Warning, Error };
+
+struct Message {
+  std::string text;
+  Severity severity = Severity::Info;
+  double time = 0.0;  ///< Editor time in seconds when it was posted.
+};
+
+class Editor {
+ public:
+  /// Zoom factor per wheel notch and per `=` / `-`.
+  static constexpr double kWheelZoomStep = 1.2;
+  static constexpr double kKeyZoomStep = 1.25;
+  /// Margin added on each side by fit all, as a fraction of the larger side of the curves' bounds.
+  static constexpr double kFitMargin = 0.05;
+  /// How long a message stays on the canvas in presentation mode (seconds).
+  static constexpr double kPresentationMessageSeconds = 6.0;
+
+  Editor(UiMetrics metrics, KeyCodes keys);
+
+  /// Replaces the document. `path` is "" for an untitled document; `imported` makes Save behave as Save As.
+  void setDocument(core::Document document, std::string path, bool imported);
+  /// Shows `rect` exactly, filling the canvas, from the next frame on (when the canvas size is known).
+  void requestView(const core::WorldRect& rect);
+  /// Fits all curves (their bounds plus kFitMargin) into the canvas; the default view when there are none.
+  void fitAll();
+  /// Presentation mode hides the panels only; the canvas stays editable. The view keeps its centre and scale.
+  void setPresentation(bool on);
+  /// Shows `text` on the message line.
+  void post(std::string text, Severity severity);
+  /// Queues a key press for the next frame.
+  void keyPressed(const KeyPress& press) { pendingKeys_.push_back(press); }
+
+  /// Builds the UI of one frame. Call between ImGui::NewFrame() and ImGui::Render(); io.DisplaySize and
+  /// io.DeltaTime must be set.
+  void buildFrame();
+
+  const core::Document& document() const { return document_; }
+  const std::string& path() const { return path_; }
+  bool imported() const { return imported_; }
+  const render::View& view() const { return view_; }
+  /// The layout of the last frame built.
+  const Layout& layout() const { return layout_; }
+  const UiMetrics& metrics() const { return metrics_; }
+  const KeyCodes& keys() const { return keys_; }
+  bool presentation() const { return presentation_; }
+  bool quitRequested() const { return quit_; }
+  const Message& message() const { return message_; }
+  /// "Continuum — <file name>" for the window title.
+  std::string title() const;
+  /// A drag is in progress (the window loop keeps rendering frames).
+  bool interacting() const { return panning_; }
+
+ private:
+  void handleCanvasInput();
+  void handleKeys();
+  core::Vec2 zoomAnchor() const;
+  void drawCanvas();
+  void drawGrid(ImDrawList& list) const;
+  void drawCurves(ImDrawList& list) const;
+  void drawPresentationMessage(ImDrawList& list) const;
+  void drawSidePanel();
+  void drawStatusBar();
+  void drawHelp();
+
+  UiMetrics metrics_;
+  KeyCodes keys_;
+  core::Document document_;
+  std::string path_;
+  bool imported_ = false;
+
+  render::View view_;
+  std::optional<core::WorldRect> pendingView_;
+  bool pendingFitAll_ = false;
+  Layout layout_;
+  bool presentation_ = false;
+  bool showHelp_ = false;
+  bool quit_ = false;
+  double time_ = 0.0;
+  Message message_;
+  std::vector<KeyPress> pendingKeys_;
+
+  bool panning_ = false;
+  int panButton_ = 0;
+  std::optional<core::Vec2> cursorWorld_;
+};
+
+/// Opens `path` ("-" reads `standardInput`) into the editor: a document, or a spline imported as one. A file
+/// that cannot be read or opened leaves an empty document and an error on the message line and returns
+/// false; the editor never exits over a broken file.
+bool openDocument(Editor& editor, const std::string& path, std::istream& standardInput);
+
+/// Applies the command line: opens DOC (a failure is also reported on `err`), then the view (--view, else
+/// the document's stored view) and presentation mode.
+void startEditor(Editor& editor, const EditorOptions& options, std::istream& standardInput, std::ostream& err);
+
+}  // namespace continuum::app

@@ -1,0 +1,28 @@
+// continuum: the one executable (FORMAT.md "One executable"). A first argument naming a verb runs it
+// headless (never touching GLFW or the display); otherwise the arguments are the editor's.
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "app/cli/cli.hpp"
+#include "app/offscreen.hpp"
+#include "app/options.hpp"
+#include "app/window.hpp"
+
+int main(int argc, char** argv) {
+  using namespace continuum;
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  if (!args.empty() && cli::isVerb(args.front())) return cli::runVerb(args, std::cin, std::cout, std::cerr);
+
+  auto options = app::parseEditorOptions(args);
+  if (!options) {
+    std::cerr << options.error().message << "\n";
+    return 2;
+  }
+  if (options->help) {
+    std::cout << cli::topLevelUsage() << "\n" << app::editorUsage();
+    return 0;
+  }
+  if (options->offscreenPng) return app::runOffscreen(*options, std::cin, std::cerr);
+  return app::runWindow(*options, std::cin, std::cerr);
+}

@@ -1,0 +1,68 @@
+#include "app/offscreen.hpp"
+
+#include <iostream>
+
+#include <imgui.h>
+
+#include "app/editor_frame.hpp"
+#include "app/keys.hpp"
+
+namespace continuum::app {
+
+core::Result<std::unique_ptr<OffscreenEditor>> OffscreenEditor::create(render::Size size) {
+  auto context = render::createOffscreenContext(size);
+  if (!context) return context.error();
+  std::unique_ptr<OffscreenEditor> result(new OffscreenEditor(std::move(context).value(), size));
+  if (auto ready = result->session_->initRenderer(); !ready) return ready.error();
+  return result;
+}
+
+OffscreenEditor::OffscreenEditor(std::unique_ptr<render::GlContext> context, render::Size size)
+    : context_(std::move(context)), size_(size) {
+  session_ = std::make_unique<ImGuiSession>(UiMetrics{1.0f});
+  ImGuiIO& io = ImGui::GetIO();
+  io.BackendPlatformName = "continuum_offscreen";
+  setGlfwKeyMap(io);
+  editor_ = std::make_unique<Editor>(session_->metrics(), glfwKeyCodes());
+  if (session_->fontPath().empty()) editor_->post("No TTF font found: text uses ImGui's small font", Severity::Warning);
+}
+
+OffscreenEditor::~OffscreenEditor() {
+  editor_.reset();
+  if (context_) (void)context_->makeCurrent();
+  session_.reset();
+}
+
+void OffscreenEditor::frame(const std::function<void(ImGuiIO&)>& input) {
+  ImGuiIO& io = ImGui::GetIO();
+  io.DisplaySize = ImVec2(static_cast<float>(size_.width), static_cast<float>(size_.height));
+  io.DisplayFramebufferScale = ImVec2(1.0f, 1.0f);
+  io.DeltaTime = kFrameSeconds;
+  io.MouseWheel = 0.0f;
+  io.MouseWheelH = 0.0f;
+  if (input) input(io);
+  runEditorFrame(*editor_, size_);
+  context_->present();
+}
+
+render::Image OffscreenEditor::read() const {
+  return render::readFramebuffer(size_);
+}
+
+int runOffscreen(const EditorOptions& options, std::istream& in, std::ostream& err) {
+  auto offscreen = OffscreenEditor::create(options.size);
+  if (!offscreen) {
+    err << "continuum: " << offscreen.error().message << "\n";
+    return 1;
+  }
+  startEditor((*offscreen)->editor(), options, in, err);
+  for (int i = 0; i < options.offscreenFrames; ++i) (*offscreen)->frame();
+  const render::Image image = (*offscreen)->read();
+  if (auto written = render::writePng(image, *options.offscreenPng); !written) {
+    err << "continuum: " << written.error().message << "\n";
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace continuum::app

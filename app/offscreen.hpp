@@ -1,0 +1,54 @@
+// The editor rendered into an offscreen GL context: the very frame code of the window (runEditorFrame),
+// with ImGui's io fed here instead of by a platform backend. Used by `continuum DOC --offscreen OUT.png`
+// and by tests that drive the editor headless (feed input, render, inspect the pixels and the editor).
+#pragma once
+
+#include <functional>
+#include <iosfwd>
+#include <memory>
+
+#include "app/editor.hpp"
+#include "app/imgui_session.hpp"
+#include "app/options.hpp"
+#include "core/result.hpp"
+#include "render/context.hpp"
+#include "render/image.hpp"
+
+struct ImGuiIO;
+
+namespace continuum::app {
+
+class OffscreenEditor {
+ public:
+  /// Seconds per frame fed as io.DeltaTime (frames are deterministic, not timed).
+  static constexpr float kFrameSeconds = 1.0f / 60.0f;
+
+  /// An offscreen context of `size` pixels (UI scale 1) with ImGui and an empty editor. Fails with a
+  /// message when no offscreen GL context can be made.
+  static core::Result<std::unique_ptr<OffscreenEditor>> create(render::Size size);
+  ~OffscreenEditor();
+  OffscreenEditor(const OffscreenEditor&) = delete;
+  OffscreenEditor& operator=(const OffscreenEditor&) = delete;
+
+  Editor& editor() { return *editor_; }
+  /// One frame. `input`, if given, sets this frame's input in ImGui's io (MousePos, MouseDown[], MouseWheel,
+  /// KeysDown[], KeyCtrl..., AddInputCharacter) before ImGui::NewFrame. Input persists to later frames as
+  /// ImGui's io does (buttons stay down until released); the wheel and characters are per frame.
+  void frame(const std::function<void(ImGuiIO&)>& input = {});
+  /// The last frame's pixels, rows top-first.
+  render::Image read() const;
+
+ private:
+  OffscreenEditor(std::unique_ptr<render::GlContext> context, render::Size size);
+
+  std::unique_ptr<render::GlContext> context_;  // Destroyed last: ImGui's renderer shuts down on it.
+  std::unique_ptr<ImGuiSession> session_;
+  std::unique_ptr<Editor> editor_;
+  render::Size size_;
+};
+
+/// `continuum [DOC] --offscreen OUT.png`: renders options.offscreenFrames frames at options.size and writes
+/// the PNG. Returns the exit code: 0, or 1 with a message on `err` (no GL context, unwritable output).
+int runOffscreen(const EditorOptions& options, std::istream& in, std::ostream& err);
+
+}  // namespace continuum::app

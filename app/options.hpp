@@ -1,0 +1,34 @@
+// The editor's command line (FORMAT.md "The editor's command line"):
+//   continuum [DOC] [--size WxH] [--view x0,y0,x1,y1] [--presentation] [--offscreen OUT.png]
+// Option values may begin with '-' (`--view -1.5,-1,1.5,1`) and `--opt=value` works too. Pure parsing:
+// includes no GL, GLFW or ImGui header.
+#pragma once
+
+#include <optional>
+#include <span>
+#include <string>
+
+#include "core/document.hpp"
+#include "core/result.hpp"
+#include "render/context.hpp"
+
+namespace continuum::app {
+
+struct EditorOptions {
+  std::optional<std::string> document;      ///< DOC; "-" reads standard input.
+  render::Size size{1200, 800};             ///< Window client area (screen coordinates) or offscreen pixels.
+  std::optional<core::WorldRect> view;      ///< Overrides the document's stored view.
+  bool presentation = false;                ///< Start with the panels hidden.
+  std::optional<std::string> offscreenPng;  ///< Testing aid: render frames offscreen, write this PNG, exit.
+  int offscreenFrames = 3;                  ///< Frames rendered before the PNG is written (layout settles).
+  bool help = false;
+};
+
+/// Parses the editor's arguments (argv[1...], the first not being a verb). Errors are usage errors (exit 2)
+/// with one line beginning "continuum: ".
+core::Result<EditorOptions> parseEditorOptions(std::span<const std::string> args);
+
+/// The editor's part of `continuum --help`.
+std::string editorUsage();
+
+}  // namespace continuum::app

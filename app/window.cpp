@@ -1,0 +1,120 @@
+#include "app/window.hpp"
+
+#include <algorithm>
+#include <iostream>
+#include <vector>
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <imgui.h>
+
+#include "app/editor.hpp"
+#include "app/editor_frame.hpp"
+#include "app/imgui_session.hpp"
+#include "app/keys.hpp"
+#include "render/context.hpp"
+
+namespace continuum::app {
+
+namespace {
+
+// Input seen by our GLFW callbacks. They are installed before ImGui's backend, which chains to them.
+struct WindowInput {
+  std::vector<KeyPress> presses;
+  int activeFrames = 0;  // Frames still to render without waiting for events (ImGui settles hover etc.).
+};
+
+constexpr int kFramesAfterInput = 3;
+constexpr double kIdleWaitSeconds = 0.5;  // Redraws at least this often (messages time out).
+
+WindowInput& inputOf(GLFWwindow* window) {
+  return *static_cast<WindowInput*>(glfwGetWindowUserPointer(window));
+}
+
+void markActive(GLFWwindow* window) {
+  inputOf(window).activeFrames = kFramesAfterInput;
+}
+
+void installCallbacks(GLFWwindow* window) {
+  glfwSetKeyCallback(window, [](GLFWwindow* w, int key, int /*scancode*/, int action, int mods) {
+    if (action == GLFW_PRESS || action == GLFW_REPEAT) {
+      inputOf(w).presses.push_back({key, glfwKeyMods(mods), action == GLFW_REPEAT});
+    }
+    markActive(w);
+  });
+  glfwSetCharCallback(window, [](GLFWwindow* w, unsigned int) { markActive(w); });
+  glfwSetMouseButtonCallback(window, [](GLFWwindow* w, int, int, int) { markActive(w); });
+  glfwSetScrollCallback(window, [](GLFWwindow* w, double, double) { markActive(w); });
+  glfwSetCursorPosCallback(window, [](GLFWwindow* w, double, double) { markActive(w); });
+  glfwSetCursorEnterCallback(window, [](GLFWwindow* w, int) { markActive(w); });
+  glfwSetWindowFocusCallback(window, [](GLFWwindow* w, int) { markActive(w); });
+  glfwSetWindowRefreshCallback(window, [](GLFWwindow* w) { markActive(w); });
+  glfwSetFramebufferSizeCallback(window, [](GLFWwindow* w, int, int) { markActive(w); });
+}
+
+}  // namespace
+
+int runWindow(const EditorOptions& options, std::istream& in, std::ostream& err) {
+  render::WindowOptions windowOptions;
+  windowOptions.size = options.size;
+  auto context = render::GlfwContext::create(windowOptions);
+  if (!context) {
+    err << "continuum: " << context.error().message << " (no display? `continuum render` draws documents headless)\n";
+    return 1;
+  }
+  render::GlfwContext& window = **context;
+
+  // UI scale: the monitor's content scale (e.g. 2 on a 192-dpi screen) over the framebuffer's own scale
+  // (macOS and Wayland already enlarge the framebuffer rather than the window coordinates).
+  const render::Size fb = window.framebufferSize();
+  const render::Size ws = window.windowSize();
+  const float framebufferScale = ws.width > 0 ? std::max(1.0f, static_cast<float>(fb.width) / ws.width) : 1.0f;
+  const float uiScale = std::max(1.0f, window.contentScale() / framebufferScale);
+
+  WindowInput input;
+  glfwSetWindowUserPointer(window.window(), &input);
+  installCallbacks(window.window());
+
+  {
+    ImGuiSession session(UiMetrics{uiScale}, framebufferScale);
+    if (!ImGui_ImplGlfw_InitForOpenGL(window.window(), true)) {
+      err << "continuum: ImGui's GLFW backend could not start\n";
+      return 1;
+    }
+    if (auto ready = session.initRenderer(); !ready) {
+      err << "continuum: " << ready.error().message << "\n";
+      ImGui_ImplGlfw_Shutdown();
+      return 1;
+    }
+    Editor editor(session.metrics(), glfwKeyCodes());
+    if (session.fontPath().empty()) editor.post("No TTF font found: text uses ImGui's small font", Severity::Warning);
+    startEditor(editor, options, in, err);
+    std::string title;
+
+    while (!glfwWindowShouldClose(window.window()) && !editor.quitRequested()) {
+      if (input.activeFrames > 0 || editor.interacting()) {
+        glfwPollEvents();
+      } else {
+        glfwWaitEventsTimeout(kIdleWaitSeconds);
+      }
+      input.activeFrames = std::max(0, input.activeFrames - 1);
+      for (const KeyPress& press : input.presses) editor.keyPressed(press);
+      input.presses.clear();
+
+      ImGui_ImplGlfw_NewFrame();
+      runEditorFrame(editor, window.framebufferSize());
+      window.present();
+      if (editor.title() != title) {
+        title = editor.title();
+        window.setTitle(title);
+      }
+    }
+    session.shutdownRenderer();
+    ImGui_ImplGlfw_Shutdown();
+  }
+  glfwSetWindowUserPointer(window.window(), nullptr);
+  return 0;
+}
+
+}  // namespace continuum::app

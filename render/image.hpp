@@ -1,0 +1,36 @@
+// 8-bit RGB images: reading the current framebuffer back, writing and reading PNG files.
+// Rows are stored top-first (row 0 is the top of the picture), 3 bytes per pixel. Includes no GL header.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/result.hpp"
+#include "render/context.hpp"
+
+namespace continuum::render {
+
+using Rgb = std::array<std::uint8_t, 3>;
+
+struct Image {
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint8_t> rgb;  ///< width * height * 3 bytes, rows top-first.
+
+  /// The pixel in column x, row y counted from the top. 0 <= x < width, 0 <= y < height.
+  Rgb at(int x, int y) const;
+};
+
+/// Reads the current context's default framebuffer (size pixels from the bottom-left corner) and flips it
+/// so that row 0 is the top. Call after drawing and before presenting (a window's back buffer).
+Image readFramebuffer(Size size);
+
+/// Writes an 8-bit RGB PNG atomically (temporary file, then rename). Fails with a message naming the path.
+core::Status writePng(const Image& image, const std::string& path);
+
+/// Reads any PNG (or other format stb_image knows) as 8-bit RGB. Fails with a message naming the path.
+core::Result<Image> readPng(const std::string& path);
+
+}  // namespace continuum::render

@@ -1,0 +1,435 @@
+// The editor rendered offscreen (OSMesa): the `--offscreen` path of the real executable, and the shared
+// frame code driven in-process with scripted input. Pixels are checked where the View arithmetic says
+// things are: the stroke colour near points of each curve, the panel colour inside the panels, the canvas
+// background away from the curves.
+//
+// When no offscreen GL context can be made the program exits 77 (ctest: skipped) with the reason on
+// stderr, or fails when CI=true. Rendered PNGs are kept in CONTINUUM_GL_OUTPUT_DIR for a look.
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <imgui.h>
+
+#include "app/editor.hpp"
+#include "app/offscreen.hpp"
+#include "app/ui_style.hpp"
+#include "core/bezier.hpp"
+#include "core/io/document_io.hpp"
+#include "render/context.hpp"
+#include "render/image.hpp"
+#include "render/view.hpp"
+
+namespace continuum {
+namespace {
+
+using core::Vec2;
+using render::Image;
+using render::Rgb;
+
+const std::string kDataDir = CONTINUUM_GL_TEST_DATA_DIR;
+const std::string kOutputDir = CONTINUUM_GL_OUTPUT_DIR;
+const std::string kTwoCurves = kDataDir + "/two-curves.continuum.json";
+const std::string kExample = std::string(CONTINUUM_EXAMPLES_DIR) + "/lecture-continuity.continuum.json";
+
+// Antialiased strokes blend into the background; a pixel on the stroke's centre line of a >= 2 px stroke
+// keeps its colour within this per-channel difference (measured: under 20 on llvmpipe).
+constexpr int kStrokeTolerance = 40;
+// A stroke of width w lies within w/2 + 1 px of the curve; the search radius adds the rounding of the
+// sample point to a pixel.
+constexpr int kStrokeSearchRadius = 3;
+
+int channelDelta(Rgb a, Rgb b) {
+  int d = 0;
+  for (int i = 0; i < 3; ++i) d = std::max(d, std::abs(int(a[i]) - int(b[i])));
+  return d;
+}
+
+bool hasColourNear(const Image& image, Vec2 screen, int radius, Rgb colour, int tolerance) {
+  const int cx = static_cast<int>(std::floor(screen.x));
+  const int cy = static_cast<int>(std::floor(screen.y));
+  for (int y = cy - radius; y <= cy + radius; ++y) {
+    for (int x = cx - radius; x <= cx + radius; ++x) {
+      if (x < 0 || y < 0 || x >= image.width || y >= image.height) continue;
+      if (channelDelta(image.at(x, y), colour) <= tolerance) return true;
+    }
+  }
+  return false;
+}
+
+// Fraction of the pixels in [x0, x1) x [y0, y1) within `tolerance` of `colour`.
+double fraction(const Image& image, int x0, int y0, int x1, int y1, Rgb colour, int tolerance = 0) {
+  int hits = 0;
+  int all = 0;
+  for (int y = y0; y < y1; ++y) {
+    for (int x = x0; x < x1; ++x) {
+      ++all;
+      if (channelDelta(image.at(x, y), colour) <= tolerance) ++hits;
+    }
+  }
+  return all == 0 ? 0.0 : static_cast<double>(hits) / all;
+}
+
+std::string describe(Rgb c) {
+  std::ostringstream s;
+  s << "rgb(" << int(c[0]) << ", " << int(c[1]) << ", " << int(c[2]) << ")";
+  return s.str();
+}
+
+core::Box<2> toBox(const core::WorldRect& r) {
+  core::Box<2> b;
+  b.add(Vec2{r.x0, r.y0});
+  b.add(Vec2{r.x1, r.y1});
+  return b;
+}
+
+core::Document load(const std::string& path) {
+  auto d = core::loadDocument(path);
+  EXPECT_TRUE(d.ok()) << (d.ok() ? "" : d.error().message);
+  return d.ok() ? *d : core::Document{};
+}
+
+// Points on the curves (segment midpoints and quarter points), in world units, with the curve's colour.
+struct CurvePoint {
+  Vec2 world;
+  Rgb colour;
+  std::int64_t curve;
+};
+
+std::vector<CurvePoint> curvePoints(const core::Document& d) {
+  std::vector<CurvePoint> points;
+  for (const core::Curve& c : d.curves) {
+    const Rgb colour = app::parseHexColour(c.style.color).value();
+    for (const core::Bezier2& segment : core::toSpline(c).segments) {
+      for (double u : {0.25, 0.5, 0.75}) points.push_back({core::evaluate(segment, u), colour, c.id});
+    }
+  }
+  return points;
+}
+
+// Every sampled curve point inside the canvas (with a margin) shows its stroke colour nearby.
+void expectCurvesDrawn(const Image& image, const core::Document& d, const render::View& view) {
+  int checked = 0;
+  const render::ScreenRect& c = view.canvas();
+  for (const CurvePoint& p : curvePoints(d)) {
+    const Vec2 s = view.toScreen(p.world);
+    if (s.x < c.x + 6 || s.y < c.y + 6 || s.x > c.x + c.width - 6 || s.y > c.y + c.height - 6) continue;
+    ++checked;
+    EXPECT_TRUE(hasColourNear(image, s, kStrokeSearchRadius, p.colour, kStrokeTolerance))
+        << "curve " << p.curve << ": no pixel within " << kStrokeTolerance << " of " << describe(p.colour) << " within "
+        << kStrokeSearchRadius << " px of screen (" << s.x << ", " << s.y << ") = world (" << p.world.x << ", "
+        << p.world.y << "); pixel there is " << describe(image.at(int(s.x), int(s.y)));
+  }
+  EXPECT_GE(checked, 6) << "too few curve points inside the canvas to test";
+}
+
+// The top-left 40 x 40 px of the canvas: canvas background and light grid lines only, no curve colour.
+void expectBackgroundAtCanvasCorner(const Image& image, const core::Document& d, const render::View& view) {
+  const render::ScreenRect& c = view.canvas();
+  const int x0 = int(c.x) + 2, y0 = int(c.y) + 2, x1 = x0 + 40, y1 = y0 + 40;
+  for (const CurvePoint& p : curvePoints(d)) {
+    const Vec2 s = view.toScreen(p.world);
+    ASSERT_FALSE(s.x > x0 - 20 && s.x < x1 + 20 && s.y > y0 - 20 && s.y < y1 + 20)
+        << "test data: a curve passes near the canvas corner used for the background check";
+  }
+  // Grid lines are at most as dark as the major grid colour; between them the canvas is bare.
+  const int gridDelta = channelDelta(app::colours::kGridMajor, app::colours::kCanvas);
+  EXPECT_EQ(fraction(image, x0, y0, x1, y1, app::colours::kCanvas, gridDelta), 1.0)
+      << "canvas corner has pixels darker than the grid";
+  EXPECT_GE(fraction(image, x0, y0, x1, y1, app::colours::kCanvas), 0.5)
+      << "canvas corner is not mostly " << describe(app::colours::kCanvas) << "; pixel (" << x0 << ", " << y0 << ") is "
+      << describe(image.at(x0, y0));
+  for (const core::Curve& curve : d.curves) {
+    EXPECT_EQ(fraction(image, x0, y0, x1, y1, app::parseHexColour(curve.style.color).value(), kStrokeTolerance), 0.0);
+  }
+}
+
+// The panels' left padding column and the status bar's left padding show the panel colour.
+void expectPanels(const Image& image, const app::Layout& layout) {
+  const int px = int(layout.panel.x) + 3;
+  const int py0 = int(layout.panel.y) + 4, py1 = int(layout.panel.y + layout.panel.height) - 4;
+  EXPECT_GE(fraction(image, px, py0, px + 2, py1, app::colours::kPanel), 0.9)
+      << "side panel's left padding at x = " << px << " is not " << describe(app::colours::kPanel) << "; pixel (" << px
+      << ", " << (py0 + py1) / 2 << ") is " << describe(image.at(px, (py0 + py1) / 2));
+  const int sy = int(layout.statusBar.y + 0.5 * layout.statusBar.height);
+  EXPECT_EQ(image.at(int(layout.statusBar.x) + 3, sy), app::colours::kPanel) << "status bar";
+  // The panel starts where the canvas ends: a pixel just left of it is canvas, not panel.
+  const int cx = int(layout.canvas.x + layout.canvas.width) - 3;
+  const double canvasColumn = fraction(image, cx, py0, cx + 1, py1, app::colours::kPanel);
+  EXPECT_LT(canvasColumn, 0.1) << "panel colour left of the panel (x = " << cx << ")";
+}
+
+struct ProcessResult {
+  int code = -1;
+  std::string err;
+};
+
+ProcessResult runContinuum(const std::string& args, const std::string& name) {
+  const std::string errPath = kOutputDir + "/" + name + ".err";
+  // (Built by appending: GCC 12's -Wrestrict misfires on "literal" + std::string.)
+  std::string command = "'";
+  command += CONTINUUM_EXE;
+  command += "' " + args + " 2> '" + errPath + "' < /dev/null";
+  const int status = std::system(command.c_str());
+  ProcessResult run;
+  run.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream f(errPath);
+  std::stringstream s;
+  s << f.rdbuf();
+  run.err = s.str();
+  return run;
+}
+
+Image renderWithExecutable(const std::string& doc, const std::string& extra, const std::string& name, int w, int h) {
+  const std::string png = kOutputDir + "/" + name + ".png";
+  std::remove(png.c_str());
+  const ProcessResult r = runContinuum(
+      "'" + doc + "' --offscreen '" + png + "' --size " + std::to_string(w) + "x" + std::to_string(h) + " " + extra,
+      name);
+  EXPECT_EQ(r.code, 0) << r.err;
+  auto image = render::readPng(png);
+  EXPECT_TRUE(image.ok()) << (image.ok() ? "" : image.error().message);
+  return image.ok() ? *image : Image{};
+}
+
+// ---- The executable's --offscreen path ----
+
+TEST(OffscreenExecutable, DrawsCurvesPanelsAndBackgroundWhereTheViewSays) {
+  const Image image = renderWithExecutable(kTwoCurves, "", "offscreen_two_curves", 800, 600);
+  ASSERT_EQ(image.width, 800);
+  ASSERT_EQ(image.height, 600);
+  const core::Document d = load(kTwoCurves);
+  const app::Layout layout = app::computeLayout(800, 600, false, app::UiMetrics{1.0f});
+  const render::View view = render::View::fitting(toBox(d.view), layout.canvas);
+  expectCurvesDrawn(image, d, view);
+  expectBackgroundAtCanvasCorner(image, d, view);
+  expectPanels(image, layout);
+  // Knot glyphs: the C0 knot (a square) is filled with its mode colour.
+  const Vec2 corner = view.toScreen(d.curves[0].knots[0].p);
+  EXPECT_TRUE(hasColourNear(image, corner, 1, Rgb{232, 89, 12}, 10))
+      << describe(image.at(int(corner.x), int(corner.y)));
+}
+
+TEST(OffscreenExecutable, ViewOptionAndPresentationFillTheWholeWindow) {
+  const Image image = renderWithExecutable(kTwoCurves, "--presentation --view=-1.75,-1.25,1.75,1.5",
+                                           "offscreen_presentation", 800, 600);
+  ASSERT_EQ(image.width, 800);
+  const core::Document d = load(kTwoCurves);
+  const app::Layout layout = app::computeLayout(800, 600, true, app::UiMetrics{1.0f});
+  const render::View view = render::View::fitting(toBox({-1.75, -1.25, 1.75, 1.5}), layout.canvas);
+  expectCurvesDrawn(image, d, view);
+  expectBackgroundAtCanvasCorner(image, d, view);
+  // No panels: the right and bottom edges, where they would be, are canvas.
+  EXPECT_LT(fraction(image, 795, 10, 797, 590, app::colours::kPanel), 0.05);
+  EXPECT_LT(fraction(image, 10, 590, 790, 592, app::colours::kPanel), 0.05);
+}
+
+TEST(OffscreenExecutable, ExampleDocumentRenders) {
+  const Image image = renderWithExecutable(kExample, "", "offscreen_example", 1200, 800);
+  ASSERT_EQ(image.width, 1200);
+  ASSERT_EQ(image.height, 800);
+  const core::Document d = load(kExample);
+  const app::Layout layout = app::computeLayout(1200, 800, false, app::UiMetrics{1.0f});
+  expectCurvesDrawn(image, d, render::View::fitting(toBox(d.view), layout.canvas));
+  expectPanels(image, layout);
+}
+
+TEST(OffscreenExecutable, BrokenDocumentStartsEmptyWithAVisibleMessage) {
+  const std::string png = kOutputDir + "/offscreen_broken.png";
+  const ProcessResult r = runContinuum(
+      "'" + kDataDir + "/broken.continuum.json' --offscreen '" + png + "' --size 800x600", "offscreen_broken");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("t does not increase"), std::string::npos) << r.err;
+  auto image = render::readPng(png);
+  ASSERT_TRUE(image.ok());
+  const app::Layout layout = app::computeLayout(800, 600, false, app::UiMetrics{1.0f});
+  expectPanels(*image, layout);
+  // The message is drawn in the error colour on the status bar.
+  const render::ScreenRect& s = layout.statusBar;
+  EXPECT_GT(fraction(*image, int(s.x), int(s.y), int(s.x + s.width / 2), int(s.y + s.height), app::colours::kError, 30),
+            0.005);
+  // Nothing of the broken curve is drawn.
+  EXPECT_EQ(fraction(*image, 0, 0, int(layout.canvas.width), int(layout.canvas.height), Rgb{0x1f, 0x3a, 0x93}, 20),
+            0.0);
+}
+
+TEST(OffscreenExecutable, MissingDocumentStartsEmpty) {
+  const std::string png = kOutputDir + "/offscreen_missing.png";
+  const ProcessResult r =
+      runContinuum("'" + kDataDir + "/no-such-file.continuum.json' --offscreen '" + png + "'", "offscreen_missing");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("no-such-file"), std::string::npos) << r.err;
+  auto image = render::readPng(png);
+  ASSERT_TRUE(image.ok());
+  EXPECT_EQ(image->width, 1200);  // the default size
+  EXPECT_EQ(image->height, 800);
+}
+
+TEST(OffscreenExecutable, UnwritableOutputIsAnEnvironmentError) {
+  const ProcessResult r =
+      runContinuum("'" + kTwoCurves + "' --offscreen /nonexistent-dir/out.png --size 64x64", "unwritable");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("/nonexistent-dir/out.png"), std::string::npos) << r.err;
+}
+
+// ---- The shared frame code, in-process, driven by scripted input ----
+
+class OffscreenEditorTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    auto created = app::OffscreenEditor::create({800, 600});
+    ASSERT_TRUE(created.ok()) << created.error().message;
+    offscreen_ = std::move(created).value();
+    std::istringstream noInput;
+    ASSERT_TRUE(app::openDocument(editor(), kTwoCurves, noInput)) << editor().message().text;
+    editor().requestView(editor().document().view);
+    offscreen_->frame();
+    offscreen_->frame();  // ImGui knows its windows (for hovering) from the second frame on.
+  }
+
+  app::Editor& editor() { return offscreen_->editor(); }
+
+  void frameWithMouse(Vec2 at, float wheel = 0.0f) {
+    offscreen_->frame([&](ImGuiIO& io) {
+      io.MousePos = ImVec2(float(at.x), float(at.y));
+      io.MouseWheel = wheel;
+    });
+  }
+
+  std::unique_ptr<app::OffscreenEditor> offscreen_;
+};
+
+TEST_F(OffscreenEditorTest, WheelZoomsAtTheCursor) {
+  const Vec2 cursor{150.0, 200.0};
+  frameWithMouse(cursor);
+  const render::View before = editor().view();
+  frameWithMouse(cursor, 2.0f);
+  const render::View after = editor().view();
+  EXPECT_NEAR(after.scale(), before.scale() * app::Editor::kWheelZoomStep * app::Editor::kWheelZoomStep, 1e-9);
+  const Vec2 a = before.toWorld(cursor), b = after.toWorld(cursor);
+  EXPECT_NEAR(a.x, b.x, 1e-12);
+  EXPECT_NEAR(a.y, b.y, 1e-12);
+  offscreen_->frame();
+  const Image image = offscreen_->read();
+  EXPECT_TRUE(render::writePng(image, kOutputDir + "/inprocess_zoomed.png").ok());
+  expectCurvesDrawn(image, editor().document(), editor().view());
+}
+
+TEST_F(OffscreenEditorTest, WheelOverThePanelDoesNotZoom) {
+  const app::Layout& layout = editor().layout();
+  const Vec2 overPanel{layout.panel.x + 0.5 * layout.panel.width, layout.panel.y + 40.0};
+  frameWithMouse(overPanel);
+  const double scale = editor().view().scale();
+  frameWithMouse(overPanel, 3.0f);
+  EXPECT_EQ(editor().view().scale(), scale);
+}
+
+TEST_F(OffscreenEditorTest, MiddleDragAndSpaceDragPan) {
+  const render::View start = editor().view();
+  const Vec2 from{200.0, 300.0};
+  const Vec2 to{260.0, 250.0};
+  offscreen_->frame([&](ImGuiIO& io) { io.MousePos = ImVec2(float(from.x), float(from.y)); });
+  offscreen_->frame([&](ImGuiIO& io) { io.MouseDown[ImGuiMouseButton_Middle] = true; });
+  offscreen_->frame([&](ImGuiIO& io) { io.MousePos = ImVec2(float(to.x), float(to.y)); });
+  EXPECT_TRUE(editor().interacting());
+  offscreen_->frame([&](ImGuiIO& io) { io.MouseDown[ImGuiMouseButton_Middle] = false; });
+  EXPECT_FALSE(editor().interacting());
+  // The world point that was under `from` is now under `to`.
+  const Vec2 grabbed = start.toWorld(from);
+  const Vec2 now = editor().view().toScreen(grabbed);
+  EXPECT_NEAR(now.x, to.x, 1e-9);
+  EXPECT_NEAR(now.y, to.y, 1e-9);
+
+  // Space + left-drag does the same.
+  const render::View second = editor().view();
+  const int space = editor().keys().space;
+  offscreen_->frame([&](ImGuiIO& io) { io.KeysDown[space] = true; });
+  offscreen_->frame([&](ImGuiIO& io) { io.MouseDown[ImGuiMouseButton_Left] = true; });
+  offscreen_->frame([&](ImGuiIO& io) { io.MousePos = ImVec2(float(from.x), float(from.y)); });
+  offscreen_->frame([&](ImGuiIO& io) {
+    io.MouseDown[ImGuiMouseButton_Left] = false;
+    io.KeysDown[space] = false;
+  });
+  const Vec2 back = editor().view().toScreen(second.toWorld(to));
+  EXPECT_NEAR(back.x, from.x, 1e-9);
+  EXPECT_NEAR(back.y, from.y, 1e-9);
+
+  // A left drag without Space does not pan.
+  const render::View third = editor().view();
+  offscreen_->frame([&](ImGuiIO& io) { io.MouseDown[ImGuiMouseButton_Left] = true; });
+  offscreen_->frame([&](ImGuiIO& io) { io.MousePos = ImVec2(float(to.x), float(to.y)); });
+  offscreen_->frame([&](ImGuiIO& io) { io.MouseDown[ImGuiMouseButton_Left] = false; });
+  EXPECT_EQ(editor().view().centre(), third.centre());
+}
+
+TEST_F(OffscreenEditorTest, KeysToggleZoomFitAndQuit) {
+  const app::KeyCodes& k = editor().keys();
+  // F5: presentation mode hides the panels; the canvas is the whole window and the view keeps its scale.
+  const double scale = editor().view().scale();
+  editor().keyPressed({k.f5, {}, false});
+  offscreen_->frame();
+  EXPECT_TRUE(editor().presentation());
+  EXPECT_EQ(editor().layout().canvas, (render::ScreenRect{0, 0, 800, 600}));
+  EXPECT_EQ(editor().view().scale(), scale);
+  offscreen_->frame();
+  const Image presentation = offscreen_->read();
+  EXPECT_TRUE(render::writePng(presentation, kOutputDir + "/inprocess_presentation.png").ok());
+  EXPECT_LT(fraction(presentation, 795, 10, 797, 590, app::colours::kPanel), 0.05);
+  expectCurvesDrawn(presentation, editor().document(), editor().view());
+
+  // `=` typed with the cursor away from the canvas zooms about the canvas centre; `-` undoes it.
+  offscreen_->frame([](ImGuiIO& io) { io.AddInputCharacter('='); });
+  EXPECT_NEAR(editor().view().scale(), scale * app::Editor::kKeyZoomStep, 1e-9);
+  offscreen_->frame([](ImGuiIO& io) { io.AddInputCharacter('-'); });
+  EXPECT_NEAR(editor().view().scale(), scale, 1e-9);
+
+  // Shift+0: 100 %. Home: fit all, every knot inside the canvas.
+  editor().keyPressed({k.digit0, {.shift = true}, false});
+  offscreen_->frame();
+  EXPECT_DOUBLE_EQ(editor().view().scale(), render::View::kPixelsPerUnitAt100);
+  editor().keyPressed({k.home, {}, false});
+  offscreen_->frame();
+  offscreen_->frame();
+  const render::ScreenRect& canvas = editor().layout().canvas;
+  for (const core::Curve& c : editor().document().curves) {
+    for (const core::Knot& knot : c.knots) {
+      EXPECT_TRUE(canvas.contains(editor().view().toScreen(knot.p))) << "knot " << knot.id;
+    }
+  }
+
+  // F5 again shows the panels; Ctrl+Q asks to quit.
+  editor().keyPressed({k.f5, {}, false});
+  offscreen_->frame();
+  EXPECT_FALSE(editor().presentation());
+  EXPECT_FALSE(editor().quitRequested());
+  editor().keyPressed({k.q, {.ctrl = true}, false});
+  offscreen_->frame();
+  EXPECT_TRUE(editor().quitRequested());
+}
+
+// Probes for an offscreen context before any test: none means skipped (exit 77), or failed under CI=true.
+bool offscreenContextAvailable() {
+  auto context = render::createOffscreenContext({16, 16});
+  if (context.ok()) return true;
+  const char* ci = std::getenv("CI");
+  const bool strict = ci != nullptr && std::string(ci) == "true";
+  std::cerr << (strict ? "FAILED" : "SKIPPED") << ": gl_offscreen_tests: " << context.error().message
+            << (strict ? " (CI=true: GL tests must run)" : " (set CI=true to make this a failure)") << "\n";
+  return false;
+}
+
+}  // namespace
+}  // namespace continuum
+
+int main(int argc, char** argv) {
+  ::testing::InitGoogleTest(&argc, argv);
+  if (!continuum::offscreenContextAvailable()) {
+    const char* ci = std::getenv("CI");
+    return ci != nullptr && std::string(ci) == "true" ? 1 : 77;
+  }
+  return RUN_ALL_TESTS();
+}
