@@ -20,7 +20,9 @@ Bezier2 parabola(double x0, double x1) {
   return Bezier2{{{x0, x0 * x0}, {xm, x0 * x1}, {x1, x1 * x1}}};
 }
 
-double parabolaCurvature(double x) { return 2.0 / std::pow(1 + 4 * x * x, 1.5); }
+double parabolaCurvature(double x) {
+  return 2.0 / std::pow(1 + 4 * x * x, 1.5);
+}
 
 TEST(Curvature, ParabolaMatchesClosedForm) {
   const auto b = parabola(-1.0, 2.0);

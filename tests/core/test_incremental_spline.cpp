@@ -62,20 +62,21 @@ void checkAgainstFullSolve(Parameterization p, bool closed, double decades, EndC
     for (const auto& q : full.points) now.add(q);
     const double diff = maxDifference(inc->bezierPoints(), full.points);
     worst = std::max(worst, diff / now.extent());
-    ASSERT_LE(diff, 1e-12 * now.extent()) << name(p) << (closed ? " closed" : " open") << " move " << move
-                                          << " knot " << j;
+    ASSERT_LE(diff, 1e-12 * now.extent())
+        << name(p) << (closed ? " closed" : " open") << " move " << move << " knot " << j;
     // Stored intervals match the parameterization of the moved points.
     const auto knots = inc->knots();
     for (size_t i = 0; i < t.size(); ++i) ASSERT_NEAR(knots[i], t[i], 1e-9 * t.back());
   }
-  std::printf("%-11s %-6s spacing 1e%-3.0f %-10s worst |incremental - full| = %.2e x extent (limit 1e-12), "
-              "largest window %d of %d rows\n",
-              name(p), closed ? "closed" : "open", decades, name(end), worst, maxRows, m);
+  std::printf(
+      "%-11s %-6s spacing 1e%-3.0f %-10s worst |incremental - full| = %.2e x extent (limit 1e-12), "
+      "largest window %d of %d rows\n",
+      name(p), closed ? "closed" : "open", decades, name(end), worst, maxRows, m);
 }
 
 TEST(IncrementalSpline, EqualsFullSolveEvenSpacing) {
-  for (Parameterization p : {Parameterization::Uniform, Parameterization::Chordal, Parameterization::Centripetal,
-                             Parameterization::Foley})
+  for (Parameterization p :
+       {Parameterization::Uniform, Parameterization::Chordal, Parameterization::Centripetal, Parameterization::Foley})
     for (bool closed : {false, true}) checkAgainstFullSolve(p, closed, 0.0, EndCondition::Natural);
 }
 

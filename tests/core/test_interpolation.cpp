@@ -81,12 +81,12 @@ TEST(Interpolation, EndConditionsHoldTheirDefiningEquations) {
   // Bessel: the tangent of the parabola through the first / last three knots, written as in MATH.md §5.
   auto be = b(EndCondition::Bessel);
   const double t0 = t[0], t1 = t[1], t2 = t[2];
-  const Vec2 p0 = -((t2 - t0) + (t1 - t0)) / ((t2 - t0) * (t1 - t0)) * k[0] + (t2 - t0) / ((t2 - t1) * (t1 - t0)) * k[1] -
-                  (t1 - t0) / ((t2 - t1) * (t2 - t0)) * k[2];
+  const Vec2 p0 = -((t2 - t0) + (t1 - t0)) / ((t2 - t0) * (t1 - t0)) * k[0] +
+                  (t2 - t0) / ((t2 - t1) * (t1 - t0)) * k[1] - (t1 - t0) / ((t2 - t1) * (t2 - t0)) * k[2];
   EXPECT_LT(glm::length(be[1] - (k[0] + (t1 - t0) / 3 * p0)), 1e-12);
   const double tn = t[n], tm = t[n - 1], tl = t[n - 2];
-  const Vec2 pn = ((tn - tm) + (tn - tl)) / ((tn - tm) * (tn - tl)) * k[n] - (tn - tl) / ((tn - tm) * (tm - tl)) * k[n - 1] +
-                  (tn - tm) / ((tm - tl) * (tn - tl)) * k[n - 2];
+  const Vec2 pn = ((tn - tm) + (tn - tl)) / ((tn - tm) * (tn - tl)) * k[n] -
+                  (tn - tl) / ((tn - tm) * (tm - tl)) * k[n - 1] + (tn - tm) / ((tm - tl) * (tn - tl)) * k[n - 2];
   EXPECT_LT(glm::length(be[3 * n - 1] - (k[n] - (tn - tm) / 3 * pn)), 1e-12);
   // Not-a-knot: x''' continuous at t1 and t_{n-1}; x''' of a cubic segment is 6 (b3 - 3 b2 + 3 b1 - b0) / Delta^3.
   auto nak = b(EndCondition::NotAKnot);
@@ -103,7 +103,8 @@ TEST(Interpolation, TwoPointConventions) {
   const std::vector<Vec2> k = {{0, 0}, {3, 6}};
   const std::vector<double> t = {0, 2};
   // Natural, Bessel, not-a-knot, quadratic: the straight segment b1 = (2k0 + k1)/3, b2 = (k0 + 2k1)/3.
-  for (EndCondition e : {EndCondition::Natural, EndCondition::Bessel, EndCondition::NotAKnot, EndCondition::Quadratic}) {
+  for (EndCondition e :
+       {EndCondition::Natural, EndCondition::Bessel, EndCondition::NotAKnot, EndCondition::Quadratic}) {
     const auto c = fitOrDie(k, t, {e, {}}, {e, {}});
     ASSERT_EQ(c.points.size(), 4u);
     EXPECT_LT(glm::length(c.points[1] - Vec2(1, 2)), 1e-15);
@@ -142,7 +143,8 @@ TEST(Interpolation, ClosedCurvesArePeriodicC2) {
 
 TEST(Interpolation, CollinearPointsGiveAStraightResult) {
   const std::vector<Vec2> k = {{0, 0}, {1, 2}, {1.5, 3}, {4, 8}, {5, 10}};
-  for (EndCondition e : {EndCondition::Natural, EndCondition::Bessel, EndCondition::NotAKnot, EndCondition::Quadratic}) {
+  for (EndCondition e :
+       {EndCondition::Natural, EndCondition::Bessel, EndCondition::NotAKnot, EndCondition::Quadratic}) {
     const auto c = fitOrDie(k, *parameterize<2>(k, Parameterization::Foley, false), {e, {}}, {e, {}});
     for (const auto& p : c.points) EXPECT_NEAR(2 * p.x - p.y, 0.0, 1e-13);
   }
@@ -252,7 +254,8 @@ TEST(Interpolation, LectureCircleFigure) {
   EXPECT_NEAR(kn, 0.0, 1e-12);
   // MATH.md: with a step theta the Bessel end dips to about 1 - 1.4 theta^2; 0.47 at 45 degrees.
   std::vector<Vec2> coarse;
-  for (int i = 0; i <= 4; ++i) coarse.push_back({std::cos(i * std::numbers::pi / 4), std::sin(i * std::numbers::pi / 4)});
+  for (int i = 0; i <= 4; ++i)
+    coarse.push_back({std::cos(i * std::numbers::pi / 4), std::sin(i * std::numbers::pi / 4)});
   const auto tc = *parameterize<2>(coarse, Parameterization::Chordal, false);
   const auto bc = toBezierSpline(fitOrDie(coarse, tc, {EndCondition::Bessel, {}}, {EndCondition::Bessel, {}}));
   EXPECT_NEAR(*curvature(bc.segments.front(), 0.0), 0.47, 0.02);

@@ -14,8 +14,7 @@ namespace {
 
 BezierSpline2 unevenCubicSpline() {
   // Three cubic segments over [0, 0.5, 2, 6]: Delta = 0.5, 1.5, 4.
-  const std::vector<Vec2> pts = {{0, 0}, {1, 2}, {2, 2}, {3, 0}, {4, -1}, {5, 1}, {6, 3},
-                                 {7, 2}, {8, 0}, {9, 1}};
+  const std::vector<Vec2> pts = {{0, 0}, {1, 2}, {2, 2}, {3, 0}, {4, -1}, {5, 1}, {6, 3}, {7, 2}, {8, 0}, {9, 1}};
   return fromControlPoints<2>(3, pts, {0.0, 0.5, 2.0, 6.0}, false);
 }
 
