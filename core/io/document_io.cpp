@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/continuity.hpp"
+#include "core/io/fit_io.hpp"
 #include "core/io/json_util.hpp"
 #include "core/tolerances.hpp"
 
@@ -423,74 +424,51 @@ WorldRect viewAround(const Document& d) {
   return v;
 }
 
-/// A fit input (FORMAT.md `fit`) as one `interpolate` curve through the points.
-Document fitInputAsDocument(const json& root) {
-  const json& points = required(root, "points", "fit input");
-  if (!points.is_array()) fail("points must be an array of points (got " + describe(points) + ")");
+/// A fit input (FORMAT.md `fit`) as one `interpolate` curve through the points, with the settings of the file
+/// and the handles of the C² interpolating spline (the same solve as `continuum fit`, same errors).
+Document fitInputAsDocument(std::string_view text) {
+  auto input = parseFitInput(text);
+  if (!input) fail(input.error().message);
+  if (input->dimension() != 2) fail("a 3D fit input cannot be opened as a document (documents are 2D)");
+  FitSettings settings;
+  if (input->parameterization) settings.parameterization = *input->parameterization;
+  for (int e = 0; e < 2; ++e)
+    if (input->end[e]) settings.end[e] = *input->end[e];
+  if (input->closed) settings.closed = *input->closed;
+  settings.knots = input->knots;
+  auto fitted = fit(*input, settings);
+  if (!fitted) fail(fitted.error().message);
+  const CubicSpline<2>& spline = std::get<0>(*fitted);
+
   Curve c;
   c.kind = CurveKind::Interpolate;
-  if (const json* closed = member(root, "closed")) c.closed = readBool(*closed, "closed");
-  std::vector<Vec2> p;
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const json& pj = points[i];
-    const std::string what = "points[" + std::to_string(i) + "]";
-    if (pj.is_array() && pj.size() == 3) fail("a 3D fit input cannot be opened as a document (documents are 2D)");
-    p.push_back(readVec2(pj, what));
-  }
+  c.closed = settings.closed;
   InterpolationSettings& s = c.interpolation;
-  if (const json* param = member(root, "parameterization"))
-    s.parameterization = readParameterization(*param, "parameterization");
-  if (const json* end = member(root, "end")) readEnds(*end, "end", s.end);
-  // Tangents matter only at clamped ends of open curves (FORMAT.md `fit`: otherwise they are ignored).
-  if (!c.closed && s.end[0] == EndCondition::Clamped) {
-    if (member(root, "start_tangent") == nullptr || (*member(root, "start_tangent")).is_null()) {
-      fail("a clamped start needs start_tangent [x, y]");
-    }
-    s.startTangent = readOptionalVec2(root, "start_tangent", "fit input");
-  }
-  if (!c.closed && s.end[1] == EndCondition::Clamped) {
-    if (member(root, "end_tangent") == nullptr || (*member(root, "end_tangent")).is_null()) {
-      fail("a clamped end needs end_tangent [x, y]");
-    }
-    s.endTangent = readOptionalVec2(root, "end_tangent", "fit input");
-  }
-  // `knots` is not read: a document's interpolating curve stores its parameterization, and the solver
-  // (a later issue) derives t from it.
-
-  const std::size_t n = p.size();
-  if (n < (c.closed ? 3u : 2u)) {
-    fail(std::string(c.closed ? "a closed curve needs at least 3 points" : "a curve needs at least 2 points") +
-         " (got " + std::to_string(n) + ")");
-  }
-  Box<2> box;
-  for (const Vec2& q : p) box.add(q);
-  const double coincident = kFitCoincidentRelative * box.extent();
-  if (c.closed && glm::length(p.back() - p.front()) <= coincident) {
-    fail("closed input repeats its first point; list each knot once");
-  }
-  const bool uniform = s.parameterization == Parameterization::Uniform;
-  // Knot parameters: chord lengths (t_0 = 0, t_{i+1} = t_i + |k_{i+1} - k_i|), or t_i = i when uniform. They
-  // are provisional: the interpolation solver, when it lands, re-derives t and the handles from the settings.
-  auto step = [&](std::size_t i, std::size_t j) {
-    const double chord = glm::length(p[j] - p[i]);
-    if (!uniform && chord <= coincident) {
-      fail("points " + std::to_string(i) + " and " + std::to_string(j) + " coincide");
-    }
-    return uniform ? 1.0 : chord;
+  s.parameterization = settings.parameterization;
+  s.end[0] = settings.end[0];
+  s.end[1] = settings.end[1];
+  auto tangent = [](const std::optional<std::vector<double>>& t) -> std::optional<Vec2> {
+    if (!t || t->size() != 2) return std::nullopt;
+    return Vec2((*t)[0], (*t)[1]);
   };
-  double t = 0.0;
+  if (!c.closed && s.end[0] == EndCondition::Clamped) s.startTangent = tangent(input->startTangent);
+  if (!c.closed && s.end[1] == EndCondition::Clamped) s.endTangent = tangent(input->endTangent);
   std::int64_t nextId = 1;
   c.id = nextId++;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (i > 0) t += step(i - 1, i);
+  const auto& pts = std::get<0>(input->points);
+  const int n = static_cast<int>(pts.size()), segments = spline.segmentCount();
+  for (int i = 0; i < n; ++i) {
     Knot k;
     k.id = nextId++;
-    k.p = k.in = k.out = p[i];  // handles are derived once interpolation lands
-    k.t = t;
+    k.p = pts[i];
+    // b_{3i+1} is the out handle, b_{3i-1} the in handle; an open curve's unused end handles sit on the knot.
+    k.out = i < segments ? spline.points[3 * i + 1] : k.p;
+    k.in = i > 0 ? spline.points[3 * i - 1] : (c.closed ? spline.points[3 * segments - 1] : k.p);
+    k.t = spline.knots[i];
     k.mode = KnotMode::C2;
     c.knots.push_back(k);
   }
-  if (c.closed) c.tClose = t + step(n - 1, 0);
+  if (c.closed) c.tClose = spline.knots.back();
   Document d;
   d.curves.push_back(std::move(c));
   d.view = viewAround(d);
@@ -772,7 +750,7 @@ Result<OpenedInput> openInput(std::string_view text) {
       case InputKind::Document:
         return OpenedInput{readDocument(*root), kind, false};
       case InputKind::FitInput: {
-        Document d = fitInputAsDocument(*root);
+        Document d = fitInputAsDocument(text);
         checkDocument(d);
         return OpenedInput{std::move(d), kind, true};
       }

@@ -706,25 +706,34 @@ TEST(DocumentIoOpen, FitInputBecomesAnInterpolatingCurve) {
   EXPECT_EQ(c.kind, CurveKind::Interpolate);
   EXPECT_FALSE(c.closed);
   ASSERT_EQ(c.knots.size(), 3u);
-  // Chord lengths 5 and 4: t = 0, 5, 9. Handles sit on the knots until the solver derives them.
+  // The file's knots are used as given (as `fit` does). Handles by hand (MATH.md §5): m0 = (1, 0) clamped;
+  // Bessel end m2 = s0 + f012 (2 t2 - t0 - t1) = (3, 4) + 3 (-1.5, -4) = (-1.5, -8); the C² row at t1,
+  // m0 + 4 m1 + m2 = 3 (s0 + s1) = (9, 0), gives m1 = (2.375, 2); in/out = k1 -/+ m1 / 3.
   EXPECT_EQ(c.knots[0].t, 0);
-  EXPECT_EQ(c.knots[1].t, 5);
-  EXPECT_EQ(c.knots[2].t, 9);
+  EXPECT_EQ(c.knots[1].t, 1);
+  EXPECT_EQ(c.knots[2].t, 2);
   EXPECT_EQ(c.knots[1].p, Vec2(3, 4));
-  EXPECT_EQ(c.knots[1].in, Vec2(3, 4));
-  EXPECT_EQ(c.knots[1].out, Vec2(3, 4));
+  EXPECT_NEAR(c.knots[1].in.x, 3 - 2.375 / 3, 1e-14);
+  EXPECT_NEAR(c.knots[1].in.y, 4 - 2.0 / 3, 1e-14);
+  EXPECT_NEAR(c.knots[1].out.x, 3 + 2.375 / 3, 1e-14);
+  EXPECT_NEAR(c.knots[1].out.y, 4 + 2.0 / 3, 1e-14);
+  EXPECT_NEAR(c.knots[0].out.x, 1.0 / 3, 1e-14);     // k0 + m0 / 3.
+  EXPECT_NEAR(c.knots[2].in.x, 3 + 1.5 / 3, 1e-14);  // k2 - m2 / 3.
+  EXPECT_NEAR(c.knots[2].in.y, 0 + 8.0 / 3, 1e-14);
   EXPECT_EQ(c.interpolation.parameterization, Parameterization::Centripetal);
   EXPECT_EQ(c.interpolation.end[0], EndCondition::Clamped);
   EXPECT_EQ(c.interpolation.end[1], EndCondition::Bessel);
   EXPECT_EQ(c.interpolation.startTangent, Vec2(1, 0));
-  // Fresh unique ids; view = box [0,3]x[0,4] with a margin of 5 % of 4 = 0.2 on each side.
+  // Fresh unique ids; view = box of the control points [0, 3 + 2.375/3] x [0, 4 + 2/3] with a margin of 5 %
+  // of the larger side 14/3 on each side.
   EXPECT_EQ(c.id, 1);
   EXPECT_EQ(c.knots[0].id, 2);
   EXPECT_EQ(c.knots[2].id, 4);
-  EXPECT_DOUBLE_EQ(r->document.view.x0, -0.2);
-  EXPECT_DOUBLE_EQ(r->document.view.y0, -0.2);
-  EXPECT_DOUBLE_EQ(r->document.view.x1, 3.2);
-  EXPECT_DOUBLE_EQ(r->document.view.y1, 4.2);
+  const double margin = 0.05 * 14.0 / 3.0;
+  EXPECT_DOUBLE_EQ(r->document.view.x0, -margin);
+  EXPECT_DOUBLE_EQ(r->document.view.y0, -margin);
+  EXPECT_DOUBLE_EQ(r->document.view.x1, 3 + 2.375 / 3 + margin);
+  EXPECT_DOUBLE_EQ(r->document.view.y1, 14.0 / 3.0 + margin);
 }
 
 TEST(DocumentIoOpen, ClosedFitInputAndUniformParameters) {
@@ -749,7 +758,7 @@ TEST(DocumentIoOpen, FitInputRefusals) {
   EXPECT_CONTAINS(openInput(R"({"points": [[0, 0], [1, null]]})").error().message, "points[1][1]");
   EXPECT_CONTAINS(openInput(R"({"points": [[0, 0], [1, 1]], "end": "clamped"})").error().message, "start_tangent");
   EXPECT_CONTAINS(openInput(R"({"points": [[0, 0], [1, 1]], "parameterization": "arc"})").error().message,
-                  "unknown parameterization \"arc\"");
+                  "unknown parameterization 'arc'");
 }
 
 /// Points of a cubic / quadratic Bezier by the Bernstein formulas (an independent reference).
