@@ -443,30 +443,36 @@ TEST(DocumentIoWrite, RandomDocumentsRoundTripExactly) {
 }
 
 TEST(DocumentIoWrite, RandomDoublesReadBackBitForBit) {
-  // operator== would accept -0.0 for 0.0; this compares the bits.
+  // operator== would accept -0.0 for 0.0; this compares the bits. 5000 knots carry 20,000 random doubles
+  // through one write and one read.
   std::mt19937_64 rng(7);
   Document d;
   Curve c;
   c.id = 1;
-  c.knots.resize(2);
-  c.knots[0].id = 2;
-  c.knots[1].id = 3;
-  c.knots[1].t = 1;
-  d.curves.push_back(c);
-  for (int i = 0; i < 20000; ++i) {
+  constexpr int kKnots = 5000;
+  std::vector<double> xs;
+  for (int i = 0; i < kKnots; ++i) {
+    Knot k;
+    k.id = i + 2;
+    k.t = i;
     const double x = randomNumber(rng);
-    d.curves[0].knots[0].p = {x, -x};
-    d.curves[0].knots[1].in = {x * 0.1, x / 3};
-    const auto text = serializeDocument(d);
-    ASSERT_TRUE(text.ok()) << text.error().message;
-    const auto back = parseDocument(*text);
-    ASSERT_TRUE(back.ok()) << back.error().message;
-    const Knot& k0 = back->curves[0].knots[0];
-    const Knot& k1 = back->curves[0].knots[1];
-    ASSERT_EQ(std::bit_cast<std::uint64_t>(k0.p.x), std::bit_cast<std::uint64_t>(x)) << x;
-    ASSERT_EQ(std::bit_cast<std::uint64_t>(k0.p.y), std::bit_cast<std::uint64_t>(-x)) << x;
-    ASSERT_EQ(std::bit_cast<std::uint64_t>(k1.in.x), std::bit_cast<std::uint64_t>(x * 0.1)) << x;
-    ASSERT_EQ(std::bit_cast<std::uint64_t>(k1.in.y), std::bit_cast<std::uint64_t>(x / 3)) << x;
+    xs.push_back(x);
+    k.p = {x, -x};
+    k.in = {x * 0.1, x / 3};
+    c.knots.push_back(k);
+  }
+  d.curves.push_back(c);
+  const auto text = serializeDocument(d);
+  ASSERT_TRUE(text.ok()) << text.error().message;
+  const auto back = parseDocument(*text);
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  for (int i = 0; i < kKnots; ++i) {
+    const double x = xs[i];
+    const Knot& k = back->curves[0].knots[i];
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(k.p.x), std::bit_cast<std::uint64_t>(x)) << x;
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(k.p.y), std::bit_cast<std::uint64_t>(-x)) << x;
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(k.in.x), std::bit_cast<std::uint64_t>(x * 0.1)) << x;
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(k.in.y), std::bit_cast<std::uint64_t>(x / 3)) << x;
   }
 }
 
