@@ -21,7 +21,8 @@ constexpr const char* kFitUsage =
     "               file's knots\n"
     "  --end E      natural (default), bessel, clamped, not-a-knot (alias not_a_knot), quadratic; one name\n"
     "               for both ends or E0,E1. Clamped ends need start_tangent / end_tangent (dx/dt)\n"
-    "  --closed     periodic C2 curve through each point once (ignores end conditions); --open undoes it\n"
+    "  --closed     periodic C2 curve through each point once (ignores end conditions)\n"
+    "  --open       an open curve even if the file says closed (--closed and --open together are an error)\n"
     "Flags override file fields, which override the defaults.\n"
     "Exit codes: 0 success, 2 usage or input error, 1 internal failure.\n";
 

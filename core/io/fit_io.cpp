@@ -22,9 +22,11 @@ std::vector<Vec<D>> readPoints(const json& array) {
   pts.reserve(array.size());
   for (std::size_t i = 0; i < array.size(); ++i) {
     const json& p = array[i];
-    if (!p.is_array() || p.size() != static_cast<std::size_t>(D))
+    if (!p.is_array() || p.size() != static_cast<std::size_t>(D)) {
+      if (i == 0) fail("points must be 2D or 3D; points[0] is " + describe(p));
       fail("points[" + std::to_string(i) + "] must have " + std::to_string(D) +
            " coordinates like points[0] (points must be all 2D or all 3D), got " + describe(p));
+    }
     Vec<D> v;
     for (int k = 0; k < D; ++k) {
       // Fast path for the common case; readNumber builds the message when something is wrong.
@@ -96,10 +98,25 @@ Result<CubicSpline<D>> fitPoints(const std::vector<Vec<D>>& pts, const FitInput&
     for (int k = 0; k < D; ++k) v[k] = raw[k];
     ends[e].tangent = v;
   }
-  if (s.knots) return interpolateCubic<D>(pts, *s.knots, ends[0], ends[1], s.closed);  // Echoed verbatim.
-  auto delta = parameterIntervals<D>(pts, s.parameterization, s.closed);
-  if (!delta) return delta.error();
-  return interpolateCubicIntervals<D>(pts, *delta, ends[0], ends[1], s.closed);
+  auto result = [&]() -> Result<CubicSpline<D>> {
+    if (s.knots) return interpolateCubic<D>(pts, *s.knots, ends[0], ends[1], s.closed);  // Echoed verbatim.
+    auto delta = parameterIntervals<D>(pts, s.parameterization, s.closed);
+    if (!delta) return delta.error();
+    return interpolateCubicIntervals<D>(pts, *delta, ends[0], ends[1], s.closed);
+  }();
+  if (!result) return result;
+  // The output must be readable by `check` (FORMAT.md "Numbers"): chord sums and handle overshoot of input
+  // near +-1e15 can leave the accepted range.
+  for (std::size_t i = 0; i < result->knots.size(); ++i)
+    if (!isAcceptableNumber(result->knots[i]))
+      return Error{"the fitted knots leave +-1e15 (knot " + std::to_string(i) + " = " + formatNumber(result->knots[i]) +
+                   "); scale the input down"};
+  for (std::size_t i = 0; i < result->points.size(); ++i)
+    for (int k = 0; k < D; ++k)
+      if (!isAcceptableNumber(result->points[i][k]))
+        return Error{"the fitted control points leave +-1e15 (control point " + std::to_string(i) +
+                     "); scale the input down"};
+  return result;
 }
 
 }  // namespace
@@ -123,7 +140,7 @@ Result<FitInput> parseFitInput(std::string_view text) {
       const std::string s = readString(*p, "parameterization");
       in.parameterization = parseParameterization(s);
       if (!in.parameterization)
-        fail("unknown parameterization '" + s + "' (known: uniform, chordal, centripetal, foley, affine)");
+        fail("unknown parameterization '" + s + "' (known: uniform, chordal, centripetal, foley, affine, nielson)");
     }
     if (const json* e = member(root, "end"); e && !e->is_null()) {
       if (e->is_array()) {
