@@ -44,6 +44,95 @@ void IncrementalSpline<D>::solveFully() {
     detail::solveOpen<D>(k_, delta_, start_, end_, work_, b_.data());
   }
   m_ = work_.velocity;
+  if (!closed_) {
+    const int n = segmentCount();
+    cF_.resize(n + 1);
+    gF_.resize(n + 1);
+    cB_.resize(n + 1);
+    gB_.resize(n + 1);
+    for (int i = 0; i <= n; ++i) forwardRow(i);
+    for (int i = n; i >= 0; --i) backwardRow(i);
+    fwdValid_ = n;
+    bwdValid_ = 0;
+    maxDelta_ = *std::max_element(delta_.begin(), delta_.end());
+  }
+}
+
+template <int D>
+void IncrementalSpline<D>::forwardRow(int i) {
+  const detail::Row<D> r = detail::openRow<D>(k_.data(), delta_.data(), segmentCount(), start_, end_, i);
+  const double inv = 1.0 / (r.diag - (i > 0 ? r.lower * cF_[i - 1] : 0.0));
+  cF_[i] = r.upper * inv;
+  gF_[i] = (r.rhs - (i > 0 ? r.lower * gF_[i - 1] : Vec<D>(0.0))) * inv;
+}
+
+template <int D>
+void IncrementalSpline<D>::backwardRow(int i) {
+  const int n = segmentCount();
+  const detail::Row<D> r = detail::openRow<D>(k_.data(), delta_.data(), n, start_, end_, i);
+  const double inv = 1.0 / (r.diag - (i < n ? r.upper * cB_[i + 1] : 0.0));
+  cB_[i] = r.lower * inv;
+  gB_[i] = (r.rhs - (i < n ? r.upper * gB_[i + 1] : Vec<D>(0.0))) * inv;
+}
+
+template <int D>
+typename IncrementalSpline<D>::Update IncrementalSpline<D>::moveOpen(int lo, int hi) {
+  const int n = segmentCount();
+  Update up;
+  // Bring the factors up to date next to the changed rows (work only when another knot moved last).
+  for (int i = fwdValid_ + 1; i < lo; ++i, ++up.rows) forwardRow(i);
+  for (int i = bwdValid_ - 1; i > hi; --i, ++up.rows) backwardRow(i);
+  // Rows lo..hi, closed off by forward row lo - 1 and backward row hi + 1: exact, whatever lies outside.
+  const int size = hi - lo + 1;
+  cp_.resize(size);
+  dp_.resize(size);
+  for (int i = lo; i <= hi; ++i) {
+    detail::Row<D> r = detail::openRow<D>(k_.data(), delta_.data(), n, start_, end_, i);
+    if (i == lo && i > 0) {
+      r.diag -= r.lower * cF_[i - 1];
+      r.rhs -= r.lower * gF_[i - 1];
+    }
+    if (i == hi && i < n) {
+      r.diag -= r.upper * cB_[i + 1];
+      r.rhs -= r.upper * gB_[i + 1];
+    }
+    const int q = i - lo;
+    const double lower = q > 0 ? r.lower : 0.0;
+    const double inv = 1.0 / (r.diag - (q > 0 ? lower * cp_[q - 1] : 0.0));
+    cp_[q] = i == hi ? 0.0 : r.upper * inv;
+    dp_[q] = (r.rhs - (q > 0 ? lower * dp_[q - 1] : Vec<D>(0.0))) * inv;
+  }
+  m_[hi] = dp_[size - 1];
+  for (int i = hi - 1; i >= lo; --i) m_[i] = dp_[i - lo] - cp_[i - lo] * m_[i + 1];
+  up.rows += size;
+  // The change travels outwards exactly as dm_i = -cF_i dm_{i+1} (below) and dm_i = -cB_i dm_{i-1} (above),
+  // shrinking by more than 2 per interior row; carried until it moves no handle by more than 1e-16 x extent
+  // (within 16 rows of an end, where an end row may amplify it, to the end).
+  // A change |dm| at a row bounds every later one, and moves a handle by at most maxDelta_ |dm| / 3.
+  for (int i = lo - 1; i <= hi; ++i)
+    if (i >= 0 && i < n) maxDelta_ = std::max(maxDelta_, delta_[i]);
+  const double tolerance = 1e-16 * extent_ / (maxDelta_ / 3.0);
+  int first = std::max(lo - 1, 0), last = std::min(hi, n - 1);
+  for (int i = lo - 1; i >= 0; --i, ++up.rows) {
+    const Vec<D> v = gF_[i] - cF_[i] * m_[i + 1];
+    const double change = glm::length(v - m_[i]);
+    m_[i] = v;
+    first = std::max(i - 1, 0);
+    if (change <= tolerance && i > 16) break;
+  }
+  for (int i = hi + 1; i <= n; ++i, ++up.rows) {
+    const Vec<D> v = gB_[i] - cB_[i] * m_[i - 1];
+    const double change = glm::length(v - m_[i]);
+    m_[i] = v;
+    last = std::min(i, n - 1);
+    if (change <= tolerance && i < n - 16) break;
+  }
+  fwdValid_ = lo - 1;  // Refreshed up to lo - 1; stale from lo on.
+  bwdValid_ = hi + 1;
+  up.firstSegment = first;
+  up.segmentCount = last - first + 1;
+  writeSegments(first, up.segmentCount);
+  return up;
 }
 
 template <int D>
@@ -113,6 +202,9 @@ Result<typename IncrementalSpline<D>::Update> IncrementalSpline<D>::moveKnot(int
 
   // Rows whose coefficients changed: j - 1 ... j + 1 for the moved knot, plus those of the changed intervals.
   const int rowsLo = std::min(j - 1, firstDelta), rowsHi = std::max(j + 1, lastDelta + 1);
+  const bool parabola =
+      n == 2 && start_.condition == EndCondition::NotAKnot && end_.condition == EndCondition::NotAKnot;
+  if (!closed_ && !parabola) return moveOpen(std::max(rowsLo, 0), std::min(rowsHi, n));
   const int unknowns = static_cast<int>(m_.size());
   const double tolerance = kIncrementalEdgeRelative * extent_;
   auto index = [&](int i) { return closed_ ? ((i % unknowns) + unknowns) % unknowns : i; };

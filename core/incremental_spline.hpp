@@ -1,9 +1,15 @@
 // An interpolating C² cubic spline kept up to date while its knots move one at a time (dragging in the
 // editor, `bench drag`). The influence of one knot on the velocities decays geometrically along the curve
-// (about x0.27 per segment for even spacing, more slowly for very uneven spacing), so a move re-solves only a
-// window of rows around the knot with the velocities outside held fixed, doubling the window until two
-// successive windows agree to kIncrementalEdgeRelative of the extent: the result then equals a full re-solve
-// to 1e-12 x extent at a cost that does not grow with n (it grows only where the spacing slows the decay).
+// (about x0.27 per segment for even spacing, more slowly for very uneven spacing), so a move touches only the
+// rows near the knot, at a cost that does not grow with n:
+// - Open curves keep the Thomas factors of the velocity system computed from the top (rows 0..i) and from the
+//   bottom (rows i..n). A move changes rows j-1 ... j+1 (Foley: j-2 ... j+2); those are solved exactly against
+//   the stored factors (which summarize everything outside), and the change is carried outwards through the
+//   factors, one multiply-add per row, until it moves no handle by more than 1e-16 x extent. Factors made
+//   stale by a move are refreshed lazily when a knot elsewhere moves next (work proportional to the distance).
+// - Closed curves solve a window of rows around the knot with the velocities outside held fixed, doubling
+//   the window until two successive windows agree to kIncrementalEdgeRelative of the extent.
+// Either way the result equals a full re-solve to 1e-12 x extent (the tests see ~1e-16).
 // Intervals Delta_i are stored, not knots t_i, so a move rewrites only the few Delta it changes; t comes
 // from prefix sums on demand.
 // Under the affine (Nielson) parameterization every Delta depends on every point: a move re-solves fully.
@@ -53,6 +59,10 @@ class IncrementalSpline {
  private:
   void solveFully();
   void writeSegments(int first, int count);
+  /// Open curves: the move of rows lo..hi by the twisted factorization (see moveKnot).
+  Update moveOpen(int lo, int hi);
+  void forwardRow(int i);
+  void backwardRow(int i);
 
   std::vector<Vec<D>> k_, m_, b_;
   std::vector<double> delta_;
@@ -63,6 +73,12 @@ class IncrementalSpline {
   InterpolationWorkspace<D> work_;
   std::vector<double> cp_;
   std::vector<Vec<D>> dp_, saved_, previous_;
+  // Open curves: forward factors (m_i + cF_i m_{i+1} = gF_i, from rows 0..i), exact for rows <= fwdValid_,
+  // and backward factors (cB_i m_{i-1} + m_i = gB_i, from rows i..n), exact for rows >= bwdValid_.
+  std::vector<double> cF_, cB_;
+  std::vector<Vec<D>> gF_, gB_;
+  int fwdValid_ = -1, bwdValid_ = 0;
+  double maxDelta_ = 0.0;  ///< An upper bound of every Delta_i (never lowered between full solves).
 };
 
 }  // namespace continuum::core

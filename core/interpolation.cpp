@@ -34,14 +34,52 @@ void solveOpen(std::span<const Vec<D>> k, std::span<const double> delta, const E
     // Singular system; by convention (as scipy) the parabola through the three points.
     const double t[3] = {0.0, delta[0], delta[0] + delta[1]};
     for (int i = 0; i <= 2; ++i) m[i] = parabolaVelocity(t[0], t[1], t[2], k[0], k[1], k[2], t[i]);
-  } else {
-    // Interior rows are strictly diagonally dominant; the end rows keep the first pivots positive.
-    thomasSweep<D>([&](int i) { return openRow<D>(k.data(), delta.data(), n, start, end, i); },
-                   [&](int i) -> Vec<D>& { return m[i]; }, 0, n, w.cprime.data(), w.rhs.data());
+    if (out == nullptr) return;
+    for (int i = 0; i < n; ++i) writeSegment(out, i, k[i], k[i + 1], delta[i], m[i], m[i + 1]);
+    out[3 * n] = k[n];
+    return;
   }
-  if (out == nullptr) return;
-  for (int i = 0; i < n; ++i) writeSegment(out, i, k[i], k[i + 1], delta[i], m[i], m[i + 1]);
+  // Interior rows are strictly diagonally dominant; the end rows keep the first pivots positive. The whole
+  // system in one sweep: the end rows from startRow / endRow, the interior rows inline with the recurrence
+  // (c', d') carried in registers (reading c'_{i-1} back from memory would add a store-to-load forward to
+  // the loop-carried chain), one reciprocal per interval and one per row; the back substitution writes the
+  // velocities and the Bezier points in the same pass.
+  double* cp = w.cprime.data();
+  Vec<D>* dp = w.rhs.data();
+  const Row<D> r0 = startRow(start, k.data(), delta.data(), n);
+  double inv = 1.0 / r0.diag;
+  double cPrev = r0.upper * inv;
+  Vec<D> dPrevRhs = r0.rhs * inv;
+  cp[0] = cPrev;
+  dp[0] = dPrevRhs;
+  double hPrev = delta[0];
+  Vec<D> sPrev = (k[1] - k[0]) * (1.0 / hPrev);
+  for (int i = 1; i < n; ++i) {
+    // Delta_i m_{i-1} + 2 (Delta_{i-1} + Delta_i) m_i + Delta_{i-1} m_{i+1} = 3 (Delta_i s_{i-1} + Delta_{i-1} s_i)
+    const double h = delta[i];
+    const Vec<D> s = (k[i + 1] - k[i]) * (1.0 / h);
+    inv = 1.0 / (2.0 * (hPrev + h) - h * cPrev);
+    cPrev = hPrev * inv;
+    dPrevRhs = (3.0 * (h * sPrev + hPrev * s) - h * dPrevRhs) * inv;
+    cp[i] = cPrev;
+    dp[i] = dPrevRhs;
+    hPrev = h;
+    sPrev = s;
+  }
+  const Row<D> rn = endRow(end, k.data(), delta.data(), n);
+  Vec<D> next = (rn.rhs - rn.lower * dPrevRhs) / (rn.diag - rn.lower * cPrev);
+  m[n] = next;
+  if (out == nullptr) {
+    for (int i = n - 1; i >= 0; --i) m[i] = next = dp[i] - cp[i] * next;
+    return;
+  }
   out[3 * n] = k[n];
+  for (int i = n - 1; i >= 0; --i) {
+    const Vec<D> mi = dp[i] - cp[i] * next;
+    m[i] = mi;
+    writeSegment(out, i, k[i], k[i + 1], delta[i], mi, next);
+    next = mi;
+  }
 }
 
 template <int D>
@@ -52,40 +90,54 @@ void solveClosed(std::span<const Vec<D>> k, std::span<const double> delta, Inter
   // corrected by gamma) for the right-hand side x and for u = (gamma, 0, ..., 0, alpha) as z.
   const double beta = delta[0], alpha = delta[n - 2];
   const double gamma = -2.0 * (delta[n - 1] + delta[0]);
-  auto& cp = w.cprime;
-  auto& dp = w.rhs;
-  auto& z = w.z;
-  auto& x = w.velocity;
-  cp.resize(n);
-  dp.resize(n);
-  z.resize(n);
-  x.resize(n);
-  for (int i = 0; i < n; ++i) {
-    const int ip = (i + n - 1) % n;
-    Row<D> r = interiorRow(k[ip], k[i], k[(i + 1) % n], delta[ip], delta[i]);
-    if (i == 0) {
-      r.lower = 0.0;
-      r.diag -= gamma;
-    }
-    if (i == n - 1) {
-      r.upper = 0.0;
-      r.diag -= alpha * beta / gamma;
-    }
-    const double u = i == 0 ? gamma : (i == n - 1 ? alpha : 0.0);
-    const double denom = r.diag - (i == 0 ? 0.0 : r.lower * cp[i - 1]);
-    cp[i] = r.upper / denom;
-    dp[i] = (r.rhs - (i == 0 ? Vec<D>(0.0) : r.lower * dp[i - 1])) / denom;
-    z[i] = (u - (i == 0 ? 0.0 : r.lower * z[i - 1])) / denom;
+  double* cp = (w.cprime.resize(n), w.cprime.data());
+  Vec<D>* x = (w.rhs.resize(n), w.rhs.data());  // d', then the solution of T x = rhs in place
+  double* z = (w.z.resize(n), w.z.data());
+  w.velocity.resize(n);
+  Vec<D>* m = w.velocity.data();
+  // Row 0 (lower moved to the corner, diagonal - gamma, u_0 = gamma).
+  double hPrev = delta[n - 1], h = delta[0];
+  Vec<D> sPrev = (k[0] - k[n - 1]) * (1.0 / hPrev), s = (k[1] - k[0]) * (1.0 / h);
+  double inv = 1.0 / (2.0 * (hPrev + h) - gamma);
+  double cPrev = hPrev * inv, zPrev = gamma * inv;
+  Vec<D> xPrev = 3.0 * (h * sPrev + hPrev * s) * inv;
+  cp[0] = cPrev;
+  x[0] = xPrev;
+  z[0] = zPrev;
+  hPrev = h;
+  sPrev = s;
+  for (int i = 1; i < n - 1; ++i) {
+    h = delta[i];
+    s = (k[i + 1] - k[i]) * (1.0 / h);
+    inv = 1.0 / (2.0 * (hPrev + h) - h * cPrev);
+    cPrev = hPrev * inv;
+    xPrev = (3.0 * (h * sPrev + hPrev * s) - h * xPrev) * inv;
+    zPrev = -h * zPrev * inv;
+    cp[i] = cPrev;
+    x[i] = xPrev;
+    z[i] = zPrev;
+    hPrev = h;
+    sPrev = s;
   }
-  x[n - 1] = dp[n - 1];
+  {  // Row n-1 (upper moved to the corner, diagonal - alpha beta / gamma, u_{n-1} = alpha).
+    h = delta[n - 1];
+    s = (k[0] - k[n - 1]) * (1.0 / h);
+    inv = 1.0 / (2.0 * (hPrev + h) - alpha * beta / gamma - h * cPrev);
+    cp[n - 1] = 0.0;
+    x[n - 1] = (3.0 * (h * sPrev + hPrev * s) - h * xPrev) * inv;
+    z[n - 1] = (alpha - h * zPrev) * inv;
+  }
+  Vec<D> xn = x[n - 1];
+  double zn = z[n - 1];
   for (int i = n - 2; i >= 0; --i) {
-    x[i] = dp[i] - cp[i] * x[i + 1];
-    z[i] = z[i] - cp[i] * z[i + 1];
+    x[i] = xn = x[i] - cp[i] * xn;
+    z[i] = zn = z[i] - cp[i] * zn;
   }
   const Vec<D> factor = (x[0] + (beta / gamma) * x[n - 1]) / (1.0 + z[0] + (beta / gamma) * z[n - 1]);
-  for (int i = 0; i < n; ++i) x[i] -= z[i] * factor;
+  for (int i = 0; i < n; ++i) m[i] = x[i] - z[i] * factor;
   if (out == nullptr) return;
-  for (int i = 0; i < n; ++i) writeSegment(out, i, k[i], k[(i + 1) % n], delta[i], x[i], x[(i + 1) % n]);
+  for (int i = 0; i + 1 < n; ++i) writeSegment(out, i, k[i], k[i + 1], delta[i], m[i], m[i + 1]);
+  writeSegment(out, n - 1, k[n - 1], k[0], delta[n - 1], m[n - 1], m[0]);
   out[3 * n] = k[0];
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <string>
 
@@ -120,14 +121,41 @@ Status parameterIntervalsInto(std::span<const Vec<D>> points, Parameterization p
   const int m = static_cast<int>(points.size());
   const int n = closed ? m : m - 1;  // Number of intervals.
   if (n < 1) return Error{"at least 2 points are needed"};
-  Box<D> box;
-  for (const auto& q : points) box.add(q);
-  const double eps = kFitCoincidentRelative * box.extent();
   auto next = [&](int i) { return (i + 1) % m; };
   auto coincidentError = [](int i, bool closing) {
     if (closing) return Error{"points " + std::to_string(i) + " and 0 coincide (a closed curve lists each knot once)"};
     return Error{"points " + std::to_string(i) + " and " + std::to_string(i + 1) + " coincide"};
   };
+  if (p == Parameterization::Chordal || p == Parameterization::Centripetal) {
+    // The hot path of large fits: chords, bounds and the shortest chord in one pass without modulo or calls;
+    // the coincidence check afterwards (a second pass only on failure, for the first offending index).
+    delta.resize(n);
+    const bool root = p == Parameterization::Centripetal;
+    Vec<D> lo = points[0], hi = points[0];
+    double shortest = std::numeric_limits<double>::infinity();
+    for (int i = 0; i + 1 < m; ++i) {
+      const Vec<D> q = points[i + 1];
+      const double d = glm::length(q - points[i]);
+      shortest = std::min(shortest, d);
+      lo = glm::min(lo, q);
+      hi = glm::max(hi, q);
+      delta[i] = d;
+    }
+    if (closed) {
+      delta[n - 1] = glm::length(points[0] - points[m - 1]);
+      shortest = std::min(shortest, delta[n - 1]);
+    }
+    const double eps = kFitCoincidentRelative * glm::length(hi - lo);
+    if (!(shortest > eps))
+      for (int i = 0; i < n; ++i)
+        if (!(delta[i] > eps)) return coincidentError(i, closed && i == n - 1);
+    if (root)
+      for (double& d : delta) d = std::sqrt(d);
+    return Ok{};
+  }
+  Box<D> box;
+  for (const auto& q : points) box.add(q);
+  const double eps = kFitCoincidentRelative * box.extent();
   if (p == Parameterization::Foley || p == Parameterization::Affine) {
     for (int i = 0; i < n; ++i)
       if (glm::length(points[next(i)] - points[i]) <= eps) return coincidentError(i, closed && i == n - 1);
@@ -135,16 +163,6 @@ Status parameterIntervalsInto(std::span<const Vec<D>> points, Parameterization p
   delta.resize(n);
   if (p == Parameterization::Uniform) {
     std::fill(delta.begin(), delta.end(), 1.0);
-    return Ok{};
-  }
-  if (p == Parameterization::Chordal || p == Parameterization::Centripetal) {
-    // The hot path of large fits: one pass that also checks coincidence.
-    const bool root = p == Parameterization::Centripetal;
-    for (int i = 0; i < n; ++i) {
-      const double d = glm::length(points[next(i)] - points[i]);
-      if (d <= eps) return coincidentError(i, closed && i == n - 1);
-      delta[i] = root ? std::sqrt(d) : d;
-    }
     return Ok{};
   }
   if (p == Parameterization::Foley) {
