@@ -201,7 +201,11 @@ Result<typename IncrementalSpline<D>::Update> IncrementalSpline<D>::moveKnot(int
     if (inRange(i)) delta_[validDelta(i)] = parameterInterval<D>(k_, param_, closed_, validDelta(i));
 
   // Rows whose coefficients changed: j - 1 ... j + 1 for the moved knot, plus those of the changed intervals.
-  const int rowsLo = std::min(j - 1, firstDelta), rowsHi = std::max(j + 1, lastDelta + 1);
+  int rowsLo = std::min(j - 1, firstDelta), rowsHi = std::max(j + 1, lastDelta + 1);
+  // An open curve's end rows read three knots and two intervals (Bessel, not-a-knot): rows 0 and n change
+  // whenever k_0 ... k_2 / k_{n-2} ... k_n or their intervals do.
+  if (!closed_ && rowsLo <= 2) rowsLo = 0;
+  if (!closed_ && rowsHi >= n - 2) rowsHi = n;
   const bool parabola =
       n == 2 && start_.condition == EndCondition::NotAKnot && end_.condition == EndCondition::NotAKnot;
   if (!closed_ && !parabola) return moveOpen(std::max(rowsLo, 0), std::min(rowsHi, n));

@@ -46,7 +46,9 @@ void checkAgainstFullSolve(Parameterization p, bool closed, double decades, EndC
   double worst = 0;
   int maxRows = 0;
   for (int move = 0; move < 40; ++move) {
-    const int j = move < 4 ? (move < 2 ? move : m - 1 - (move - 2)) : pick(rng);  // Ends first.
+    // The knots next to the ends first (the end rows of Bessel and not-a-knot read three knots), then random.
+    const int nearEnds[] = {2, m - 3, 0, 1, 3, m - 1, m - 2, m - 4};
+    const int j = move < 8 ? (closed ? (nearEnds[move] + m / 2) % m : nearEnds[move]) : pick(rng);
     const double step = 1e-2 * glm::length(pts[(j + 1) % m] - pts[j]);
     const Vec2 to = pts[j] + step * Vec2(nudge(rng), nudge(rng));
     auto up = inc->moveKnot(j, to);
