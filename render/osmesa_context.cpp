@@ -1,6 +1,9 @@
 // OsMesaContext. This file includes OSMesa's header, which pulls in the system <GL/gl.h>: it must call
 // no gl* function itself (libOSMesa and libGL both export them); GL calls go through gl_loader.
+// libOSMesa is opened with dlopen on first use rather than linked: it pulls in LLVM, whose loading costs
+// ~0.1 s of every process start, and the headless verbs other than `render` never need it.
 #include <GL/osmesa.h>
+#include <dlfcn.h>
 
 #include <string>
 
@@ -11,8 +14,45 @@ namespace continuum::render {
 
 namespace {
 
+/// The OSMesa entry points this file uses, resolved from the library at run time.
+struct OsMesaApi {
+  decltype(&OSMesaCreateContextAttribs) createContextAttribs = nullptr;
+  decltype(&OSMesaMakeCurrent) makeCurrent = nullptr;
+  decltype(&OSMesaDestroyContext) destroyContext = nullptr;
+  decltype(&OSMesaGetProcAddress) getProcAddress = nullptr;
+  std::string error;
+};
+
+template <class F>
+void resolve(void* library, const char* name, F& out, std::string& error) {
+  out = reinterpret_cast<F>(dlsym(library, name));
+  if (out == nullptr && error.empty()) error = std::string("libOSMesa lacks ") + name;
+}
+
+const OsMesaApi& osmesa() {
+  static const OsMesaApi api = [] {
+    OsMesaApi a;
+    void* library = nullptr;
+    for (const char* name : {"libOSMesa.so.8", "libOSMesa.so"}) {
+      library = dlopen(name, RTLD_NOW | RTLD_LOCAL);
+      if (library != nullptr) break;
+    }
+    if (library == nullptr) {
+      const char* why = dlerror();
+      a.error = std::string("cannot load libOSMesa (Debian: libosmesa6): ") + (why ? why : "not found");
+      return a;
+    }
+    resolve(library, "OSMesaCreateContextAttribs", a.createContextAttribs, a.error);
+    resolve(library, "OSMesaMakeCurrent", a.makeCurrent, a.error);
+    resolve(library, "OSMesaDestroyContext", a.destroyContext, a.error);
+    resolve(library, "OSMesaGetProcAddress", a.getProcAddress, a.error);
+    return a;  // The library stays loaded for the life of the process.
+  }();
+  return api;
+}
+
 GlProc osmesaProc(const char* name) {
-  return reinterpret_cast<GlProc>(OSMesaGetProcAddress(name));
+  return reinterpret_cast<GlProc>(osmesa().getProcAddress(name));
 }
 
 }  // namespace
@@ -35,7 +75,8 @@ core::Result<std::unique_ptr<OsMesaContext>> OsMesaContext::create(Size size) {
                             OSMESA_CONTEXT_MINOR_VERSION,
                             3,
                             0};
-  OSMesaContext context = OSMesaCreateContextAttribs(attributes, nullptr);
+  if (!osmesa().error.empty()) return core::Error{osmesa().error};
+  OSMesaContext context = osmesa().createContextAttribs(attributes, nullptr);
   if (context == nullptr) return core::Error{"OSMesa could not create an OpenGL 3.3 core context"};
   std::unique_ptr<OsMesaContext> result(new OsMesaContext(context, size));
   if (auto current = result->makeCurrent(); !current) return current.error();
@@ -46,11 +87,11 @@ OsMesaContext::OsMesaContext(osmesa_context* context, Size size)
     : context_(context), size_(size), buffer_(static_cast<std::size_t>(size.width) * size.height * 4, 0) {}
 
 OsMesaContext::~OsMesaContext() {
-  if (context_ != nullptr) OSMesaDestroyContext(context_);
+  if (context_ != nullptr) osmesa().destroyContext(context_);
 }
 
 core::Status OsMesaContext::makeCurrent() {
-  if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, size_.width, size_.height)) {
+  if (!osmesa().makeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, size_.width, size_.height)) {
     return core::Error{"OSMesa could not make its context current on a " + std::to_string(size_.width) + "x" +
                        std::to_string(size_.height) + " buffer"};
   }

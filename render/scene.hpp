@@ -1,5 +1,5 @@
 // The plain scene the renderer draws: arrays of curves, polylines, glyphs, combs and a grid, in world units,
-// built by a pure function from document + view + style (render/scene_builder.hpp) and consumed by the
+// built by a pure function from document + view + style (app/scene_builder.hpp) and consumed by the
 // Renderer (render/renderer.hpp). The renderer never sees the document or ImGui state; the scene never
 // holds GL objects. Includes no GL header.
 #pragma once
@@ -17,7 +17,8 @@ struct Rgba {
   bool operator==(const Rgba&) const = default;
 };
 
-/// "#rrggbb" -> colour (alpha 1); black for anything else.
+/// "#rrggbb" -> colour (alpha 1), "#rrggbbaa" -> colour with alpha (hex digits of either case); opaque
+/// black for anything else, including a null pointer.
 Rgba parseHexColour(const char* hex);
 
 /// A piecewise cubic Bezier stroke: points b_0 ... b_{3n} in world units (closed: b_{3n} == b_0). The
@@ -47,8 +48,8 @@ struct Glyph {
   float sizePx = 9.0f;  ///< Diameter-like size in pixels.
   Rgba fill{1.0f, 1.0f, 1.0f, 1.0f};
   Rgba outline{0.1f, 0.1f, 0.1f, 1.0f};
-  bool selected = false;  ///< Drawn with a selection halo.
-  bool hovered = false;   ///< Drawn with a hover halo.
+  bool selected = false;  ///< Drawn with a solid ring in Scene::selection around the shape.
+  bool hovered = false;   ///< Drawn with a soft ring in Scene::hover (outside the selection ring if both).
 };
 
 /// Straight segments from a to b (comb teeth, joint ticks) in world units, all of one width and colour.
@@ -71,7 +72,9 @@ struct Grid {
 /// Everything one frame draws, in this order: background, grid, comb teeth and envelopes, control
 /// polygons and handle lines, curves, glyphs.
 struct Scene {
-  Rgba background{1.0f, 1.0f, 1.0f, 1.0f};
+  Rgba background{1.0f, 1.0f, 1.0f, 1.0f};    ///< Fills the View's canvas (not the rest of the framebuffer).
+  Rgba selection{0.09f, 0.09f, 0.11f, 1.0f};  ///< Ring around selected glyphs.
+  Rgba hover{1.0f, 0.74f, 0.0f, 0.8f};        ///< Ring around the hovered glyph.
   Grid grid;
   std::vector<SegmentSet> combTeeth;
   std::vector<Polyline> polylines;  ///< Comb envelopes, control polygons, handle lines (under the curves).

@@ -31,6 +31,8 @@ if(CONTINUUM_BUILD_APP)
   set_tests_properties(fit_matches_scipy PROPERTIES LABELS "cli;scipy" SKIP_RETURN_CODE 77)
 
   add_subdirectory(gl)
+  add_subdirectory(image)
+  add_subdirectory(render)
 endif()
 
 if(CONTINUUM_BUILD_BENCHMARKS)

@@ -1,0 +1,35 @@
+#version 330 core
+// Knot and handle glyphs: one instance per glyph, a screen-aligned quad around its centre drawn as a
+// 4-vertex triangle strip; glyph.frag.glsl shades the shape from a signed distance. Attributes match the
+// instance layout in render/renderer.cpp.
+
+layout(location = 0) in vec2 aCentre;   // Framebuffer pixels, y down.
+layout(location = 1) in float aRadius;  // Pixels: half the glyph's size.
+layout(location = 2) in vec4 aFill;     // Straight alpha.
+layout(location = 3) in vec4 aOutline;  // Straight alpha.
+layout(location = 4) in uint aFlags;    // Bits 0-7: shape (render::GlyphShape); bit 8 selected; bit 9 hovered.
+
+uniform vec2 uFramebufferSize;  // Pixels.
+uniform float uPixelRatio;      // Framebuffer pixels per screen coordinate.
+
+out vec2 vLocal;  // Pixels from the centre, y up.
+flat out float vRadius;
+flat out vec4 vFill;
+flat out vec4 vOutline;
+flat out uint vFlags;
+
+const vec2 kCorners[4] = vec2[4](vec2(-1.0, -1.0), vec2(1.0, -1.0), vec2(-1.0, 1.0), vec2(1.0, 1.0));
+
+void main() {
+  // The largest shape (the triangle) reaches 1.3 r; the outer halo 7 px beyond it; 1 px of fringe.
+  float extent = 1.3 * aRadius + 7.0 * uPixelRatio + 1.0;
+  vec2 corner = kCorners[gl_VertexID];
+  vec2 position = aCentre + corner * extent;
+  vLocal = vec2(corner.x, -corner.y) * extent;
+  vRadius = aRadius;
+  vFill = aFill;
+  vOutline = aOutline;
+  vFlags = aFlags;
+  vec2 ndc = vec2(position.x / uFramebufferSize.x * 2.0 - 1.0, 1.0 - position.y / uFramebufferSize.y * 2.0);
+  gl_Position = vec4(ndc, 0.0, 1.0);
+}
