@@ -26,10 +26,12 @@ add_library(continuum_editor STATIC
   keys.cpp
   offscreen.cpp
   options.cpp
+  render_verb.cpp
+  scene_builder.cpp
   ui_style.cpp
   window.cpp)
 target_link_libraries(continuum_editor
-  PUBLIC continuum_render continuum_core continuum_imgui_opengl3 PkgConfig::IMGUI glfw
+  PUBLIC continuum_render continuum_cli continuum_core continuum_imgui_opengl3 PkgConfig::IMGUI glfw
   PRIVATE continuum_warnings)
 
 add_executable(continuum main.cpp)

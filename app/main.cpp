@@ -7,11 +7,14 @@
 #include "app/cli/cli.hpp"
 #include "app/offscreen.hpp"
 #include "app/options.hpp"
+#include "app/render_verb.hpp"
 #include "app/window.hpp"
 
 int main(int argc, char** argv) {
   using namespace continuum;
   const std::vector<std::string> args(argv + 1, argv + argc);
+  if (!args.empty() && args.front() == "render")  // The one verb that needs GL (offscreen, never a window).
+    return app::runRenderVerb({args.begin() + 1, args.end()}, std::cin, std::cout, std::cerr);
   if (!args.empty() && cli::isVerb(args.front())) return cli::runVerb(args, std::cin, std::cout, std::cerr);
 
   auto options = app::parseEditorOptions(args);

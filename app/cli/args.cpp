@@ -25,8 +25,11 @@ core::Result<ParsedArgs> parseArgs(const std::vector<std::string>& args, const s
       parsed.positional.push_back(a);
       continue;
     }
-    if (a.rfind("--", 0) != 0) return core::Error{"unknown option " + a};
-    std::string name = a.substr(2);
+    // A one-letter option `-x` is accepted when the verb knows `x` (e.g. render's `-o OUT.png`).
+    const bool shortForm = a.rfind("--", 0) != 0;
+    if (shortForm && (a.size() != 2 || (!valued.count(a.substr(1)) && !switches.count(a.substr(1)))))
+      return core::Error{"unknown option " + a};
+    std::string name = a.substr(shortForm ? 1 : 2);
     std::optional<std::string> inlineValue;
     if (auto eq = name.find('='); eq != std::string::npos) {
       inlineValue = name.substr(eq + 1);
@@ -38,7 +41,7 @@ core::Result<ParsedArgs> parseArgs(const std::vector<std::string>& args, const s
       } else if (i + 1 < args.size()) {
         parsed.values[name] = args[++i];  // The value may begin with '-'.
       } else {
-        return core::Error{"option --" + name + " needs a value"};
+        return core::Error{"option " + a + " needs a value"};
       }
     } else if (switches.count(name)) {
       if (inlineValue) return core::Error{"option --" + name + " takes no value"};

@@ -1,0 +1,172 @@
+#include "app/render_verb.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+#include "app/cli/args.hpp"
+#include "app/cli/verbs.hpp"
+#include "app/scene_builder.hpp"
+#include "core/io/document_io.hpp"
+#include "render/context.hpp"
+#include "render/image.hpp"
+#include "render/renderer.hpp"
+
+namespace continuum::app {
+namespace {
+
+constexpr const char* kRenderUsage =
+    "usage: continuum render [INPUT|-] -o OUT.png [options]\n"
+    "\n"
+    "Draws INPUT (a document, a fit input or a spline; '-' or no INPUT reads stdin) offscreen and writes an 8-bit RGB PNG.\n"
+    "By default only the curves: dark strokes on an opaque white background.\n"
+    "  -o, --output OUT.png   the picture to write (replaced atomically)\n"
+    "  --size WxH             pixels (default 1200x800)\n"
+    "  --view x0,y0,x1,y1     world rectangle; one scale for x and y, the rectangle enlarged about its centre\n"
+    "                         along one axis when aspect ratios differ. Default: the bounds of everything drawn\n"
+    "                         plus a 5 % margin, centred. Pixel column c covers x in [x0 + c (x1-x0)/W, ...].\n"
+    "  --stroke-width PX      curve width in pixels (default 2)\n"
+    "  --grid --knots --polygon --comb   layers: grid and axes, knot glyphs by mode, control polygon and\n"
+    "                         handles, curvature combs\n"
+    "  --comb-scale S         comb scale in world units^2 (default auto: longest tooth 15 % of the extent)\n"
+    "  --editor-style         draw as the editor's canvas does (the document's colours, widths, combs, knots,\n"
+    "                         handles, grid, and its stored view unless --view is given)\n"
+    "Exit codes: 0 success, 2 usage or input error, 1 no GL context or unwritable output.\n";
+
+core::Result<render::Size> parseSize(const std::string& text) {
+  const auto x = text.find('x');
+  if (x == std::string::npos) return core::Error{"--size wants WxH, e.g. 1200x800, not '" + text + "'"};
+  const auto w = cli::parseNumber(text.substr(0, x)), h = cli::parseNumber(text.substr(x + 1));
+  if (!w || !h || *w < 1 || *h < 1 || *w > 16384 || *h > 16384 || *w != std::floor(*w) || *h != std::floor(*h))
+    return core::Error{"--size wants whole numbers from 1 to 16384 as WxH, not '" + text + "'"};
+  return render::Size{static_cast<int>(*w), static_cast<int>(*h)};
+}
+
+core::Result<core::Box<2>> parseView(const std::string& text) {
+  std::vector<double> v;
+  size_t start = 0;
+  while (start <= text.size()) {
+    const size_t comma = text.find(',', start);
+    const auto number =
+        cli::parseNumber(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    if (!number) return core::Error{"--view wants four finite numbers x0,y0,x1,y1, not '" + text + "'"};
+    v.push_back(*number);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  if (v.size() != 4) return core::Error{"--view wants four numbers x0,y0,x1,y1, not '" + text + "'"};
+  for (double x : v)
+    if (std::abs(x) > 1e15) return core::Error{"--view numbers must lie within +-1e15, not '" + text + "'"};
+  if (!(v[0] < v[2]) || !(v[1] < v[3])) return core::Error{"--view needs x0 < x1 and y0 < y1, not '" + text + "'"};
+  core::Box<2> box;
+  box.add(core::Vec2(v[0], v[1]));
+  box.add(core::Vec2(v[2], v[3]));
+  return box;
+}
+
+/// The bounds of everything drawn plus a margin of 5 % of the larger side on every side.
+core::Box<2> withMargin(core::Box<2> box) {
+  const core::Vec2 size = box.hi - box.lo;
+  const double margin = 0.05 * std::max(size.x, size.y);
+  box.lo -= core::Vec2(margin);
+  box.hi += core::Vec2(margin);
+  return box;
+}
+
+}  // namespace
+
+int runRenderVerb(const std::vector<std::string>& args, std::istream& in, std::ostream& out, std::ostream& err) {
+  auto parsed = cli::parseArgs(args, {"o", "output", "size", "view", "stroke-width", "comb-scale"},
+                               {"grid", "knots", "polygon", "comb", "editor-style"});
+  auto fail = [&](const std::string& message, int code) {
+    err << "render: " << message << "\n";
+    return code;
+  };
+  if (!parsed) return fail(parsed.error().message, 2);
+  if (parsed->help) {
+    out << kRenderUsage;
+    return 0;
+  }
+  if (parsed->positional.size() > 1)
+    return fail("expected one INPUT file, got " + std::to_string(parsed->positional.size()), 2);
+  auto output = parsed->value("o");
+  if (!output) output = parsed->value("output");
+  if (!output || output->empty()) return fail("-o OUT.png is required", 2);
+
+  SceneOptions options;
+  options.grid = parsed->flag("grid");
+  options.knots = parsed->flag("knots");
+  options.polygon = parsed->flag("polygon");
+  options.comb = parsed->flag("comb");
+  options.editorStyle = parsed->flag("editor-style");
+  render::Size size{1200, 800};
+  if (auto s = parsed->value("size")) {
+    auto r = parseSize(*s);
+    if (!r) return fail(r.error().message, 2);
+    size = *r;
+  }
+  if (auto w = parsed->value("stroke-width")) {
+    auto v = cli::parseNumber(*w);
+    if (!v || !(*v > 0) || *v > 1000)
+      return fail("--stroke-width wants a width in pixels in (0, 1000], not '" + *w + "'", 2);
+    options.strokeWidthPx = static_cast<float>(*v);
+  }
+  if (auto c = parsed->value("comb-scale")) {
+    auto v = cli::parseNumber(*c);
+    if (!v || !(*v > 0)) return fail("--comb-scale wants a positive number (world units^2), not '" + *c + "'", 2);
+    options.combScale = *v;
+  }
+  std::optional<core::Box<2>> view;
+  if (auto v = parsed->value("view")) {
+    auto r = parseView(*v);
+    if (!r) return fail(r.error().message, 2);
+    view = *r;
+  }
+
+  auto text = cli::readInput(parsed->positional.empty() ? "" : parsed->positional[0], in);
+  if (!text) return fail(text.error().message, 2);
+  auto opened = core::openInput(*text);
+  if (!opened) return fail(opened.error().message, 2);
+  const core::Document& doc = opened->document;
+  const render::Scene scene = buildScene(doc, options);
+
+  core::Box<2> world;
+  if (view) {
+    world = *view;
+  } else if (options.editorStyle && opened->kind == core::InputKind::Document) {
+    world.add(core::Vec2(doc.view.x0, doc.view.y0));
+    world.add(core::Vec2(doc.view.x1, doc.view.y1));
+  } else {
+    world = withMargin(sceneBounds(scene));
+    if (world.empty()) {
+      world.add(core::Vec2(doc.view.x0, doc.view.y0));
+      world.add(core::Vec2(doc.view.x1, doc.view.y1));
+    }
+  }
+  const render::ScreenRect canvas{0.0, 0.0, static_cast<double>(size.width), static_cast<double>(size.height)};
+  const render::View v = render::View::fitting(world, canvas);
+  if (view) {
+    // The View clamps its scale so zooming can never lose all precision; a --view beyond that range would
+    // silently show another rectangle than asked for.
+    const double scale = std::min(size.width / (view->hi.x - view->lo.x), size.height / (view->hi.y - view->lo.y));
+    if (scale < render::View::kMinScale || scale > render::View::kMaxScale) {
+      char message[200];
+      std::snprintf(message, sizeof message, "--view maps %g pixels to a world unit; the renderer supports %g to %g",
+                    scale, render::View::kMinScale, render::View::kMaxScale);
+      return fail(message, 2);
+    }
+  }
+
+  auto context = render::OsMesaContext::create(size);
+  if (!context) return fail("no offscreen GL context: " + context.error().message, 1);
+  auto renderer = render::Renderer::create();
+  if (!renderer) return fail("cannot set up the renderer: " + renderer.error().message, 1);
+  (*renderer)->draw(scene, v, size);
+  (*context)->present();
+  const render::Image image = render::readFramebuffer(size);
+  if (auto st = render::writePng(image, *output); !st) return fail(st.error().message, 1);
+  return 0;
+}
+
+}  // namespace continuum::app
