@@ -19,7 +19,8 @@ namespace {
 constexpr const char* kRenderUsage =
     "usage: continuum render [INPUT|-] -o OUT.png [options]\n"
     "\n"
-    "Draws INPUT (a document, a fit input or a spline; '-' or no INPUT reads stdin) offscreen and writes an 8-bit RGB PNG.\n"
+    "Draws INPUT (a document, a fit input or a spline; '-' or no INPUT reads stdin) offscreen and writes an 8-bit RGB "
+    "PNG.\n"
     "By default only the curves: dark strokes on an opaque white background.\n"
     "  -o, --output OUT.png   the picture to write (replaced atomically)\n"
     "  --size WxH             pixels (default 1200x800)\n"
