@@ -31,6 +31,7 @@ constexpr const char* kRenderUsage =
     "  --grid --knots --polygon --comb   layers: grid and axes, knot glyphs by mode, control polygon and\n"
     "                         handles, curvature combs\n"
     "  --comb-scale S         comb scale in world units^2 (default auto: longest tooth 15 % of the extent)\n"
+    "  --select ID,...        draw these knots (ids) selected; --hover ID draws one hovered (screenshot tests)\n"
     "  --editor-style         draw as the editor's canvas does (the document's colours, widths, combs, knots,\n"
     "                         handles, grid, and its stored view unless --view is given)\n"
     "Exit codes: 0 success, 2 usage or input error, 1 no GL context or unwritable output.\n";
@@ -78,7 +79,7 @@ core::Box<2> withMargin(core::Box<2> box) {
 }  // namespace
 
 int runRenderVerb(const std::vector<std::string>& args, std::istream& in, std::ostream& out, std::ostream& err) {
-  auto parsed = cli::parseArgs(args, {"o", "output", "size", "view", "stroke-width", "comb-scale"},
+  auto parsed = cli::parseArgs(args, {"o", "output", "size", "view", "stroke-width", "comb-scale", "select", "hover"},
                                {"grid", "knots", "polygon", "comb", "editor-style"});
   auto fail = [&](const std::string& message, int code) {
     err << "render: " << message << "\n";
@@ -117,6 +118,25 @@ int runRenderVerb(const std::vector<std::string>& args, std::istream& in, std::o
     auto v = cli::parseNumber(*c);
     if (!v || !(*v > 0)) return fail("--comb-scale wants a positive number (world units^2), not '" + *c + "'", 2);
     options.combScale = *v;
+  }
+  if (auto sel = parsed->value("select")) {
+    size_t start = 0;
+    while (start <= sel->size()) {
+      const size_t comma = sel->find(',', start);
+      const std::string item = sel->substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+      const auto id = cli::parseNumber(item);
+      if (!id || *id < 1 || *id != std::floor(*id) || *id > 1e15)
+        return fail("--select wants knot ids (positive integers) separated by commas, not '" + *sel + "'", 2);
+      options.selected.insert(static_cast<std::int64_t>(*id));
+      if (comma == std::string::npos) break;
+      start = comma + 1;
+    }
+  }
+  if (auto h = parsed->value("hover")) {
+    const auto id = cli::parseNumber(*h);
+    if (!id || *id < 1 || *id != std::floor(*id) || *id > 1e15)
+      return fail("--hover wants a knot id (a positive integer), not '" + *h + "'", 2);
+    options.hovered = static_cast<std::int64_t>(*id);
   }
   std::optional<core::Box<2>> view;
   if (auto v = parsed->value("view")) {

@@ -195,6 +195,14 @@ TEST(RenderGolden, KnotsAndPolygon) {
       {"knots_polygon", lecture(), {"--knots", "--polygon", "--size", "480x360", "--view", "-1.5,-1.25,1.5,1"}});
 }
 
+// Selection and hover states: knots 3 and 5 selected (dark ring), knot 4 hovered (gold ring).
+TEST(RenderGolden, SelectionAndHover) {
+  expectMatchesGolden({"selection",
+                       dataDir() + "/modes.continuum.json",
+                       {"--knots", "--polygon", "--select", "3,5", "--hover", "4", "--size", "480x160", "--view",
+                        "-0.25,-0.6,4.25,0.9"}});
+}
+
 // The parabola over the grid and the axes (x axis at row 240, y axis at column 240).
 TEST(RenderGolden, Grid) {
   expectMatchesGolden(
