@@ -13,6 +13,8 @@ add_test(NAME render_pixels COMMAND render_tests --gtest_filter=Gl*)
 set_tests_properties(render_pixels PROPERTIES LABELS "render;gl" SKIP_RETURN_CODE 77 TIMEOUT 600)
 
 # The ImGui side of the comparison uses the editor's ImGui with its glad-compiled OpenGL 3 backend.
-add_executable(render_bench render_bench.cpp test_scenes.cpp)
-target_link_libraries(render_bench PRIVATE continuum_editor continuum_render continuum_core continuum_warnings)
-target_compile_definitions(render_bench PRIVATE CONTINUUM_RENDER_OUTPUT_DIR="${CONTINUUM_RENDER_OUTPUT_DIR}")
+if(CONTINUUM_BUILD_BENCHMARKS)
+  add_executable(render_bench render_bench.cpp test_scenes.cpp)
+  target_link_libraries(render_bench PRIVATE continuum_editor continuum_render continuum_core continuum_warnings)
+  target_compile_definitions(render_bench PRIVATE CONTINUUM_RENDER_OUTPUT_DIR="${CONTINUUM_RENDER_OUTPUT_DIR}")
+endif()

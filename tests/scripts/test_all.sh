@@ -22,7 +22,8 @@ step "layering: core/ includes no graphics headers"
 bash tests/scripts/check_core_includes.sh core
 
 step "release build"
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+# Benchmarks are built on demand (cmake --build build --target core_bench render_bench), not by the suite.
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DCONTINUUM_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build build -j"$jobs"
 
 step "tests"
