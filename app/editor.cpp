@@ -9,6 +9,7 @@
 
 #include <imgui.h>
 
+#include "app/scene_builder.hpp"
 #include "core/bezier.hpp"
 #include "core/io/document_io.hpp"
 #include "core/spline.hpp"
@@ -21,18 +22,12 @@ ImU32 toImU32(render::Rgb c, float alpha = 1.0f) {
   return IM_COL32(c[0], c[1], c[2], static_cast<int>(std::lround(alpha * 255.0f)));
 }
 
+ImU32 toImU32(render::Rgba c) {
+  return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, c.a));
+}
+
 ImVec4 toImVec4(render::Rgb c) {
   return ImVec4(c[0] / 255.0f, c[1] / 255.0f, c[2] / 255.0f, 1.0f);
-}
-
-render::Rgb mix(render::Rgb a, render::Rgb b, double t) {
-  render::Rgb out{};
-  for (int i = 0; i < 3; ++i) out[i] = static_cast<std::uint8_t>(std::lround(a[i] + (b[i] - a[i]) * t));
-  return out;
-}
-
-ImVec2 toImVec2(core::Vec2 p) {
-  return ImVec2(static_cast<float>(p.x), static_cast<float>(p.y));
 }
 
 core::Box<2> toBox(const core::WorldRect& r) {
@@ -66,91 +61,55 @@ std::string fitText(const std::string& text, float width) {
   return {};
 }
 
-// ---- Knot glyphs: one shape and colour per mode (UX.md), with a dark outline for contrast. ----
-
-struct ModeStyle {
-  const char* label;  // The maths' name, then the designer's word.
-  render::Rgb fill;
-};
-
-const char* modeSymbol(core::KnotMode mode) {
-  switch (mode) {
-    case core::KnotMode::C0:
-      return "C\u2070";
-    case core::KnotMode::G1:
-      return "G\u00b9";
-    case core::KnotMode::C1:
-      return "C\u00b9";
-    case core::KnotMode::G2:
-      return "G\u00b2";
-    case core::KnotMode::C2:
-      return "C\u00b2";
-  }
-  return "?";
-}
-
-ModeStyle modeStyle(core::KnotMode mode) {
-  switch (mode) {
-    case core::KnotMode::C0:
-      return {"C\u2070 corner", {232, 89, 12}};
-    case core::KnotMode::G1:
-      return {"G\u00b9 smooth", {12, 140, 110}};
-    case core::KnotMode::C1:
-      return {"C\u00b9 symmetric", {28, 110, 214}};
-    case core::KnotMode::G2:
-      return {"G\u00b2", {150, 50, 180}};
-    case core::KnotMode::C2:
-      return {"C\u00b2 auto", {30, 140, 50}};
-  }
-  return {"?", {0, 0, 0}};
-}
-
-constexpr render::Rgb kGlyphOutline{20, 20, 20};
-
-void drawKnotGlyph(ImDrawList& list, ImVec2 c, core::KnotMode mode, float r) {
-  const ImU32 fill = toImU32(modeStyle(mode).fill);
-  const ImU32 outline = toImU32(kGlyphOutline);
-  switch (mode) {
-    case core::KnotMode::C0: {  // Square: a corner.
-      const float h = 0.85f * r;
+// A knot glyph as a small panel icon (legend, knot table), centred at `c` (screen pixels), `size` pixels
+// across as render::Glyph::sizePx: the shapes of assets/shaders/glyph.frag.glsl in the colours of
+// app::modeStyle, drawn with ImGui primitives. The canvas's glyphs are the renderer's; only these are ImGui's.
+void drawModeIcon(ImDrawList& list, ImVec2 c, core::KnotMode mode, float size) {
+  const ModeStyle style = modeStyle(mode);
+  const ImU32 fill = toImU32(style.fill);
+  const ImU32 outline = toImU32(kKnotGlyphOutline);
+  const float r = 0.5f * size;
+  switch (style.shape) {
+    case render::GlyphShape::Square: {
+      const float h = 0.82f * r;
       list.AddRectFilled(ImVec2(c.x - h, c.y - h), ImVec2(c.x + h, c.y + h), fill);
       list.AddRect(ImVec2(c.x - h, c.y - h), ImVec2(c.x + h, c.y + h), outline);
       break;
     }
-    case core::KnotMode::G1: {  // Diamond.
-      const float d = 1.15f * r;
+    case render::GlyphShape::Diamond: {
+      const float d = 1.2f * r;
       const ImVec2 a(c.x, c.y - d), b(c.x + d, c.y), e(c.x, c.y + d), f(c.x - d, c.y);
       list.AddQuadFilled(a, b, e, f, fill);
       list.AddQuad(a, b, e, f, outline);
       break;
     }
-    case core::KnotMode::C1:  // Filled circle.
-      list.AddCircleFilled(c, r, fill, 16);
-      list.AddCircle(c, r, outline, 16);
-      break;
-    case core::KnotMode::G2: {  // Triangle.
-      const float d = 1.2f * r;
-      const ImVec2 a(c.x, c.y - d), b(c.x + 0.87f * d, c.y + 0.5f * d), e(c.x - 0.87f * d, c.y + 0.5f * d);
+    case render::GlyphShape::Triangle: {  // Circumradius 1.3 r about the centroid, one vertex up.
+      const float d = 1.3f * r;
+      const ImVec2 a(c.x, c.y - d), b(c.x + 0.866f * d, c.y + 0.5f * d), e(c.x - 0.866f * d, c.y + 0.5f * d);
       list.AddTriangleFilled(a, b, e, fill);
       list.AddTriangle(a, b, e, outline);
       break;
     }
-    case core::KnotMode::C2:  // Ring: a circle with a white centre.
-      list.AddCircleFilled(c, r, fill, 16);
-      list.AddCircleFilled(c, 0.4f * r, IM_COL32_WHITE, 12);
-      list.AddCircle(c, r, outline, 16);
+    case render::GlyphShape::Ring:
+      list.AddCircleFilled(c, r, fill, 24);
+      list.AddCircleFilled(c, 0.45f * r, IM_COL32_WHITE, 16);
+      list.AddCircle(c, 0.45f * r, outline, 16);
+      list.AddCircle(c, r, outline, 24);
+      break;
+    case render::GlyphShape::Circle:
+    case render::GlyphShape::HandleDot:
+      list.AddCircleFilled(c, r, fill, 24);
+      list.AddCircle(c, r, outline, 24);
       break;
   }
 }
 
-// Screen-space flattening of one cubic: enough samples that chords stay within a fraction of a pixel.
-int sampleCount(const core::Bezier2& screenPolygon) {
-  double length = 0.0;
-  for (std::size_t i = 1; i < screenPolygon.p.size(); ++i) {
-    const core::Vec2 d = screenPolygon.p[i] - screenPolygon.p[i - 1];
-    length += std::sqrt(d.x * d.x + d.y * d.y);
-  }
-  return std::clamp(static_cast<int>(std::ceil(length / 4.0)), 2, 256);
+// The icon of `mode` as an item one text line square, so it sits in line with the text after it.
+void modeIcon(core::KnotMode mode, float size) {
+  const float h = ImGui::GetTextLineHeight();
+  const ImVec2 at = ImGui::GetCursorScreenPos();
+  drawModeIcon(*ImGui::GetWindowDrawList(), ImVec2(at.x + 0.5f * h, at.y + 0.5f * h), mode, size);
+  ImGui::Dummy(ImVec2(h, h));
 }
 
 }  // namespace
@@ -225,7 +184,11 @@ void Editor::buildFrame() {
   layout_ = computeLayout(io.DisplaySize.x, io.DisplaySize.y, presentation_, metrics_);
   if (!pendingFitAll_) view_.setCanvas(layout_.canvas);
 
-  drawCanvas();
+  SceneOptions sceneOptions;
+  sceneOptions.editorStyle = true;
+  sceneOptions.glyphScale = metrics_.scale;
+  scene_ = buildScene(document_, sceneOptions);
+  drawCanvasOverlay();
   if (!presentation_) {
     drawSidePanel();
     drawStatusBar();
@@ -311,107 +274,16 @@ void Editor::handleKeys() {
   }
 }
 
-void Editor::drawCanvas() {
+void Editor::drawCanvasOverlay() {
+  // The canvas itself (grid, curves, handles, glyphs) is scene_, drawn by render::Renderer before ImGui's
+  // pass; ImGui adds only text over it, behind every window.
+  if (!presentation_) return;
   ImDrawList& list = *ImGui::GetBackgroundDrawList();
   const render::ScreenRect& c = layout_.canvas;
-  const ImVec2 lo(static_cast<float>(c.x), static_cast<float>(c.y));
-  const ImVec2 hi(static_cast<float>(c.x + c.width), static_cast<float>(c.y + c.height));
-  list.PushClipRect(lo, hi, false);
-  list.AddRectFilled(lo, hi, toImU32(colours::kCanvas));
-  drawGrid(list);
-  drawCurves(list);
-  if (presentation_) drawPresentationMessage(list);
+  list.PushClipRect(ImVec2(static_cast<float>(c.x), static_cast<float>(c.y)),
+                    ImVec2(static_cast<float>(c.x + c.width), static_cast<float>(c.y + c.height)), false);
+  drawPresentationMessage(list);
   list.PopClipRect();
-}
-
-void Editor::drawGrid(ImDrawList& list) const {
-  // Two decades of lines, each fading in with its on-screen spacing, so zooming never pops. Lines sit on
-  // pixel centres so that they are one crisp pixel wide.
-  constexpr double kMinSpacing = 8.0;    // px: finer lines are not drawn.
-  constexpr double kFullSpacing = 48.0;  // px: from here on a level has its full colour.
-  const render::ScreenRect& c = layout_.canvas;
-  const core::Box<2> world = view_.visibleWorld();
-  const double fine = std::pow(10.0, std::ceil(std::log10(kMinSpacing / view_.scale())));
-  const auto drawLevel = [&](double step, render::Rgb colour) {
-    const double x0 = std::ceil(world.lo.x / step);
-    const double x1 = std::floor(world.hi.x / step);
-    const double y0 = std::ceil(world.lo.y / step);
-    const double y1 = std::floor(world.hi.y / step);
-    if (x1 - x0 > 4000 || y1 - y0 > 4000) return;
-    const ImU32 col = toImU32(colour);
-    for (double i = x0; i <= x1; ++i) {
-      const float x = static_cast<float>(std::floor(view_.toScreen({i * step, 0.0}).x) + 0.5);
-      list.AddLine(ImVec2(x, static_cast<float>(c.y)), ImVec2(x, static_cast<float>(c.y + c.height)), col);
-    }
-    for (double j = y0; j <= y1; ++j) {
-      const float y = static_cast<float>(std::floor(view_.toScreen({0.0, j * step}).y) + 0.5);
-      list.AddLine(ImVec2(static_cast<float>(c.x), y), ImVec2(static_cast<float>(c.x + c.width), y), col);
-    }
-  };
-  const double t = std::clamp((fine * view_.scale() - kMinSpacing) / (kFullSpacing - kMinSpacing), 0.0, 1.0);
-  drawLevel(fine, mix(colours::kCanvas, colours::kGridMinor, t));
-  drawLevel(10.0 * fine, mix(colours::kGridMinor, colours::kGridMajor, t));
-  // Axes.
-  const ImU32 axis = toImU32(colours::kAxis);
-  const core::Vec2 origin = view_.toScreen({0.0, 0.0});
-  if (origin.x >= c.x && origin.x < c.x + c.width) {
-    const float x = static_cast<float>(std::floor(origin.x) + 0.5);
-    list.AddLine(ImVec2(x, static_cast<float>(c.y)), ImVec2(x, static_cast<float>(c.y + c.height)), axis);
-  }
-  if (origin.y >= c.y && origin.y < c.y + c.height) {
-    const float y = static_cast<float>(std::floor(origin.y) + 0.5);
-    list.AddLine(ImVec2(static_cast<float>(c.x), y), ImVec2(static_cast<float>(c.x + c.width), y), axis);
-  }
-}
-
-void Editor::drawCurves(ImDrawList& list) const {
-  const render::ScreenRect& c = layout_.canvas;
-  std::vector<ImVec2> polyline;
-  for (const core::Curve& curve : document_.curves) {
-    if (curve.knots.size() < 2) continue;
-    const ImU32 colour = toImU32(parseHexColour(curve.style.color).value_or(colours::kDefaultCurve));
-    const float width = static_cast<float>(std::clamp(curve.style.width, 0.5, 64.0));
-    const double pad = width + 2.0;
-    const core::BezierSpline2 spline = core::toSpline(curve);
-    bool culled = false;
-    polyline.clear();
-    const auto flush = [&](ImDrawFlags flags) {
-      if (polyline.size() >= 2)
-        list.AddPolyline(polyline.data(), static_cast<int>(polyline.size()), colour, flags, width);
-      polyline.clear();
-    };
-    for (const core::Bezier2& segment : spline.segments) {
-      core::Bezier2 screen = segment;
-      core::Box<2> box;
-      for (core::Vec2& p : screen.p) {
-        p = view_.toScreen(p);
-        box.add(p);
-      }
-      if (box.hi.x < c.x - pad || box.lo.x > c.x + c.width + pad || box.hi.y < c.y - pad ||
-          box.lo.y > c.y + c.height + pad) {
-        culled = true;
-        flush(ImDrawFlags_None);
-        continue;
-      }
-      const int n = sampleCount(screen);
-      if (polyline.empty()) polyline.push_back(toImVec2(screen.p.front()));
-      for (int i = 1; i <= n; ++i) polyline.push_back(toImVec2(core::evaluate(screen, static_cast<double>(i) / n)));
-    }
-    if (curve.closed && !culled && polyline.size() > 2) {
-      polyline.pop_back();  // The closing segment ends where the first begins.
-      flush(ImDrawFlags_Closed);
-    } else {
-      flush(ImDrawFlags_None);
-    }
-  }
-  const float r = metrics_.knotRadius();
-  for (const core::Curve& curve : document_.curves) {
-    for (const core::Knot& knot : curve.knots) {
-      const core::Vec2 p = view_.toScreen(knot.p);
-      if (p.x < c.x - r || p.x > c.x + c.width + r || p.y < c.y - r || p.y > c.y + c.height + r) continue;
-      drawKnotGlyph(list, toImVec2(p), knot.mode, r);
-    }
-  }
 }
 
 void Editor::drawPresentationMessage(ImDrawList& list) const {
@@ -453,7 +325,8 @@ void Editor::drawSidePanel() {
     ImGui::Separator();
 
     if (ImGui::CollapsingHeader("Knot modes", ImGuiTreeNodeFlags_DefaultOpen)) {
-      const float r = metrics_.knotRadius();
+      // The canvas's palette (app::modeStyle): the same shape and colour per mode, at the canvas's size.
+      const float icon = kKnotGlyphSizePx * metrics_.scale;
       const float h = ImGui::GetTextLineHeight();
       constexpr core::KnotMode kModes[] = {core::KnotMode::C0, core::KnotMode::G1, core::KnotMode::C1,
                                            core::KnotMode::G2, core::KnotMode::C2};
@@ -466,9 +339,7 @@ void Editor::drawSidePanel() {
       int i = 0;
       for (core::KnotMode mode : kModes) {
         if (twoColumns && i++ % 2 == 1) ImGui::SameLine(column);
-        const ImVec2 at = ImGui::GetCursorScreenPos();
-        drawKnotGlyph(*ImGui::GetWindowDrawList(), ImVec2(at.x + h * 0.5f, at.y + h * 0.5f), mode, r);
-        ImGui::Dummy(ImVec2(h, h));
+        modeIcon(mode, icon);
         ImGui::SameLine();
         ImGui::TextUnformatted(modeStyle(mode).label);
       }
@@ -485,8 +356,10 @@ void Editor::drawSidePanel() {
       if (document_.curves.empty()) ImGui::TextDisabled("No curves");
       for (const core::Curve& curve : document_.curves) {
         ImGui::PushID(static_cast<int>(curve.id));
-        const render::Rgb rgb = parseHexColour(curve.style.color).value_or(colours::kDefaultCurve);
-        ImGui::ColorButton("##colour", toImVec4(rgb), ImGuiColorEditFlags_NoTooltip | ImGuiColorEditFlags_NoPicker,
+        // The colour the canvas draws the curve in (render::parseHexColour, as buildScene reads it).
+        const render::Rgba rgba = render::parseHexColour(curve.style.color.c_str());
+        ImGui::ColorButton("##colour", ImVec4(rgba.r, rgba.g, rgba.b, rgba.a),
+                           ImGuiColorEditFlags_NoTooltip | ImGuiColorEditFlags_NoPicker,
                            ImVec2(ImGui::GetFrameHeight() * 0.6f, ImGui::GetFrameHeight() * 0.6f));
         ImGui::SameLine();
         if (document_.curves.size() <= 3) ImGui::SetNextItemOpen(true, ImGuiCond_Once);
@@ -513,7 +386,9 @@ void Editor::drawSidePanel() {
                 ImGui::TableNextColumn();
                 ImGui::Text("%" PRId64, k.id);
                 ImGui::TableNextColumn();
-                ImGui::TextUnformatted(modeSymbol(k.mode));
+                modeIcon(k.mode, 0.8f * kKnotGlyphSizePx * metrics_.scale);
+                ImGui::SameLine();
+                ImGui::TextUnformatted(modeStyle(k.mode).symbol);
                 ImGui::TableNextColumn();
                 ImGui::TextUnformatted(formatNumber(k.p.x).c_str());
                 ImGui::TableNextColumn();

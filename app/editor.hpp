@@ -1,7 +1,8 @@
-// The editor's UI for one frame, shared by the window and the offscreen paths: the canvas (grid, axes,
-// curves, knot glyphs), the side panel (curves and knots), the status bar (the message line) and the help
-// overlay. It reads input only through ImGui's io (mouse, wheel, typed characters) and the key presses
-// queued with keyPressed(), so it never includes GLFW: tests drive it offscreen.
+// The editor's UI for one frame, shared by the window and the offscreen paths: the canvas's scene (grid,
+// axes, curves, handles, knot glyphs; drawn by render::Renderer, see app/editor_frame.hpp), the side panel
+// (legend, curves and knots), the status bar (the message line) and the help overlay, which ImGui draws
+// over the canvas. It reads input only through ImGui's io (mouse, wheel, typed characters) and the key
+// presses queued with keyPressed(), so it never includes GLFW or GL: tests drive it offscreen.
 //
 // Coordinates: ImGui's screen coordinates (pixels, y down) on the canvas; world units (y up) in the
 // document; render::View converts. The canvas takes the mouse only when ImGui does not want it
@@ -17,6 +18,7 @@
 #include "app/options.hpp"
 #include "app/ui_style.hpp"
 #include "core/document.hpp"
+#include "render/scene.hpp"
 #include "render/view.hpp"
 
 struct ImDrawList;
@@ -56,14 +58,17 @@ class Editor {
   /// Queues a key press for the next frame.
   void keyPressed(const KeyPress& press) { pendingKeys_.push_back(press); }
 
-  /// Builds the UI of one frame. Call between ImGui::NewFrame() and ImGui::Render(); io.DisplaySize and
-  /// io.DeltaTime must be set.
+  /// Builds the UI of one frame and the canvas's scene. Call between ImGui::NewFrame() and ImGui::Render();
+  /// io.DisplaySize and io.DeltaTime must be set.
   void buildFrame();
 
   const core::Document& document() const { return document_; }
   const std::string& path() const { return path_; }
   bool imported() const { return imported_; }
   const render::View& view() const { return view_; }
+  /// The canvas of the last frame built (app::buildScene in editor style, glyphs at the UI scale), to be
+  /// drawn through view() before ImGui's pass.
+  const render::Scene& scene() const { return scene_; }
   /// The layout of the last frame built.
   const Layout& layout() const { return layout_; }
   const UiMetrics& metrics() const { return metrics_; }
@@ -80,9 +85,7 @@ class Editor {
   void handleCanvasInput();
   void handleKeys();
   core::Vec2 zoomAnchor() const;
-  void drawCanvas();
-  void drawGrid(ImDrawList& list) const;
-  void drawCurves(ImDrawList& list) const;
+  void drawCanvasOverlay();
   void drawPresentationMessage(ImDrawList& list) const;
   void drawSidePanel();
   void drawStatusBar();
@@ -95,6 +98,7 @@ class Editor {
   bool imported_ = false;
 
   render::View view_;
+  render::Scene scene_;
   std::optional<core::WorldRect> pendingView_;
   bool pendingFitAll_ = false;
   Layout layout_;

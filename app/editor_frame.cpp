@@ -7,12 +7,15 @@
 
 namespace continuum::app {
 
-void runEditorFrame(Editor& editor, render::Size framebuffer) {
+void runEditorFrame(Editor& editor, render::Renderer& renderer, render::Size framebuffer) {
   ImGui_ImplOpenGL3_NewFrame();
   ImGui::NewFrame();
   editor.buildFrame();
   ImGui::Render();
+  // One ratio for both passes: ImGui scales its clip rectangles by the same io.DisplayFramebufferScale.
+  const float ratio = ImGui::GetIO().DisplayFramebufferScale.x;
   render::beginFrame(framebuffer, colours::kCanvas);
+  renderer.draw(editor.scene(), editor.view(), framebuffer, ratio > 0.0f ? ratio : 1.0);
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 }
 

@@ -1,5 +1,7 @@
 #include "app/offscreen.hpp"
 
+#include <cassert>
+#include <cmath>
 #include <iostream>
 
 #include <imgui.h>
@@ -9,17 +11,23 @@
 
 namespace continuum::app {
 
-core::Result<std::unique_ptr<OffscreenEditor>> OffscreenEditor::create(render::Size size) {
-  auto context = render::createOffscreenContext(size);
+core::Result<std::unique_ptr<OffscreenEditor>> OffscreenEditor::create(render::Size size, double pixelRatio) {
+  assert(pixelRatio > 0.0 && "OffscreenEditor::create: the pixel ratio must be positive");
+  const render::Size framebuffer{static_cast<int>(std::lround(size.width * pixelRatio)),
+                                 static_cast<int>(std::lround(size.height * pixelRatio))};
+  auto context = render::createOffscreenContext(framebuffer);
   if (!context) return context.error();
-  std::unique_ptr<OffscreenEditor> result(new OffscreenEditor(std::move(context).value(), size));
+  std::unique_ptr<OffscreenEditor> result(new OffscreenEditor(std::move(context).value(), size, pixelRatio));
   if (auto ready = result->session_->initRenderer(); !ready) return ready.error();
+  auto renderer = render::Renderer::create();
+  if (!renderer) return core::Error{"the scene renderer could not start: " + renderer.error().message};
+  result->renderer_ = std::move(renderer).value();
   return result;
 }
 
-OffscreenEditor::OffscreenEditor(std::unique_ptr<render::GlContext> context, render::Size size)
-    : context_(std::move(context)), size_(size) {
-  session_ = std::make_unique<ImGuiSession>(UiMetrics{1.0f});
+OffscreenEditor::OffscreenEditor(std::unique_ptr<render::GlContext> context, render::Size size, double pixelRatio)
+    : context_(std::move(context)), size_(size), framebuffer_(context_->framebufferSize()), pixelRatio_(pixelRatio) {
+  session_ = std::make_unique<ImGuiSession>(UiMetrics{1.0f}, static_cast<float>(pixelRatio));
   ImGuiIO& io = ImGui::GetIO();
   io.BackendPlatformName = "continuum_offscreen";
   setGlfwKeyMap(io);
@@ -30,23 +38,24 @@ OffscreenEditor::OffscreenEditor(std::unique_ptr<render::GlContext> context, ren
 OffscreenEditor::~OffscreenEditor() {
   editor_.reset();
   if (context_) (void)context_->makeCurrent();
+  renderer_.reset();
   session_.reset();
 }
 
 void OffscreenEditor::frame(const std::function<void(ImGuiIO&)>& input) {
   ImGuiIO& io = ImGui::GetIO();
   io.DisplaySize = ImVec2(static_cast<float>(size_.width), static_cast<float>(size_.height));
-  io.DisplayFramebufferScale = ImVec2(1.0f, 1.0f);
+  io.DisplayFramebufferScale = ImVec2(static_cast<float>(pixelRatio_), static_cast<float>(pixelRatio_));
   io.DeltaTime = kFrameSeconds;
   io.MouseWheel = 0.0f;
   io.MouseWheelH = 0.0f;
   if (input) input(io);
-  runEditorFrame(*editor_, size_);
+  runEditorFrame(*editor_, *renderer_, framebuffer_);
   context_->present();
 }
 
 render::Image OffscreenEditor::read() const {
-  return render::readFramebuffer(size_);
+  return render::readFramebuffer(framebuffer_);
 }
 
 int runOffscreen(const EditorOptions& options, std::istream& in, std::ostream& err) {

@@ -1,6 +1,7 @@
-// The editor rendered into an offscreen GL context: the very frame code of the window (runEditorFrame),
-// with ImGui's io fed here instead of by a platform backend. Used by `continuum DOC --offscreen OUT.png`
-// and by tests that drive the editor headless (feed input, render, inspect the pixels and the editor).
+// The editor rendered into an offscreen GL context: the very frame code of the window (runEditorFrame, the
+// canvas drawn by render::Renderer), with ImGui's io fed here instead of by a platform backend. Used by `continuum DOC
+// --offscreen OUT.png` and by tests that drive the editor headless (feed input, render, inspect the pixels and the
+// editor).
 #pragma once
 
 #include <functional>
@@ -13,6 +14,7 @@
 #include "core/result.hpp"
 #include "render/context.hpp"
 #include "render/image.hpp"
+#include "render/renderer.hpp"
 
 struct ImGuiIO;
 
@@ -23,9 +25,11 @@ class OffscreenEditor {
   /// Seconds per frame fed as io.DeltaTime (frames are deterministic, not timed).
   static constexpr float kFrameSeconds = 1.0f / 60.0f;
 
-  /// An offscreen context of `size` pixels (UI scale 1) with ImGui and an empty editor. Fails with a
-  /// message when no offscreen GL context can be made.
-  static core::Result<std::unique_ptr<OffscreenEditor>> create(render::Size size);
+  /// An editor of `size` screen coordinates (UI scale 1) with ImGui and an empty document, on an offscreen
+  /// framebuffer of `size` times `pixelRatio` pixels (rounded): pixelRatio 2 is what a high-dpi window
+  /// with a doubled framebuffer gives. Fails with a message when no offscreen GL context or renderer can be
+  /// made.
+  static core::Result<std::unique_ptr<OffscreenEditor>> create(render::Size size, double pixelRatio = 1.0);
   ~OffscreenEditor();
   OffscreenEditor(const OffscreenEditor&) = delete;
   OffscreenEditor& operator=(const OffscreenEditor&) = delete;
@@ -35,16 +39,23 @@ class OffscreenEditor {
   /// KeysDown[], KeyCtrl..., AddInputCharacter) before ImGui::NewFrame. Input persists to later frames as
   /// ImGui's io does (buttons stay down until released); the wheel and characters are per frame.
   void frame(const std::function<void(ImGuiIO&)>& input = {});
-  /// The last frame's pixels, rows top-first.
+  /// The last frame's pixels (framebuffer pixels), rows top-first.
   render::Image read() const;
+  /// The framebuffer's size in pixels.
+  render::Size framebufferSize() const { return framebuffer_; }
+  /// The scene renderer that draws the canvas (its stats() describe the last frame).
+  const render::Renderer& renderer() const { return *renderer_; }
 
  private:
-  OffscreenEditor(std::unique_ptr<render::GlContext> context, render::Size size);
+  OffscreenEditor(std::unique_ptr<render::GlContext> context, render::Size size, double pixelRatio);
 
-  std::unique_ptr<render::GlContext> context_;  // Destroyed last: ImGui's renderer shuts down on it.
+  std::unique_ptr<render::GlContext> context_;  // Destroyed last: the renderers' GL objects live on it.
   std::unique_ptr<ImGuiSession> session_;
+  std::unique_ptr<render::Renderer> renderer_;
   std::unique_ptr<Editor> editor_;
-  render::Size size_;
+  render::Size size_;  // Screen coordinates.
+  render::Size framebuffer_;
+  double pixelRatio_ = 1.0;
 };
 
 /// `continuum [DOC] --offscreen OUT.png`: renders options.offscreenFrames frames at options.size and writes

@@ -103,7 +103,7 @@ render::Scene buildScene(const core::Document& doc, const SceneOptions& o) {
         if (handle.points.size() > 1) scene.polylines.push_back(std::move(handle));
         render::Glyph dot;
         dot.shape = render::GlyphShape::HandleDot;
-        dot.sizePx = 6.0f;
+        dot.sizePx = 6.0f * o.glyphScale;
         dot.fill = rgb(255, 255, 255);
         dot.outline = rgb(90, 98, 110);
         if (hasIn) {
@@ -123,9 +123,9 @@ render::Scene buildScene(const core::Document& doc, const SceneOptions& o) {
         render::Glyph g;
         g.position = k.p;
         g.shape = style.shape;
-        g.sizePx = 11.0f;
+        g.sizePx = kKnotGlyphSizePx * o.glyphScale;
         g.fill = style.fill;
-        g.outline = rgb(20, 20, 20);
+        g.outline = kKnotGlyphOutline;
         g.selected = o.selected.count(k.id) != 0;
         g.hovered = o.hovered && *o.hovered == k.id;
         scene.glyphs.push_back(g);

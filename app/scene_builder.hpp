@@ -21,6 +21,11 @@ struct ModeStyle {
 };
 ModeStyle modeStyle(core::KnotMode mode);
 
+/// What every knot glyph shares: its size (render::Glyph::sizePx, times SceneOptions::glyphScale) and its
+/// outline. The editor's legend draws its icons with these too.
+inline constexpr float kKnotGlyphSizePx = 11.0f;
+inline constexpr render::Rgba kKnotGlyphOutline{20 / 255.0f, 20 / 255.0f, 20 / 255.0f, 1.0f};
+
 struct SceneOptions {
   bool grid = false;
   bool knots = false;    ///< Knot glyphs.
@@ -31,6 +36,9 @@ struct SceneOptions {
   /// Draw as the editor's canvas does: the document's colours, widths and comb settings, knots, handles
   /// and grid. Without it only the flags above decide, with dark strokes on white (FORMAT.md `render`).
   bool editorStyle = false;
+  /// Knot and handle glyph sizes are multiplied by this: the editor's UI scale, so that glyphs grow with its
+  /// text on a high-dpi screen or in a lecture hall. Stroke widths stay as the document says.
+  float glyphScale = 1.0f;
   std::set<std::int64_t> selected;  ///< Knot ids drawn selected.
   std::optional<std::int64_t> hovered;
 };

@@ -14,6 +14,7 @@
 #include "app/imgui_session.hpp"
 #include "app/keys.hpp"
 #include "render/context.hpp"
+#include "render/renderer.hpp"
 
 namespace continuum::app {
 
@@ -87,6 +88,14 @@ int runWindow(const EditorOptions& options, std::istream& in, std::ostream& err)
       ImGui_ImplGlfw_Shutdown();
       return 1;
     }
+    // The canvas's renderer, on the window's context (current since GlfwContext::create).
+    auto renderer = render::Renderer::create();
+    if (!renderer) {
+      err << "continuum: the scene renderer could not start: " << renderer.error().message << "\n";
+      session.shutdownRenderer();
+      ImGui_ImplGlfw_Shutdown();
+      return 1;
+    }
     Editor editor(session.metrics(), glfwKeyCodes());
     if (session.fontPath().empty()) editor.post("No TTF font found: text uses ImGui's small font", Severity::Warning);
     startEditor(editor, options, in, err);
@@ -102,14 +111,17 @@ int runWindow(const EditorOptions& options, std::istream& in, std::ostream& err)
       for (const KeyPress& press : input.presses) editor.keyPressed(press);
       input.presses.clear();
 
+      // ImGui's GLFW backend sets io.DisplaySize (screen coordinates) and io.DisplayFramebufferScale
+      // (framebuffer pixels per screen coordinate, > 1 on a high-dpi framebuffer), read by runEditorFrame.
       ImGui_ImplGlfw_NewFrame();
-      runEditorFrame(editor, window.framebufferSize());
+      runEditorFrame(editor, **renderer, window.framebufferSize());
       window.present();
       if (editor.title() != title) {
         title = editor.title();
         window.setTitle(title);
       }
     }
+    renderer->reset();
     session.shutdownRenderer();
     ImGui_ImplGlfw_Shutdown();
   }

@@ -1,4 +1,5 @@
-// The editor in a window: GLFW + ImGui's GLFW platform backend around the shared frame code.
+// The editor in a window: GLFW + ImGui's GLFW platform backend around the shared frame code (the canvas
+// drawn by render::Renderer, the panels by ImGui), one context and one renderer for the window's lifetime.
 #pragma once
 
 #include <iosfwd>

@@ -1,9 +1,10 @@
 // The editor's pure pieces, without a GL context: the View (world <-> screen), the command line, the
-// layout, colours; and the executable's exits that never open a display (--help, usage errors).
+// layout, the canvas's palette and scene; and the executable's exits that never open a display (--help, usage errors).
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -11,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "app/options.hpp"
+#include "app/scene_builder.hpp"
 #include "app/ui_style.hpp"
 #include "render/view.hpp"
 
@@ -171,7 +173,7 @@ TEST(EditorOptions, UsageErrorsNameTheProblem) {
   }
 }
 
-// ---- Layout and colours ----
+// ---- Layout ----
 
 TEST(Layout, PanelsOnTheRightAndBottomCanvasTheRest) {
   const app::UiMetrics m{1.0f};
@@ -189,12 +191,63 @@ TEST(Layout, PanelsOnTheRightAndBottomCanvasTheRest) {
   EXPECT_GE(small.canvas.width, 0.5 * 400);
 }
 
-TEST(Colours, HexColoursParse) {
-  EXPECT_EQ(app::parseHexColour("#1f3a93"), (render::Rgb{0x1f, 0x3a, 0x93}));
-  EXPECT_EQ(app::parseHexColour("#FFFFFF"), (render::Rgb{255, 255, 255}));
-  EXPECT_FALSE(app::parseHexColour("1f3a93"));
-  EXPECT_FALSE(app::parseHexColour("#1f3a9"));
-  EXPECT_FALSE(app::parseHexColour("#1f3a9g"));
+// ---- The canvas's palette and scene (app/scene_builder.hpp), which the legend shares ----
+
+TEST(Palette, EveryKnotModeHasItsOwnShapeAndColour) {
+  constexpr core::KnotMode kModes[] = {core::KnotMode::C0, core::KnotMode::G1, core::KnotMode::C1, core::KnotMode::G2,
+                                       core::KnotMode::C2};
+  for (std::size_t i = 0; i < std::size(kModes); ++i) {
+    const app::ModeStyle a = app::modeStyle(kModes[i]);
+    EXPECT_NE(a.shape, render::GlyphShape::HandleDot) << a.label;
+    EXPECT_EQ(std::string(a.label).rfind(a.symbol, 0), 0u) << "the label begins with the symbol: " << a.label;
+    for (std::size_t j = i + 1; j < std::size(kModes); ++j) {
+      const app::ModeStyle b = app::modeStyle(kModes[j]);
+      EXPECT_NE(a.shape, b.shape) << a.label << " / " << b.label;
+      EXPECT_FALSE(a.fill == b.fill) << a.label << " / " << b.label;
+    }
+  }
+}
+
+TEST(EditorScene, KnotGlyphsUseThePaletteAndGrowWithTheUiScale) {
+  core::Document d;
+  core::Curve c;
+  c.id = 1;
+  c.style.color = "#1f3a93";
+  c.style.width = 3.0;
+  for (int i = 0; i < 3; ++i) {
+    core::Knot k;
+    k.id = 10 + i;
+    k.t = double(i);
+    k.p = Vec2{double(i), 0.0};
+    k.in = k.p - Vec2{0.25, 0.0};
+    k.out = k.p + Vec2{0.25, 0.0};
+    k.mode = i == 1 ? core::KnotMode::G1 : core::KnotMode::C0;
+    c.knots.push_back(k);
+  }
+  d.curves.push_back(c);
+  app::SceneOptions o;
+  o.editorStyle = true;
+  const render::Scene at1 = app::buildScene(d, o);
+  o.glyphScale = 2.0f;
+  const render::Scene at2 = app::buildScene(d, o);
+  EXPECT_TRUE(at1.grid.on);
+  ASSERT_EQ(at1.curves.size(), 1u);
+  EXPECT_EQ(at1.curves[0].colour, render::parseHexColour("#1f3a93"));
+  EXPECT_EQ(at2.curves[0].widthPx, at1.curves[0].widthPx) << "stroke widths are the document's, not scaled";
+  ASSERT_EQ(at1.glyphs.size(), at2.glyphs.size());
+  int knots = 0;
+  for (std::size_t i = 0; i < at1.glyphs.size(); ++i) {
+    const render::Glyph& g = at1.glyphs[i];
+    EXPECT_EQ(at2.glyphs[i].sizePx, 2.0f * g.sizePx);
+    if (g.shape == render::GlyphShape::HandleDot) continue;
+    ++knots;
+    const core::KnotMode mode = g.position.x == 1.0 ? core::KnotMode::G1 : core::KnotMode::C0;
+    EXPECT_EQ(g.shape, app::modeStyle(mode).shape);
+    EXPECT_EQ(g.fill, app::modeStyle(mode).fill);
+    EXPECT_EQ(g.outline, app::kKnotGlyphOutline);
+    EXPECT_EQ(g.sizePx, app::kKnotGlyphSizePx);
+  }
+  EXPECT_EQ(knots, 3);
 }
 
 // ---- The executable, without a display ----

@@ -1,27 +1,34 @@
 // The editor rendered offscreen (OSMesa): the `--offscreen` path of the real executable, and the shared
-// frame code driven in-process with scripted input. Pixels are checked where the View arithmetic says
-// things are: the stroke colour near points of each curve, the panel colour inside the panels, the canvas
-// background away from the curves.
+// frame code driven in-process with scripted input, at pixel ratio 1 and 2. The canvas is drawn by the
+// scene renderer from app::buildScene, the panels by ImGui over it. Pixels are checked where the View
+// arithmetic says things are: the stroke colour near points of each curve, knot glyphs in their mode's
+// colour, the panel colour inside the panels, the legend in the palette's colours, the canvas background
+// and grid away from the curves.
 //
 // When no offscreen GL context can be made the program exits 77 (ctest: skipped) with the reason on
 // stderr, or fails when CI=true. Rendered PNGs are kept in CONTINUUM_GL_OUTPUT_DIR for a look.
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <tuple>
 
 #include <gtest/gtest.h>
 #include <imgui.h>
 
 #include "app/editor.hpp"
 #include "app/offscreen.hpp"
+#include "app/scene_builder.hpp"
 #include "app/ui_style.hpp"
 #include "core/bezier.hpp"
 #include "core/io/document_io.hpp"
 #include "render/context.hpp"
 #include "render/image.hpp"
+#include "render/scene.hpp"
 #include "render/view.hpp"
 
 namespace continuum {
@@ -42,6 +49,18 @@ constexpr int kStrokeTolerance = 40;
 // A stroke of width w lies within w/2 + 1 px of the curve; the search radius adds the rounding of the
 // sample point to a pixel.
 constexpr int kStrokeSearchRadius = 3;
+
+Rgb toRgb(render::Rgba c) {
+  const auto channel = [](float v) {
+    return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f));
+  };
+  return Rgb{channel(c.r), channel(c.g), channel(c.b)};
+}
+
+// A curve's colour as the canvas draws it (the scene builder reads the style with render::parseHexColour).
+Rgb curveColour(const core::Curve& c) {
+  return toRgb(render::parseHexColour(c.style.color.c_str()));
+}
 
 int channelDelta(Rgb a, Rgb b) {
   int d = 0;
@@ -103,7 +122,7 @@ struct CurvePoint {
 std::vector<CurvePoint> curvePoints(const core::Document& d) {
   std::vector<CurvePoint> points;
   for (const core::Curve& c : d.curves) {
-    const Rgb colour = app::parseHexColour(c.style.color).value();
+    const Rgb colour = curveColour(c);
     for (const core::Bezier2& segment : core::toSpline(c).segments) {
       for (double u : {0.25, 0.5, 0.75}) points.push_back({core::evaluate(segment, u), colour, c.id});
     }
@@ -111,13 +130,16 @@ std::vector<CurvePoint> curvePoints(const core::Document& d) {
   return points;
 }
 
-// Every sampled curve point inside the canvas (with a margin) shows its stroke colour nearby.
-void expectCurvesDrawn(const Image& image, const core::Document& d, const render::View& view) {
+// Every sampled curve point inside the canvas (with a margin) shows its stroke colour nearby. `ratio`:
+// framebuffer pixels per screen coordinate (the View's unit).
+void expectCurvesDrawn(const Image& image, const core::Document& d, const render::View& view, double ratio = 1.0) {
   int checked = 0;
   const render::ScreenRect& c = view.canvas();
   for (const CurvePoint& p : curvePoints(d)) {
-    const Vec2 s = view.toScreen(p.world);
-    if (s.x < c.x + 6 || s.y < c.y + 6 || s.x > c.x + c.width - 6 || s.y > c.y + c.height - 6) continue;
+    const Vec2 screen = view.toScreen(p.world);
+    if (screen.x < c.x + 6 || screen.y < c.y + 6 || screen.x > c.x + c.width - 6 || screen.y > c.y + c.height - 6)
+      continue;
+    const Vec2 s = ratio * screen;
     ++checked;
     EXPECT_TRUE(hasColourNear(image, s, kStrokeSearchRadius, p.colour, kStrokeTolerance))
         << "curve " << p.curve << ": no pixel within " << kStrokeTolerance << " of " << describe(p.colour) << " within "
@@ -127,8 +149,14 @@ void expectCurvesDrawn(const Image& image, const core::Document& d, const render
   EXPECT_GE(checked, 6) << "too few curve points inside the canvas to test";
 }
 
-// The top-left 40 x 40 px of the canvas: canvas background and light grid lines only, no curve colour.
+// The top-left 40 x 40 px of the canvas: the scene's background and light grid lines only (the renderer's
+// grid of the editor-style scene), no curve colour.
 void expectBackgroundAtCanvasCorner(const Image& image, const core::Document& d, const render::View& view) {
+  app::SceneOptions editorStyle;
+  editorStyle.editorStyle = true;
+  const render::Scene scene = app::buildScene(d, editorStyle);
+  const Rgb background = toRgb(scene.background);
+  ASSERT_EQ(background, app::colours::kCanvas) << "the canvas's white is the theme's kCanvas";
   const render::ScreenRect& c = view.canvas();
   const int x0 = int(c.x) + 2, y0 = int(c.y) + 2, x1 = x0 + 40, y1 = y0 + 40;
   for (const CurvePoint& p : curvePoints(d)) {
@@ -136,29 +164,31 @@ void expectBackgroundAtCanvasCorner(const Image& image, const core::Document& d,
     ASSERT_FALSE(s.x > x0 - 20 && s.x < x1 + 20 && s.y > y0 - 20 && s.y < y1 + 20)
         << "test data: a curve passes near the canvas corner used for the background check";
   }
-  // Grid lines are at most as dark as the major grid colour; between them the canvas is bare.
-  const int gridDelta = channelDelta(app::colours::kGridMajor, app::colours::kCanvas);
-  EXPECT_EQ(fraction(image, x0, y0, x1, y1, app::colours::kCanvas, gridDelta), 1.0)
-      << "canvas corner has pixels darker than the grid";
-  EXPECT_GE(fraction(image, x0, y0, x1, y1, app::colours::kCanvas), 0.5)
-      << "canvas corner is not mostly " << describe(app::colours::kCanvas) << "; pixel (" << x0 << ", " << y0 << ") is "
-      << describe(image.at(x0, y0));
+  // Grid lines are at most as dark as the major grid colour; between them the canvas is bare; and there
+  // are grid lines (the corner is 40 px, the minor spacing about 25 px).
+  const int gridDelta = channelDelta(toRgb(scene.grid.major), background);
+  EXPECT_EQ(fraction(image, x0, y0, x1, y1, background, gridDelta), 1.0)
+      << "canvas corner has pixels darker than the major grid lines " << describe(toRgb(scene.grid.major));
+  const double bare = fraction(image, x0, y0, x1, y1, background);
+  EXPECT_GE(bare, 0.5) << "canvas corner is not mostly " << describe(background) << "; pixel (" << x0 << ", " << y0
+                       << ") is " << describe(image.at(x0, y0));
+  EXPECT_LT(bare, 1.0) << "no grid line in the canvas corner";
   for (const core::Curve& curve : d.curves) {
-    EXPECT_EQ(fraction(image, x0, y0, x1, y1, app::parseHexColour(curve.style.color).value(), kStrokeTolerance), 0.0);
+    EXPECT_EQ(fraction(image, x0, y0, x1, y1, curveColour(curve), kStrokeTolerance), 0.0);
   }
 }
 
-// The panels' left padding column and the status bar's left padding show the panel colour.
-void expectPanels(const Image& image, const app::Layout& layout) {
-  const int px = int(layout.panel.x) + 3;
-  const int py0 = int(layout.panel.y) + 4, py1 = int(layout.panel.y + layout.panel.height) - 4;
+// The panels' left padding column and the status bar's left padding show the panel colour. `ratio` as above.
+void expectPanels(const Image& image, const app::Layout& layout, double ratio = 1.0) {
+  const int px = int(ratio * layout.panel.x) + 3;
+  const int py0 = int(ratio * layout.panel.y) + 4, py1 = int(ratio * (layout.panel.y + layout.panel.height)) - 4;
   EXPECT_GE(fraction(image, px, py0, px + 2, py1, app::colours::kPanel), 0.9)
       << "side panel's left padding at x = " << px << " is not " << describe(app::colours::kPanel) << "; pixel (" << px
       << ", " << (py0 + py1) / 2 << ") is " << describe(image.at(px, (py0 + py1) / 2));
-  const int sy = int(layout.statusBar.y + 0.5 * layout.statusBar.height);
-  EXPECT_EQ(image.at(int(layout.statusBar.x) + 3, sy), app::colours::kPanel) << "status bar";
+  const int sy = int(ratio * (layout.statusBar.y + 0.5 * layout.statusBar.height));
+  EXPECT_EQ(image.at(int(ratio * layout.statusBar.x) + 3, sy), app::colours::kPanel) << "status bar";
   // The panel starts where the canvas ends: a pixel just left of it is canvas, not panel.
-  const int cx = int(layout.canvas.x + layout.canvas.width) - 3;
+  const int cx = int(ratio * (layout.canvas.x + layout.canvas.width)) - 3;
   const double canvasColumn = fraction(image, cx, py0, cx + 1, py1, app::colours::kPanel);
   EXPECT_LT(canvasColumn, 0.1) << "panel colour left of the panel (x = " << cx << ")";
 }
@@ -208,10 +238,30 @@ TEST(OffscreenExecutable, DrawsCurvesPanelsAndBackgroundWhereTheViewSays) {
   expectCurvesDrawn(image, d, view);
   expectBackgroundAtCanvasCorner(image, d, view);
   expectPanels(image, layout);
-  // Knot glyphs: the C0 knot (a square) is filled with its mode colour.
-  const Vec2 corner = view.toScreen(d.curves[0].knots[0].p);
-  EXPECT_TRUE(hasColourNear(image, corner, 1, Rgb{232, 89, 12}, 10))
-      << describe(image.at(int(corner.x), int(corner.y)));
+  // Knot glyphs: each knot's glyph shows its mode's colour within its radius (a ring's centre is white).
+  int knots = 0;
+  for (const core::Curve& curve : d.curves) {
+    for (const core::Knot& knot : curve.knots) {
+      const Vec2 at = view.toScreen(knot.p);
+      if (!layout.canvas.contains(at)) continue;
+      ++knots;
+      const Rgb fill = toRgb(app::modeStyle(knot.mode).fill);
+      EXPECT_TRUE(hasColourNear(image, at, int(0.4 * app::kKnotGlyphSizePx), fill, 10))
+          << "knot " << knot.id << ": no " << describe(fill) << " at its glyph; pixel is "
+          << describe(image.at(int(at.x), int(at.y)));
+    }
+  }
+  EXPECT_GE(knots, 4);
+  // The legend in the side panel shows every mode's colour from the same palette.
+  const render::ScreenRect& panel = layout.panel;
+  for (core::KnotMode mode :
+       {core::KnotMode::C0, core::KnotMode::G1, core::KnotMode::C1, core::KnotMode::G2, core::KnotMode::C2}) {
+    const Rgb fill = toRgb(app::modeStyle(mode).fill);
+    EXPECT_GT(fraction(image, int(panel.x), int(panel.y), int(panel.x + panel.width), int(panel.y + 0.5 * panel.height),
+                       fill, 10),
+              0.0)
+        << "legend: no " << app::modeStyle(mode).label << " colour " << describe(fill) << " in the panel's top half";
+  }
 }
 
 TEST(OffscreenExecutable, ViewOptionAndPresentationFillTheWholeWindow) {
@@ -236,6 +286,45 @@ TEST(OffscreenExecutable, ExampleDocumentRenders) {
   const app::Layout layout = app::computeLayout(1200, 800, false, app::UiMetrics{1.0f});
   expectCurvesDrawn(image, d, render::View::fitting(toBox(d.view), layout.canvas));
   expectPanels(image, layout);
+}
+
+// Issue 4: the same code draws the canvas into the window, `--offscreen` and `render --editor-style`. The
+// editor's canvas equals the render verb's picture of the same document and view at the canvas's size.
+TEST(OffscreenExecutable, CanvasIsWhatRenderEditorStyleDraws) {
+  // Same renderer and scene; only the framebuffer size differs, which changes how each vertex rounds when
+  // mapped to clip space: measured max 2 levels on about 0.1 % of the pixels (llvmpipe).
+  constexpr int kMaxDelta = 4;
+  constexpr double kMeanDelta = 0.02;
+  const app::Layout layout = app::computeLayout(1200, 800, false, app::UiMetrics{1.0f});
+  const int w = int(layout.canvas.width), h = int(layout.canvas.height);
+  const Image editor = renderWithExecutable(kExample, "", "offscreen_example_canvas", 1200, 800);
+  const std::string png = kOutputDir + "/render_editor_style.png";
+  std::remove(png.c_str());
+  const ProcessResult r = runContinuum("render '" + kExample + "' --editor-style --size " + std::to_string(w) + "x" +
+                                           std::to_string(h) + " -o '" + png + "'",
+                                       "render_editor_style");
+  ASSERT_EQ(r.code, 0) << r.err;
+  auto verb = render::readPng(png);
+  ASSERT_TRUE(verb.ok()) << verb.error().message;
+  ASSERT_EQ(verb->width, w);
+  ASSERT_EQ(verb->height, h);
+  ASSERT_EQ(editor.width, 1200);
+  int worst = 0, worstX = 0, worstY = 0;
+  double sum = 0.0;
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const int d = channelDelta(editor.at(x, y), verb->at(x, y));
+      sum += d;
+      if (d > worst) std::tie(worst, worstX, worstY) = std::tuple(d, x, y);
+    }
+  }
+  const double mean = sum / (double(w) * h);
+  std::cerr << "canvas vs render --editor-style: max delta " << worst << " (threshold " << kMaxDelta << "), mean "
+            << mean << " (threshold " << kMeanDelta << ")\n";
+  EXPECT_LE(worst, kMaxDelta) << "at (" << worstX << ", " << worstY << "): editor "
+                              << describe(editor.at(worstX, worstY)) << ", render "
+                              << describe(verb->at(worstX, worstY));
+  EXPECT_LE(mean, kMeanDelta);
 }
 
 TEST(OffscreenExecutable, BrokenDocumentStartsEmptyWithAVisibleMessage) {
@@ -409,6 +498,53 @@ TEST_F(OffscreenEditorTest, KeysToggleZoomFitAndQuit) {
   editor().keyPressed({k.q, {.ctrl = true}, false});
   offscreen_->frame();
   EXPECT_TRUE(editor().quitRequested());
+}
+
+TEST_F(OffscreenEditorTest, TheCanvasIsDrawnByTheSceneRenderer) {
+  // The editor-style scene of the document, drawn in the renderer's two draw calls: every curve, and every
+  // knot and handle glyph (all inside the document's view).
+  const render::Scene& scene = editor().scene();
+  EXPECT_EQ(scene.curves.size(), editor().document().curves.size());
+  EXPECT_TRUE(scene.grid.on);
+  const render::RenderStats& stats = offscreen_->renderer().stats();
+  EXPECT_EQ(stats.drawCalls, 2);
+  EXPECT_EQ(stats.geometry.glyphs, scene.glyphs.size());
+  EXPECT_GT(stats.geometry.curvePoints, 0u);
+  const Image image = offscreen_->read();
+  expectCurvesDrawn(image, editor().document(), editor().view());
+  expectBackgroundAtCanvasCorner(image, editor().document(), editor().view());
+  expectPanels(image, editor().layout());
+}
+
+// A high-dpi window: screen coordinates (ImGui's, the View's) and a framebuffer of twice as many pixels.
+TEST(OffscreenEditorHighDpi, PixelRatioTwoDrawsCanvasAndPanelsAtDoubleResolution) {
+  constexpr double kRatio = 2.0;
+  auto created = app::OffscreenEditor::create({600, 400}, kRatio);
+  ASSERT_TRUE(created.ok()) << created.error().message;
+  app::OffscreenEditor& offscreen = **created;
+  ASSERT_EQ(offscreen.framebufferSize(), (render::Size{1200, 800}));
+  std::istringstream noInput;
+  ASSERT_TRUE(app::openDocument(offscreen.editor(), kTwoCurves, noInput));
+  offscreen.editor().requestView(offscreen.editor().document().view);
+  for (int i = 0; i < 3; ++i) offscreen.frame();
+  const Image image = offscreen.read();
+  EXPECT_TRUE(render::writePng(image, kOutputDir + "/inprocess_hidpi.png").ok());
+  ASSERT_EQ(image.width, 1200);
+  ASSERT_EQ(image.height, 800);
+  const app::Editor& editor = offscreen.editor();
+  EXPECT_EQ(editor.layout().canvas, app::computeLayout(600, 400, false, app::UiMetrics{1.0f}).canvas);
+  expectCurvesDrawn(image, editor.document(), editor.view(), kRatio);
+  expectPanels(image, editor.layout(), kRatio);
+  // Glyphs grow with the ratio: the C0 square (half side 0.41 size) covers a point 0.3 size off its centre
+  // diagonally only when drawn at twice the size.
+  const core::Knot& corner = editor.document().curves[0].knots[0];
+  ASSERT_EQ(corner.mode, core::KnotMode::C0);
+  const double off = 0.3 * app::kKnotGlyphSizePx * kRatio;
+  const Vec2 inside = kRatio * editor.view().toScreen(corner.p) + Vec2{off, off};
+  const Rgb fill = toRgb(app::modeStyle(core::KnotMode::C0).fill);
+  EXPECT_TRUE(hasColourNear(image, inside, 1, fill, 10))
+      << "no " << describe(fill) << " at framebuffer (" << inside.x << ", " << inside.y << "): pixel is "
+      << describe(image.at(int(inside.x), int(inside.y)));
 }
 
 // Probes for an offscreen context before any test: none means skipped (exit 77), or failed under CI=true.
