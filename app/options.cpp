@@ -38,13 +38,16 @@ std::optional<int> parseSide(const std::string& text) {
   return v;
 }
 
+}  // namespace
+
 core::Result<render::Size> parseSize(const std::string& text) {
   const auto x = text.find('x');
-  if (x == std::string::npos) return usage("--size wants WxH, e.g. 1200x800, not '" + text + "'");
+  if (x == std::string::npos) return core::Error{"--size wants WxH, e.g. 1200x800, not '" + text + "'"};
   const auto w = parseSide(text.substr(0, x));
   const auto h = parseSide(text.substr(x + 1));
   if (!w || !h) {
-    return usage("--size wants WxH with whole numbers from 1 to " + std::to_string(kMaxSize) + ", not '" + text + "'");
+    return core::Error{"--size wants WxH with whole numbers from 1 to " + std::to_string(kMaxSize) + ", not '" + text +
+                       "'"};
   }
   return render::Size{*w, *h};
 }
@@ -55,17 +58,17 @@ core::Result<core::WorldRect> parseView(const std::string& text) {
   while (true) {
     const auto comma = text.find(',', start);
     const auto number = parseNumber(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-    if (!number) return usage("--view wants four finite numbers x0,y0,x1,y1, not '" + text + "'");
+    if (!number) return core::Error{"--view wants four finite numbers x0,y0,x1,y1, not '" + text + "'"};
     v.push_back(*number);
     if (comma == std::string::npos) break;
     start = comma + 1;
   }
-  if (v.size() != 4) return usage("--view wants four numbers x0,y0,x1,y1, not '" + text + "'");
-  if (!(v[0] < v[2]) || !(v[1] < v[3])) return usage("--view needs x0 < x1 and y0 < y1, not '" + text + "'");
+  if (v.size() != 4) return core::Error{"--view wants four numbers x0,y0,x1,y1, not '" + text + "'"};
+  for (double x : v)
+    if (std::abs(x) > 1e15) return core::Error{"--view numbers must lie within +-1e15, not '" + text + "'"};
+  if (!(v[0] < v[2]) || !(v[1] < v[3])) return core::Error{"--view needs x0 < x1 and y0 < y1, not '" + text + "'"};
   return core::WorldRect{v[0], v[1], v[2], v[3]};
 }
-
-}  // namespace
 
 core::Result<EditorOptions> parseEditorOptions(std::span<const std::string> args) {
   EditorOptions options;
@@ -106,11 +109,11 @@ core::Result<EditorOptions> parseEditorOptions(std::span<const std::string> args
     }
     if (name == "--size") {
       auto size = parseSize(value);
-      if (!size) return size.error();
+      if (!size) return usage(size.error().message);
       options.size = *size;
     } else if (name == "--view") {
       auto view = parseView(value);
-      if (!view) return view.error();
+      if (!view) return usage(view.error().message);
       options.view = *view;
     } else if (name == "--offscreen") {
       if (value.empty()) return usage("--offscreen needs a file name");

@@ -24,6 +24,11 @@ struct EditorOptions {
   bool help = false;
 };
 
+/// `--size WxH`: whole numbers from 1 to 16384. The message names the option and the bad text.
+core::Result<render::Size> parseSize(const std::string& text);
+/// `--view x0,y0,x1,y1`: four finite numbers within +-1e15 with x0 < x1 and y0 < y1.
+core::Result<core::WorldRect> parseView(const std::string& text);
+
 /// Parses the editor's arguments (argv[1...], the first not being a verb). Errors are usage errors (exit 2)
 /// with one line beginning "continuum: ".
 core::Result<EditorOptions> parseEditorOptions(std::span<const std::string> args);

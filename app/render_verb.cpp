@@ -7,6 +7,7 @@
 
 #include "app/cli/args.hpp"
 #include "app/cli/verbs.hpp"
+#include "app/options.hpp"
 #include "app/scene_builder.hpp"
 #include "core/io/document_io.hpp"
 #include "render/context.hpp"
@@ -35,37 +36,6 @@ constexpr const char* kRenderUsage =
     "  --editor-style         draw as the editor's canvas does (the document's colours, widths, combs, knots,\n"
     "                         handles, grid, and its stored view unless --view is given)\n"
     "Exit codes: 0 success, 2 usage or input error, 1 no GL context or unwritable output.\n";
-
-core::Result<render::Size> parseSize(const std::string& text) {
-  const auto x = text.find('x');
-  if (x == std::string::npos) return core::Error{"--size wants WxH, e.g. 1200x800, not '" + text + "'"};
-  const auto w = cli::parseNumber(text.substr(0, x)), h = cli::parseNumber(text.substr(x + 1));
-  if (!w || !h || *w < 1 || *h < 1 || *w > 16384 || *h > 16384 || *w != std::floor(*w) || *h != std::floor(*h))
-    return core::Error{"--size wants whole numbers from 1 to 16384 as WxH, not '" + text + "'"};
-  return render::Size{static_cast<int>(*w), static_cast<int>(*h)};
-}
-
-core::Result<core::Box<2>> parseView(const std::string& text) {
-  std::vector<double> v;
-  size_t start = 0;
-  while (start <= text.size()) {
-    const size_t comma = text.find(',', start);
-    const auto number =
-        cli::parseNumber(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-    if (!number) return core::Error{"--view wants four finite numbers x0,y0,x1,y1, not '" + text + "'"};
-    v.push_back(*number);
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  if (v.size() != 4) return core::Error{"--view wants four numbers x0,y0,x1,y1, not '" + text + "'"};
-  for (double x : v)
-    if (std::abs(x) > 1e15) return core::Error{"--view numbers must lie within +-1e15, not '" + text + "'"};
-  if (!(v[0] < v[2]) || !(v[1] < v[3])) return core::Error{"--view needs x0 < x1 and y0 < y1, not '" + text + "'"};
-  core::Box<2> box;
-  box.add(core::Vec2(v[0], v[1]));
-  box.add(core::Vec2(v[2], v[3]));
-  return box;
-}
 
 /// The bounds of everything drawn plus a margin of 5 % of the larger side on every side.
 core::Box<2> withMargin(core::Box<2> box) {
@@ -142,7 +112,9 @@ int runRenderVerb(const std::vector<std::string>& args, std::istream& in, std::o
   if (auto v = parsed->value("view")) {
     auto r = parseView(*v);
     if (!r) return fail(r.error().message, 2);
-    view = *r;
+    view = core::Box<2>{};
+    view->add(core::Vec2(r->x0, r->y0));
+    view->add(core::Vec2(r->x1, r->y1));
   }
 
   auto text = cli::readInput(parsed->positional.empty() ? "" : parsed->positional[0], in);
