@@ -172,8 +172,11 @@ Comb<D> curvatureComb(const BezierSpline<D>& s, double scale, int density) {
 template <int D>
 double autoCombScale(const BezierSpline<D>& s, int density, double fraction) {
   const double extent = controlBounds(s).extent();
-  double maxKappa = 0.0;
-  for (const auto& c : sampleCurvatureUniform(s, density)) maxKappa = std::max(maxKappa, std::abs(c.kappa));
+  double maxKappa = 0.0;  // At the comb's own teeth (no arc lengths needed).
+  for (const auto& seg : s.segments)
+    for (int j = 0; j <= density; ++j)
+      maxKappa = std::max(
+          maxKappa, std::abs(curvature(seg, definedParameter(seg, static_cast<double>(j) / density)).value_or(0.0)));
   if (maxKappa <= 0.0) return fraction * extent * extent;
   return fraction * extent / maxKappa;
 }

@@ -38,6 +38,10 @@ core::Status writePng(const Image& image, const std::string& path) {
   const auto append = [](void* context, void* data, int size) {
     static_cast<std::string*>(context)->append(static_cast<const char*>(data), static_cast<std::size_t>(size));
   };
+  // Mostly white pictures compress well at any level; stb's deflate at its default level 8 costs ~0.1 s
+  // for 1600 x 1000, at level 2 a fraction of that for files ~10 % larger. Filter 0 per row is chosen
+  // by stb's heuristic (-1) either way.
+  stbi_write_png_compression_level = 2;
   if (stbi_write_png_to_func(append, &png, image.width, image.height, 3, image.rgb.data(), image.width * 3) == 0) {
     return core::Error{"cannot encode PNG for " + path};
   }

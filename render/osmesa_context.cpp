@@ -64,10 +64,10 @@ core::Result<std::unique_ptr<OsMesaContext>> OsMesaContext::create(Size size) {
   }
   const int attributes[] = {OSMESA_FORMAT,
                             OSMESA_RGBA,
-                            OSMESA_DEPTH_BITS,
-                            24,
+                            OSMESA_DEPTH_BITS,  // The renderer and ImGui use neither depth nor stencil; without
+                            0,                  // them Mesa allocates and clears two buffers fewer per frame.
                             OSMESA_STENCIL_BITS,
-                            8,
+                            0,
                             OSMESA_PROFILE,
                             OSMESA_CORE_PROFILE,
                             OSMESA_CONTEXT_MAJOR_VERSION,
