@@ -72,23 +72,6 @@ struct FullSolver {
 };
 
 template <int D>
-core::Result<std::array<core::EndSpec<D>, 2>> endSpecs(const core::FitInput& in, const core::FitSettings& s) {
-  std::array<core::EndSpec<D>, 2> ends;
-  const std::optional<std::vector<double>>* tangents[2] = {&in.startTangent, &in.endTangent};
-  for (int e = 0; e < 2; ++e) {
-    ends[e].condition = s.end[e];
-    if (s.closed || s.end[e] != core::EndCondition::Clamped) continue;
-    if (!*tangents[e] || (*tangents[e])->size() != static_cast<size_t>(D))
-      return core::Error{std::string("clamped ") + (e == 0 ? "start" : "end") + " needs a " + std::to_string(D) + "D " +
-                         (e == 0 ? "start_tangent" : "end_tangent")};
-    Vec<D> v;
-    for (int k = 0; k < D; ++k) v[k] = (**tangents[e])[k];
-    ends[e].tangent = v;
-  }
-  return ends;
-}
-
-template <int D>
 int benchFit(const std::vector<Vec<D>>& points, const core::FitInput& in, const core::FitSettings& s, std::ostream& out,
              std::ostream& err) {
   // The full checks once, outside the timing (they also refuse bad input with the fit's messages).
@@ -97,7 +80,7 @@ int benchFit(const std::vector<Vec<D>>& points, const core::FitInput& in, const 
     err << "bench: " << checked.error().message << "\n";
     return 2;
   }
-  auto ends = endSpecs<D>(in, s);
+  auto ends = core::fitEnds<D>(in, s);
   if (!ends) {
     err << "bench: " << ends.error().message << "\n";
     return 2;
@@ -121,7 +104,7 @@ int benchDrag(const std::vector<Vec<D>>& points, const core::FitInput& in, const
     err << "bench: drag needs a parameterization, not explicit knots (remove the file's knots or give --param)\n";
     return 2;
   }
-  auto ends = endSpecs<D>(in, s);
+  auto ends = core::fitEnds<D>(in, s);
   if (!ends) {
     err << "bench: " << ends.error().message << "\n";
     return 2;

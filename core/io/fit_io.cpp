@@ -1,5 +1,6 @@
 #include "core/io/fit_io.hpp"
 
+#include <array>
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -57,6 +58,34 @@ EndCondition readEnd(const json& value, const std::string& what) {
   fail("unknown end condition '" + s + "' in " + what + " (known: natural, bessel, clamped, not-a-knot, quadratic)");
 }
 
+}  // namespace
+
+template <int D>
+Result<std::array<EndSpec<D>, 2>> fitEnds(const FitInput& input, const FitSettings& s) {
+  std::array<EndSpec<D>, 2> ends;
+  const std::optional<std::vector<double>>* tangents[2] = {&input.startTangent, &input.endTangent};
+  const char* names[2] = {"start_tangent", "end_tangent"};
+  for (int e = 0; e < 2; ++e) {
+    ends[e].condition = s.end[e];
+    if (s.closed || s.end[e] != EndCondition::Clamped) continue;
+    if (!*tangents[e])
+      return Error{std::string("clamped ") + (e == 0 ? "start" : "end") + " needs " + names[e] + " (dx/dt)"};
+    const auto& raw = **tangents[e];
+    if (raw.size() != static_cast<std::size_t>(D))
+      return Error{std::string(names[e]) + " has " + std::to_string(raw.size()) + " coordinates; the points have " +
+                   std::to_string(D)};
+    Vec<D> v;
+    for (int k = 0; k < D; ++k) v[k] = raw[k];
+    ends[e].tangent = v;
+  }
+  return ends;
+}
+
+template Result<std::array<EndSpec<2>, 2>> fitEnds<2>(const FitInput&, const FitSettings&);
+template Result<std::array<EndSpec<3>, 2>> fitEnds<3>(const FitInput&, const FitSettings&);
+
+namespace {
+
 template <int D>
 Result<CubicSpline<D>> fitPoints(const std::vector<Vec<D>>& pts, const FitInput& input, const FitSettings& s) {
   const int m = static_cast<int>(pts.size());
@@ -82,27 +111,13 @@ Result<CubicSpline<D>> fitPoints(const std::vector<Vec<D>>& pts, const FitInput&
     }
     if (distinct < 3) return Error{"a closed curve needs at least 3 distinct points"};
   }
-  EndSpec<D> ends[2];
-  const std::optional<std::vector<double>>* tangents[2] = {&input.startTangent, &input.endTangent};
-  const char* names[2] = {"start_tangent", "end_tangent"};
-  for (int e = 0; e < 2; ++e) {
-    ends[e].condition = s.end[e];
-    if (s.closed || s.end[e] != EndCondition::Clamped) continue;
-    if (!*tangents[e])
-      return Error{std::string("clamped ") + (e == 0 ? "start" : "end") + " needs " + names[e] + " (dx/dt)"};
-    const auto& raw = **tangents[e];
-    if (raw.size() != static_cast<std::size_t>(D))
-      return Error{std::string(names[e]) + " has " + std::to_string(raw.size()) + " coordinates; the points have " +
-                   std::to_string(D)};
-    Vec<D> v;
-    for (int k = 0; k < D; ++k) v[k] = raw[k];
-    ends[e].tangent = v;
-  }
+  auto ends = fitEnds<D>(input, s);
+  if (!ends) return ends.error();
   auto result = [&]() -> Result<CubicSpline<D>> {
-    if (s.knots) return interpolateCubic<D>(pts, *s.knots, ends[0], ends[1], s.closed);  // Echoed verbatim.
+    if (s.knots) return interpolateCubic<D>(pts, *s.knots, (*ends)[0], (*ends)[1], s.closed);  // Verbatim.
     auto delta = parameterIntervals<D>(pts, s.parameterization, s.closed);
     if (!delta) return delta.error();
-    return interpolateCubicIntervals<D>(pts, *delta, ends[0], ends[1], s.closed);
+    return interpolateCubicIntervals<D>(pts, *delta, (*ends)[0], (*ends)[1], s.closed);
   }();
   if (!result) return result;
   // The output must be readable by `check` (FORMAT.md "Numbers"): chord sums and handle overshoot of input

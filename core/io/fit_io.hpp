@@ -2,6 +2,7 @@
 // (flag > file field > default). Must never include GL, GLFW, glad or ImGui headers.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -35,6 +36,11 @@ struct FitSettings {
   bool closed = false;
   std::optional<std::vector<double>> knots;  ///< Explicit knots (the file's, unless --param was given).
 };
+
+/// The end conditions of a fit with their clamped tangents (dx/dt) checked: required at each clamped end of
+/// an open curve, of the points' dimension.
+template <int D>
+Result<std::array<EndSpec<D>, 2>> fitEnds(const FitInput& input, const FitSettings& settings);
 
 /// The interpolating spline of a fit input under the given settings, with every check of FORMAT.md `fit`:
 /// too few points (3 distinct when closed), a closed input repeating its first point, coincident
