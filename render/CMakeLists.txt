@@ -4,6 +4,7 @@
 # Never includes ImGui; the only library here that issues GL calls.
 find_package(PkgConfig REQUIRED)
 find_package(glfw3 3.3 REQUIRED)
+find_package(ZLIB REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_program(CONTINUUM_GLAD_EXECUTABLE glad REQUIRED DOC "glad2 generator (Debian: python3-glad)")
@@ -52,7 +53,7 @@ add_library(continuum_render STATIC
 target_include_directories(continuum_render PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(continuum_render
   PUBLIC continuum_core continuum_glad
-  PRIVATE glfw PkgConfig::STB ${CMAKE_DL_LIBS} continuum_warnings)
+  PRIVATE glfw PkgConfig::STB ZLIB::ZLIB ${CMAKE_DL_LIBS} continuum_warnings)
 # OSMesa's header only: the library is opened with dlopen (osmesa_context.cpp), so that process start-up does
 # not load LLVM for the verbs that never render.
 target_include_directories(continuum_render SYSTEM PRIVATE ${OSMESA_INCLUDE_DIRS})
