@@ -206,34 +206,37 @@ Result<typename IncrementalSpline<D>::Update> IncrementalSpline<D>::moveKnot(int
   // whenever k_0 ... k_2 / k_{n-2} ... k_n or their intervals do.
   if (!closed_ && rowsLo <= 2) rowsLo = 0;
   if (!closed_ && rowsHi >= n - 2) rowsHi = n;
-  const bool parabola =
-      n == 2 && start_.condition == EndCondition::NotAKnot && end_.condition == EndCondition::NotAKnot;
-  if (!closed_ && !parabola) return moveOpen(std::max(rowsLo, 0), std::min(rowsHi, n));
+  if (!closed_) {
+    // Three points with not-a-knot at both ends are the parabola, not a system to factor: solve it outright.
+    if (n == 2 && start_.condition == EndCondition::NotAKnot && end_.condition == EndCondition::NotAKnot) {
+      solveFully();
+      up.full = true;
+      up.segmentCount = n;
+      up.rows = static_cast<int>(m_.size());
+      return up;
+    }
+    return moveOpen(std::max(rowsLo, 0), std::min(rowsHi, n));
+  }
+
+  // Closed curves: windows of rows around the knot, indices mod n, with the velocities outside held fixed.
   const int unknowns = static_cast<int>(m_.size());
   const double tolerance = kIncrementalEdgeRelative * extent_;
-  auto index = [&](int i) { return closed_ ? ((i % unknowns) + unknowns) % unknowns : i; };
+  auto index = [&](int i) { return ((i % unknowns) + unknowns) % unknowns; };
   auto mAt = [&](int i) -> Vec<D>& { return m_[index(i)]; };
   auto row = [&](int i) {
-    if (!closed_) return detail::openRow<D>(k_.data(), delta_.data(), n, start_, end_, i);
     const int c = index(i), cp = index(i - 1);
     return detail::interiorRow(k_[cp], k_[c], k_[index(i + 1)], delta_[cp], delta_[c]);
   };
   // The longer interval next to knot i: m_i moves the handles on both sides by Delta |dm| / 3.
-  auto handleScale = [&](int i) {
-    double d = 0.0;
-    if (closed_ || i > 0) d = std::max(d, delta_[index(i - 1)]);
-    if (closed_ || i < n) d = std::max(d, delta_[index(i)]);
-    return d / 3.0;
-  };
+  auto handleScale = [&](int i) { return std::max(delta_[index(i - 1)], delta_[index(i)]) / 3.0; };
 
   // Solve windows of half-width w, 2w, 4w, ... with the velocities outside held at their old values. The
   // difference between two successive windows bounds the error of the smaller one (the neglected change
   // decays monotonically beyond its edges), so when it is below the tolerance the larger one is accepted.
   int prevLo = 0, prevHi = -1;
   for (int w = 4;; w *= 2) {
-    int lo = rowsLo - w, hi = rowsHi + w;
-    const bool coversAll = closed_ ? hi - lo + 1 >= unknowns - 2 : (lo <= 0 && hi >= n);
-    if (coversAll) {
+    const int lo = rowsLo - w, hi = rowsHi + w;
+    if (hi - lo + 1 >= unknowns - 2) {  // The window would wrap onto itself: solve the whole curve.
       for (int i = prevLo; i <= prevHi; ++i) mAt(i) = saved_[i - prevLo];
       solveFully();
       up.full = true;
@@ -241,10 +244,6 @@ Result<typename IncrementalSpline<D>::Update> IncrementalSpline<D>::moveKnot(int
       up.segmentCount = n;
       up.rows += unknowns;
       return up;
-    }
-    if (!closed_) {
-      lo = std::max(lo, 0);
-      hi = std::min(hi, n);
     }
     // Keep the previous window's solution, put back the old velocities, save them over the new window.
     previous_.assign(prevHi - prevLo + 1, Vec<D>(0.0));
@@ -269,11 +268,9 @@ Result<typename IncrementalSpline<D>::Update> IncrementalSpline<D>::moveKnot(int
         change = std::max(change, glm::length(mAt(i) - before) * handleScale(i));
       }
       if (change <= tolerance) {
-        up.firstSegment = closed_ ? lo - 1 : std::max(lo - 1, 0);
-        const int last = closed_ ? hi : std::min(hi, n - 1);
-        up.segmentCount = last - up.firstSegment + 1;
-        writeSegments(up.firstSegment, up.segmentCount);
-        if (closed_) up.firstSegment = ((up.firstSegment % n) + n) % n;
+        up.segmentCount = hi - lo + 2;  // Segments lo - 1 ... hi.
+        writeSegments(lo - 1, up.segmentCount);
+        up.firstSegment = index(lo - 1);
         return up;
       }
     }
