@@ -1,8 +1,8 @@
 #include "app/options.hpp"
 
-#include <cerrno>
+#include "app/cli/args.hpp"
+
 #include <cmath>
-#include <cstdlib>
 #include <vector>
 
 namespace continuum::app {
@@ -14,17 +14,6 @@ constexpr double kMaxCoordinate = 1e15;  // FORMAT.md: numbers beyond +-1e15 are
 
 core::Error usage(const std::string& what) {
   return core::Error{"continuum: " + what + " (see continuum --help)"};
-}
-
-std::optional<double> parseNumber(const std::string& text) {
-  if (text.empty()) return std::nullopt;
-  errno = 0;
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (errno == ERANGE || end != text.c_str() + text.size() || !std::isfinite(v) || std::abs(v) > kMaxCoordinate) {
-    return std::nullopt;
-  }
-  return v;
 }
 
 std::optional<int> parseSide(const std::string& text) {
@@ -57,15 +46,15 @@ core::Result<core::WorldRect> parseView(const std::string& text) {
   std::size_t start = 0;
   while (true) {
     const auto comma = text.find(',', start);
-    const auto number = parseNumber(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-    if (!number) return core::Error{"--view wants four finite numbers x0,y0,x1,y1, not '" + text + "'"};
+    const auto number =
+        cli::parseNumber(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    if (!number || std::abs(*number) > kMaxCoordinate)  // FORMAT.md "Numbers".
+      return core::Error{"--view wants four finite numbers x0,y0,x1,y1, not '" + text + "'"};
     v.push_back(*number);
     if (comma == std::string::npos) break;
     start = comma + 1;
   }
   if (v.size() != 4) return core::Error{"--view wants four numbers x0,y0,x1,y1, not '" + text + "'"};
-  for (double x : v)
-    if (std::abs(x) > 1e15) return core::Error{"--view numbers must lie within +-1e15, not '" + text + "'"};
   if (!(v[0] < v[2]) || !(v[1] < v[3])) return core::Error{"--view needs x0 < x1 and y0 < y1, not '" + text + "'"};
   return core::WorldRect{v[0], v[1], v[2], v[3]};
 }
