@@ -174,6 +174,21 @@ template <int D>
 Vec<D> derivative(const Bezier<D>& b, double u, int r) {
   assert(r >= 0);
   if (r > b.degree()) return Vec<D>(0.0);
+  const size_t n = b.p.size();
+  if (n <= 16) {
+    // The hodograph r times and de Casteljau in place, in the same order of operations as hodograph() and
+    // evaluate() (so the same bits), without allocating: curvature plots and combs call this per sample.
+    std::array<Vec<D>, 16> w;
+    std::copy(b.p.begin(), b.p.end(), w.begin());
+    size_t m = n;  // Points of the current hodograph.
+    for (int i = 0; i < r; ++i, --m) {
+      const double d = static_cast<double>(m - 1);
+      for (size_t j = 0; j + 1 < m; ++j) w[j] = d * (w[j + 1] - w[j]);
+    }
+    for (size_t k = 1; k < m; ++k)
+      for (size_t j = 0; j + k < m; ++j) w[j] = (1.0 - u) * w[j] + u * w[j + 1];
+    return w[0];
+  }
   Bezier<D> h = b;
   for (int i = 0; i < r; ++i) h = hodograph(h);
   return evaluate(h, u);

@@ -83,6 +83,22 @@ TEST(Bezier, EndDerivativesMatchClosedForm) {
   }
 }
 
+TEST(Bezier, DerivativeIsTheEvaluatedHodographBitForBit) {
+  // derivative() works in place without allocating up to degree 15; it must give exactly what r hodographs
+  // and de Casteljau give, on both sides of that size and at the ends (where de Casteljau picks an end point).
+  std::mt19937 rng(11);
+  for (int d = 1; d <= 19; ++d) {
+    const auto b = randomBezier<3>(rng, d);
+    for (double u : {0.0, 0.2, 0.5, 0.77, 1.0}) {
+      Bezier<3> h = b;
+      for (int r = 0; r <= d; ++r) {
+        EXPECT_EQ(derivative(b, u, r), evaluate(h, u)) << "degree " << d << " order " << r << " u " << u;
+        h = hodograph(h);
+      }
+    }
+  }
+}
+
 TEST(Bezier, DerivativesMatchFiniteDifferences) {
   std::mt19937 rng(3);
   const double h = 1e-5;
