@@ -11,6 +11,9 @@
 #include <cstring>
 #include <limits>
 #include <map>
+#include <numeric>
+#include <type_traits>
+#include <unordered_map>
 #include <variant>
 
 #include <glm/geometric.hpp>
@@ -48,16 +51,29 @@ std::string knotWhere(std::int64_t curveId, std::size_t index) {
 // Semantic validation of a Document value: the rules of FORMAT.md that do not depend on JSON. Shared by the
 // reader (after the structure is read) and the writer (so nothing is written that the reader would refuse).
 
-void checkNumber(double x, const std::string& what) {
+/// A name for a message: a string, or a callable returning one, called only when a message is needed (a
+/// document of 10^4 knots would otherwise build ~10^5 strings to accept it).
+template <class Name>
+std::string nameOf(const Name& name) {
+  if constexpr (std::is_invocable_v<const Name&>) {
+    return name();
+  } else {
+    return std::string(name);
+  }
+}
+
+template <class Name>
+void checkNumber(double x, const Name& what) {
   if (!isAcceptableNumber(x)) {
-    fail(what + " must be finite and at most 1e15 in magnitude (got " +
+    fail(nameOf(what) + " must be finite and at most 1e15 in magnitude (got " +
          (std::isfinite(x) ? formatNumber(x) : std::string(std::isnan(x) ? "NaN" : "infinity")) + ")");
   }
 }
 
-void checkVec(const Vec2& v, const std::string& what) {
-  checkNumber(v.x, what + "[0]");
-  checkNumber(v.y, what + "[1]");
+template <class Name>
+void checkVec(const Vec2& v, const Name& what) {
+  checkNumber(v.x, [&] { return nameOf(what) + "[0]"; });
+  checkNumber(v.y, [&] { return nameOf(what) + "[1]"; });
 }
 
 bool isColor(const std::string& s) {
@@ -77,15 +93,22 @@ void checkView(const WorldRect& v) {
     fail("view: y0 must be less than y1 (got y0 = " + formatNumber(v.y0) + ", y1 = " + formatNumber(v.y1) + ")");
 }
 
-void checkId(std::int64_t id, const std::string& where, std::map<std::int64_t, std::string>& seen) {
-  if (id < 1 || id > kMaxId) fail(where + ": id must be a positive integer (got " + std::to_string(id) + ")");
-  const auto [it, inserted] = seen.emplace(id, where);
-  if (!inserted) fail(where + ": id " + std::to_string(id) + " is already used by " + it->second);
+/// Where an id is used: curve `curve` itself (knot < 0) or its knot number `knot`.
+struct IdPlace {
+  std::int64_t curve = 0;
+  std::int64_t knot = -1;
+  std::string text() const { return knot < 0 ? curveWhere(curve) : knotWhere(curve, static_cast<std::size_t>(knot)); }
+};
+
+void checkId(std::int64_t id, const IdPlace& place, std::unordered_map<std::int64_t, IdPlace>& seen) {
+  if (id < 1 || id > kMaxId) fail(place.text() + ": id must be a positive integer (got " + std::to_string(id) + ")");
+  const auto [it, inserted] = seen.emplace(id, place);
+  if (!inserted) fail(place.text() + ": id " + std::to_string(id) + " is already used by " + it->second.text());
 }
 
-void checkCurve(const Curve& c, std::map<std::int64_t, std::string>& seen) {
+void checkCurve(const Curve& c, std::unordered_map<std::int64_t, IdPlace>& seen) {
   const std::string where = curveWhere(c.id);
-  checkId(c.id, where, seen);
+  checkId(c.id, IdPlace{c.id, -1}, seen);
   const std::size_t minKnots = c.closed ? 3 : 2;
   if (c.knots.size() < minKnots) {
     fail(where + ": " + (c.closed ? "a closed" : "an open") + " curve needs at least " + std::to_string(minKnots) +
@@ -93,14 +116,14 @@ void checkCurve(const Curve& c, std::map<std::int64_t, std::string>& seen) {
   }
   for (std::size_t i = 0; i < c.knots.size(); ++i) {
     const Knot& k = c.knots[i];
-    const std::string kw = knotWhere(c.id, i);
-    checkId(k.id, kw, seen);
-    checkVec(k.p, kw + ": p");
-    checkVec(k.in, kw + ": in");
-    checkVec(k.out, kw + ": out");
-    checkNumber(k.t, kw + ": t");
+    const auto kw = [&] { return knotWhere(c.id, i); };
+    checkId(k.id, IdPlace{c.id, static_cast<std::int64_t>(i)}, seen);
+    checkVec(k.p, [&] { return kw() + ": p"; });
+    checkVec(k.in, [&] { return kw() + ": in"; });
+    checkVec(k.out, [&] { return kw() + ": out"; });
+    checkNumber(k.t, [&] { return kw() + ": t"; });
     if (i > 0 && !(k.t > c.knots[i - 1].t)) {
-      fail(kw + ": t does not increase (" + formatNumber(k.t) + " after " + formatNumber(c.knots[i - 1].t) + ")");
+      fail(kw() + ": t does not increase (" + formatNumber(k.t) + " after " + formatNumber(c.knots[i - 1].t) + ")");
     }
   }
   checkNumber(c.tClose, where + ": t_close");
@@ -126,7 +149,9 @@ void checkCurve(const Curve& c, std::map<std::int64_t, std::string>& seen) {
 
 void checkDocument(const Document& d) {
   checkView(d.view);
-  std::map<std::int64_t, std::string> seen;  // id -> where it was first used
+  std::unordered_map<std::int64_t, IdPlace> seen;  // id -> where it was first used
+  seen.reserve(d.curves.size() + std::accumulate(d.curves.begin(), d.curves.end(), std::size_t{0},
+                                                 [](std::size_t n, const Curve& c) { return n + c.knots.size(); }));
   for (const Curve& c : d.curves) checkCurve(c, seen);
 }
 
@@ -504,6 +529,7 @@ Curve curveFromPieces(const std::vector<Piece>& pieces, bool closed, std::int64_
   c.kind = CurveKind::Handles;
   c.closed = closed;
   const std::size_t m = pieces.size();
+  c.knots.reserve(m + 1);
   auto addKnot = [&](Vec2 p, Vec2 in, Vec2 out, double t) {
     Knot k;
     k.id = nextId++;
@@ -652,10 +678,13 @@ Result<std::string> readFile(const std::string& path) {
     ::close(fd);
     return Error{"cannot read " + path + ": " + std::strerror(EISDIR)};
   }
-  std::string text;
-  char buffer[1 << 16];
+  // Read straight into the string, sized from fstat (plus one byte to see the end); a file that grows
+  // meanwhile, or a pipe without a size, makes it grow by doubling.
+  std::string text(S_ISREG(st.st_mode) && st.st_size > 0 ? static_cast<std::size_t>(st.st_size) + 1 : 1 << 16, '\0');
+  std::size_t used = 0;
   for (;;) {
-    const ssize_t r = ::read(fd, buffer, sizeof buffer);
+    if (used == text.size()) text.resize(2 * text.size());
+    const ssize_t r = ::read(fd, text.data() + used, text.size() - used);
     if (r < 0) {
       if (errno == EINTR) continue;
       const int e = errno;
@@ -663,8 +692,9 @@ Result<std::string> readFile(const std::string& path) {
       return Error{"cannot read " + path + ": " + std::strerror(e)};
     }
     if (r == 0) break;
-    text.append(buffer, static_cast<std::size_t>(r));
+    used += static_cast<std::size_t>(r);
   }
+  text.resize(used);
   ::close(fd);  // read-only: nothing can be lost when close fails
   return text;
 }

@@ -643,6 +643,27 @@ TEST(DocumentIoFile, SaveRefusesInvalidDocumentAndWritesNothing) {
   EXPECT_EQ(dir.entries(), std::vector<std::string>{"x.continuum.json"});
 }
 
+TEST(DocumentIoFile, ReadsEveryByteWhateverTheSize) {
+  // The string is sized from fstat; sizes around the old 64 KB read chunk and a file whose fstat size is 0
+  // although it has contents (/proc) take the other path, growing by doubling.
+  TempDir dir;
+  std::mt19937 rng(5);
+  for (std::size_t size : {std::size_t{0}, std::size_t{1}, std::size_t{65535}, std::size_t{65536}, std::size_t{65537},
+                           std::size_t{300001}}) {
+    std::string bytes(size, '\0');
+    for (char& c : bytes) c = static_cast<char>(rng());
+    const fs::path path = dir.path / ("bytes-" + std::to_string(size));
+    spit(path, bytes);
+    const auto r = readFile(path.string());
+    ASSERT_TRUE(r.ok()) << r.error().message;
+    EXPECT_TRUE(*r == bytes) << "size " << size << ": read " << r->size();
+  }
+  const auto status = readFile("/proc/self/status");
+  ASSERT_TRUE(status.ok()) << status.error().message;
+  EXPECT_CONTAINS(*status, "Name:");
+  EXPECT_CONTAINS(*status, "VmPeak:");
+}
+
 TEST(DocumentIoFile, ReadErrorsNameThePath) {
   TempDir dir;
   const std::string missing = (dir.path / "missing.json").string();
