@@ -1,5 +1,7 @@
 // 8-bit RGB images: reading the current framebuffer back, writing and reading PNG files.
-// Rows are stored top-first (row 0 is the top of the picture), 3 bytes per pixel. Includes no GL header.
+// An Image stores rows top-first (row 0 is the top of the picture), 3 bytes per pixel. RgbaPixels borrows a
+// picture held elsewhere as RGBA rows, such as an offscreen context's buffer, so that it can be written
+// without first being copied. Includes no GL header.
 #pragma once
 
 #include <array>
@@ -27,8 +29,20 @@ struct Image {
 /// so that row 0 is the top. Call after drawing and before presenting (a window's back buffer).
 Image readFramebuffer(Size size);
 
+/// A borrowed picture of 8-bit RGBA pixels, width * 4 bytes per row, rows top-first or bottom-first (GL's
+/// order, an OsMesaContext's buffer). Alpha is ignored when written.
+struct RgbaPixels {
+  const std::uint8_t* data = nullptr;
+  int width = 0;
+  int height = 0;
+  bool bottomFirst = false;
+};
+
 /// Writes an 8-bit RGB PNG atomically (temporary file, then rename). Fails with a message naming the path.
 core::Status writePng(const Image& image, const std::string& path);
+/// The same for a borrowed RGBA picture; its rows are filtered and compressed one at a time, so writing
+/// needs no copy of the picture.
+core::Status writePng(const RgbaPixels& pixels, const std::string& path);
 
 /// Reads any PNG (or other format stb_image knows) as 8-bit RGB. Fails with a message naming the path.
 core::Result<Image> readPng(const std::string& path);
