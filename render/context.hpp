@@ -43,11 +43,18 @@ class GlContext {
   virtual void present() = 0;
 };
 
+struct OsMesaOptions {
+  /// Fault in, on a second thread, the memory Mesa is about to take for its colour buffer (~20 ms at
+  /// 1600 x 1000 here). Pays only when the allocator hands freed memory out again rather than unmapping
+  /// it, as `continuum render` arranges (app/render_verb.cpp); otherwise it just costs that thread the time.
+  bool prefaultColourBuffer = false;
+};
+
 /// An offscreen GL 3.3 core context rendering into an RGBA8 buffer in memory (Mesa's OSMesa).
 class OsMesaContext final : public GlContext {
  public:
   /// Creates the context and makes it current. Fails with a message when OSMesa cannot give GL 3.3 core.
-  static core::Result<std::unique_ptr<OsMesaContext>> create(Size size);
+  static core::Result<std::unique_ptr<OsMesaContext>> create(Size size, const OsMesaOptions& options = {});
   ~OsMesaContext() override;
 
   core::Status makeCurrent() override;
@@ -55,12 +62,19 @@ class OsMesaContext final : public GlContext {
   GlProc getProcAddress(const char* name) const override;
   void present() override;
 
+  /// Leaves the calling thread with no current context, so that another thread can make this one current
+  /// (one thread prepares the renderer while another reads the input; then the context changes hands).
+  void releaseCurrent();
+  /// The framebuffer in memory: RGBA, width * 4 bytes per row, rows bottom-first, all zero at first. What
+  /// was drawn is there once present() returns.
+  const std::uint8_t* pixels() const { return buffer_.get(); }
+
  private:
-  OsMesaContext(osmesa_context* context, Size size);
+  OsMesaContext(osmesa_context* context, Size size, std::unique_ptr<std::uint8_t[]> buffer);
 
   osmesa_context* context_ = nullptr;
   Size size_;
-  std::vector<std::uint8_t> buffer_;  ///< RGBA, rows bottom-first (OSMesa's default).
+  std::unique_ptr<std::uint8_t[]> buffer_;
 };
 
 struct WindowOptions {

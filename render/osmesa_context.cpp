@@ -5,7 +5,9 @@
 #include <GL/osmesa.h>
 #include <dlfcn.h>
 
+#include <cstring>
 #include <string>
+#include <thread>
 
 #include "render/context.hpp"
 #include "render/gl_loader.hpp"
@@ -57,7 +59,7 @@ GlProc osmesaProc(const char* name) {
 
 }  // namespace
 
-core::Result<std::unique_ptr<OsMesaContext>> OsMesaContext::create(Size size) {
+core::Result<std::unique_ptr<OsMesaContext>> OsMesaContext::create(Size size, const OsMesaOptions& options) {
   if (size.width <= 0 || size.height <= 0 || size.width > 16384 || size.height > 16384) {
     return core::Error{"offscreen size " + std::to_string(size.width) + "x" + std::to_string(size.height) +
                        " is out of range (1 to 16384 pixels each way)"};
@@ -75,23 +77,39 @@ core::Result<std::unique_ptr<OsMesaContext>> OsMesaContext::create(Size size) {
                             OSMESA_CONTEXT_MINOR_VERSION,
                             3,
                             0};
-  if (!osmesa().error.empty()) return core::Error{osmesa().error};
-  OSMesaContext context = osmesa().createContextAttribs(attributes, nullptr);
+  // The buffer is cleared on a second thread while this one loads the library and creates the context:
+  // the first touch of fresh memory costs a page fault per 4 KB (~17 ms for 1600 x 1000 on the VMs here),
+  // loading libOSMesa and LLVM ~70 ms. With prefaultColourBuffer that thread also touches a block as large
+  // as the colour buffer Mesa allocates when the context is first made current; it is freed just before,
+  // so that Mesa's allocation can take its pages.
+  const std::size_t bytes = static_cast<std::size_t>(size.width) * size.height * 4;
+  std::unique_ptr<std::uint8_t[]> buffer(new std::uint8_t[bytes]);
+  const std::size_t spareBytes = options.prefaultColourBuffer ? bytes + 65536 : 0;  // Mesa pads a little.
+  std::unique_ptr<std::uint8_t[]> spare(spareBytes > 0 ? new std::uint8_t[spareBytes] : nullptr);
+  std::thread clearing([data = buffer.get(), bytes, s = spare.get(), spareBytes] {
+    std::memset(data, 0, bytes);
+    if (s != nullptr) std::memset(s, 0, spareBytes);
+  });
+  const std::string& error = osmesa().error;
+  OSMesaContext context = error.empty() ? osmesa().createContextAttribs(attributes, nullptr) : nullptr;
+  clearing.join();
+  spare.reset();
+  if (!error.empty()) return core::Error{error};
   if (context == nullptr) return core::Error{"OSMesa could not create an OpenGL 3.3 core context"};
-  std::unique_ptr<OsMesaContext> result(new OsMesaContext(context, size));
+  std::unique_ptr<OsMesaContext> result(new OsMesaContext(context, size, std::move(buffer)));
   if (auto current = result->makeCurrent(); !current) return current.error();
   return result;
 }
 
-OsMesaContext::OsMesaContext(osmesa_context* context, Size size)
-    : context_(context), size_(size), buffer_(static_cast<std::size_t>(size.width) * size.height * 4, 0) {}
+OsMesaContext::OsMesaContext(osmesa_context* context, Size size, std::unique_ptr<std::uint8_t[]> buffer)
+    : context_(context), size_(size), buffer_(std::move(buffer)) {}
 
 OsMesaContext::~OsMesaContext() {
   if (context_ != nullptr) osmesa().destroyContext(context_);
 }
 
 core::Status OsMesaContext::makeCurrent() {
-  if (!osmesa().makeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, size_.width, size_.height)) {
+  if (!osmesa().makeCurrent(context_, buffer_.get(), GL_UNSIGNED_BYTE, size_.width, size_.height)) {
     return core::Error{"OSMesa could not make its context current on a " + std::to_string(size_.width) + "x" +
                        std::to_string(size_.height) + " buffer"};
   }
@@ -105,6 +123,11 @@ GlProc OsMesaContext::getProcAddress(const char* name) const {
 
 void OsMesaContext::present() {
   finishGl();
+}
+
+void OsMesaContext::releaseCurrent() {
+  finishGl();
+  osmesa().makeCurrent(nullptr, nullptr, 0, 0, 0);
 }
 
 }  // namespace continuum::render

@@ -8,57 +8,12 @@
 
 #include <glad/gl.h>
 
+#include "render/program.hpp"
 #include "shaders.hpp"  // Generated from assets/shaders/*.glsl (render/embed_shaders.cmake).
 
 namespace continuum::render {
 
 namespace {
-
-core::Result<GLuint> compile(GLenum type, const char* source, const char* name) {
-  const GLuint shader = glCreateShader(type);
-  glShaderSource(shader, 1, &source, nullptr);
-  glCompileShader(shader);
-  GLint ok = GL_FALSE;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (ok != GL_TRUE) {
-    GLint length = 0;
-    glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
-    std::string log(static_cast<std::size_t>(std::max(length, 1)), '\0');
-    glGetShaderInfoLog(shader, length, nullptr, log.data());
-    glDeleteShader(shader);
-    return core::Error{std::string("shader ") + name + " does not compile: " + log.c_str()};
-  }
-  return shader;
-}
-
-core::Result<GLuint> link(const char* vertex, const char* fragment, const char* name) {
-  auto vs = compile(GL_VERTEX_SHADER, vertex, name);
-  if (!vs) return vs.error();
-  auto fs = compile(GL_FRAGMENT_SHADER, fragment, name);
-  if (!fs) {
-    glDeleteShader(*vs);
-    return fs.error();
-  }
-  const GLuint program = glCreateProgram();
-  glAttachShader(program, *vs);
-  glAttachShader(program, *fs);
-  glLinkProgram(program);
-  glDetachShader(program, *vs);
-  glDetachShader(program, *fs);
-  glDeleteShader(*vs);
-  glDeleteShader(*fs);
-  GLint ok = GL_FALSE;
-  glGetProgramiv(program, GL_LINK_STATUS, &ok);
-  if (ok != GL_TRUE) {
-    GLint length = 0;
-    glGetProgramiv(program, GL_INFO_LOG_LENGTH, &length);
-    std::string log(static_cast<std::size_t>(std::max(length, 1)), '\0');
-    glGetProgramInfoLog(program, length, nullptr, log.data());
-    glDeleteProgram(program);
-    return core::Error{std::string("shader program ") + name + " does not link: " + log.c_str()};
-  }
-  return program;
-}
 
 const void* offset(std::size_t bytes) {
   return reinterpret_cast<const void*>(bytes);
@@ -66,19 +21,20 @@ const void* offset(std::size_t bytes) {
 
 }  // namespace
 
-core::Result<std::unique_ptr<Renderer>> Renderer::create() {
+core::Result<std::unique_ptr<Renderer>> Renderer::create(const RendererOptions& options) {
   std::unique_ptr<Renderer> renderer(new Renderer());
-  if (auto ready = renderer->init(); !ready) return ready.error();
+  if (auto ready = renderer->init(options); !ready) return ready.error();
   return renderer;
 }
 
-core::Status Renderer::init() {
-  auto stroke = link(shaders::kStrokeVert, shaders::kStrokeFrag, "stroke");
+core::Status Renderer::init(const RendererOptions& options) {
+  auto stroke = linkProgram({"stroke", shaders::kStrokeVert, shaders::kStrokeFrag}, options.programCacheDir);
   if (!stroke) return stroke.error();
-  strokeProgram_ = *stroke;
-  auto glyph = link(shaders::kGlyphVert, shaders::kGlyphFrag, "glyph");
+  strokeProgram_ = stroke->id;
+  auto glyph = linkProgram({"glyph", shaders::kGlyphVert, shaders::kGlyphFrag}, options.programCacheDir);
   if (!glyph) return glyph.error();
-  glyphProgram_ = *glyph;
+  glyphProgram_ = glyph->id;
+  programsFromCache_ = int{stroke->fromCache} + int{glyph->fromCache};
   strokeFramebufferSize_ = glGetUniformLocation(strokeProgram_, "uFramebufferSize");
   glyphFramebufferSize_ = glGetUniformLocation(glyphProgram_, "uFramebufferSize");
   glyphPixelRatio_ = glGetUniformLocation(glyphProgram_, "uPixelRatio");
@@ -134,6 +90,21 @@ Renderer::~Renderer() {
   glDeleteVertexArrays(1, &strokeVao_);
   glDeleteProgram(glyphProgram_);
   glDeleteProgram(strokeProgram_);
+}
+
+void Renderer::warmUp(Size framebuffer, bool glyphs) {
+  if (framebuffer.width <= 0 || framebuffer.height <= 0) return;
+  // A few pixels at the left edge, in the same state as any frame (draw() sets all of it); clearing the
+  // canvas also touches every page of the framebuffer once, which costs a page fault per 4 KB.
+  Scene scene;
+  CurveStroke stroke;
+  stroke.bezier = {core::Vec2(0.0, 0.0), core::Vec2(1.0, 2.0), core::Vec2(2.0, -2.0), core::Vec2(3.0, 0.0)};
+  scene.curves.push_back(std::move(stroke));
+  if (glyphs) scene.glyphs.push_back(Glyph{.position = core::Vec2(1.5, 0.0)});
+  const ScreenRect canvas{0.0, 0.0, static_cast<double>(framebuffer.width), static_cast<double>(framebuffer.height)};
+  draw(scene, View(canvas, core::Vec2(0.5 * framebuffer.width - 4.0, 0.0), 1.0), framebuffer);
+  glFinish();
+  stats_ = {};
 }
 
 void Renderer::drawTriangles(int indexCount) {

@@ -2,17 +2,23 @@
 // FORMAT.md contract (inked pixels within w/2 + 1 px of the true curve, pixels within w/2 - 1 px fully
 // inked, no gaps along thin strokes) for lines and circles at several widths and zooms; glyph shapes and
 // states are distinct; comb teeth, the grid and the canvas clip land where the View says; a 10^4-segment
-// spline with its comb and 10^4 glyphs takes a handful of draw calls. Typical scenes are saved as PNGs in
-// CONTINUUM_RENDER_OUTPUT_DIR for a look.
+// spline with its comb and 10^4 glyphs takes a handful of draw calls; programs loaded from the program cache,
+// a warmed-up renderer and the OSMesa buffer read directly give the same pixels. Typical scenes are saved as
+// PNGs in CONTINUUM_RENDER_OUTPUT_DIR for a look.
 //
 // These suites are named Gl*. Without an offscreen context each skips and the program exits 77 (ctest:
 // skipped), with the reason on stderr; under CI=true they fail instead.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <iterator>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
@@ -598,6 +604,144 @@ const Mode kModes[] = {{GlyphShape::Square, rgb(213, 94, 0)},
                        {GlyphShape::Circle, rgb(0, 114, 178)},
                        {GlyphShape::Triangle, rgb(204, 121, 167)},
                        {GlyphShape::Ring, rgb(0, 158, 115)}};
+
+// ---- Set-up paths: the program cache, warming up, the in-memory buffer ----
+
+/// Strokes and glyphs of every shape: both programs at work.
+Scene everyProgramScene(const View& view) {
+  Scene scene;
+  CurveStroke stroke;
+  stroke.bezier = testing::circleBezier(view.toWorld({60.0, 40.0}), 25.0 / view.scale());
+  stroke.closed = true;
+  stroke.widthPx = 3.0f;
+  scene.curves.push_back(stroke);
+  for (int i = 0; i < 6; ++i) {
+    Glyph g;
+    g.position = view.toWorld({130.0 + 22.0 * i, 40.5});
+    g.shape = static_cast<GlyphShape>(i);
+    g.sizePx = 14.0f;
+    g.selected = i == 2;
+    scene.glyphs.push_back(g);
+  }
+  return scene;
+}
+
+int differingBytes(const Image& a, const Image& b) {
+  int n = 0;
+  for (std::size_t i = 0; i < a.rgb.size() && i < b.rgb.size(); ++i) n += a.rgb[i] != b.rgb[i];
+  return n + static_cast<int>(a.rgb.size() > b.rgb.size() ? a.rgb.size() - b.rgb.size() : b.rgb.size() - a.rgb.size());
+}
+
+std::vector<std::filesystem::path> cacheFiles(const std::filesystem::path& dir) {
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) files.push_back(entry.path());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+TEST_F(GlTest, LinkedProgramsAreCachedAndDrawTheSame) {
+  const Size size{280, 80};
+  REQUIRE_GL(size);
+  const View view = makeView(size, {0.0, 0.0}, 1.0);
+  const Scene scene = everyProgramScene(view);
+  const Image compiled = render(scene, view);  // The fixture's renderer never caches.
+  ASSERT_EQ(renderer_->programsFromCache(), 0);
+
+  const std::filesystem::path dir = std::filesystem::path(kOutputDir) / "program-cache";
+  std::filesystem::remove_all(dir);
+  auto drawWith = [&](int expectedFromCache, const char* what) {
+    auto cached = Renderer::create({dir.string()});
+    if (!cached) {
+      ADD_FAILURE() << what << ": " << cached.error().message;
+      return;
+    }
+    EXPECT_EQ((*cached)->programsFromCache(), expectedFromCache) << what;
+    (*cached)->draw(scene, view, size);
+    context_->present();
+    EXPECT_EQ(differingBytes(readFramebuffer(size), compiled), 0) << what;
+  };
+
+  drawWith(0, "an empty cache directory (created)");
+  const auto files = cacheFiles(dir);
+  ASSERT_EQ(files.size(), 2u);
+  EXPECT_EQ(files[0].filename().string().rfind("program-glyph-", 0), 0u) << files[0];
+  EXPECT_EQ(files[1].filename().string().rfind("program-stroke-", 0), 0u) << files[1];
+  drawWith(2, "both programs from the cache");
+
+  // A damaged driver binary (the bytes after our 24-byte header flipped), a truncated file and a file
+  // whose key is not the one its name promises are all compiled afresh, and the file rewritten.
+  auto edit = [](const std::filesystem::path& path, auto change) {
+    std::ifstream in(path, std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    in.close();
+    change(bytes);
+    std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
+  };
+  edit(files[0], [](std::string& b) {
+    for (std::size_t i = 24; i < b.size(); ++i) b[i] = static_cast<char>(~b[i]);
+  });
+  edit(files[1], [](std::string& b) { b.resize(b.size() / 2); });
+  drawWith(0, "damaged and truncated files");
+  drawWith(2, "the rewritten files");
+  edit(files[1], [](std::string& b) { b[8] = static_cast<char>(b[8] + 1); });  // First byte of the key.
+  drawWith(1, "a file with another key");
+  std::filesystem::remove_all(dir);
+}
+
+TEST_F(GlTest, WarmingUpChangesNoPixelOfTheNextFrame) {
+  const Size size{280, 80};
+  REQUIRE_GL(size);
+  const View view = makeView(size, {0.0, 0.0}, 1.0);
+  const Scene scene = everyProgramScene(view);
+  const Image before = render(scene, view);
+  for (const bool glyphs : {false, true}) {
+    renderer_->warmUp(size, glyphs);
+    EXPECT_EQ(differingBytes(render(scene, view), before), 0) << "glyphs " << glyphs;
+  }
+  // Warming up draws: it must not leave its count in the stats of the frame that follows.
+  renderer_->warmUp(size, true);
+  EXPECT_EQ(renderer_->stats().drawCalls, 0);
+}
+
+TEST_F(GlTest, TheOffscreenBufferHoldsThePresentedFrame) {
+  const Size size{97, 61};  // Odd sizes: no row padding may hide in the comparison.
+  REQUIRE_GL(size);
+  auto* osmesa = dynamic_cast<OsMesaContext*>(context_.get());
+  if (osmesa == nullptr) GTEST_SKIP() << "the offscreen context is not OSMesa";
+  const View view = makeView(size, {0.0, 0.0}, 1.0);
+  const Image readBack = render(everyProgramScene(view), view);  // The circle, and glyphs off the canvas.
+  // pixels(): RGBA rows bottom-first; readFramebuffer(): RGB rows top-first.
+  int differ = 0;
+  for (int y = 0; y < size.height; ++y) {
+    for (int x = 0; x < size.width; ++x) {
+      const std::uint8_t* rgba =
+          osmesa->pixels() + (static_cast<std::size_t>(size.height - 1 - y) * size.width + x) * 4;
+      const Rgb expected = readBack.at(x, y);
+      for (int c = 0; c < 3; ++c) differ += rgba[c] != expected[c];
+    }
+  }
+  EXPECT_EQ(differ, 0);
+  // And the PNG written straight from it is that picture.
+  const std::string path = kOutputDir + "/osmesa_buffer.png";
+  ASSERT_TRUE(writePng(RgbaPixels{osmesa->pixels(), size.width, size.height, true}, path).ok());
+  auto png = readPng(path);
+  ASSERT_TRUE(png.ok()) << png.error().message;
+  EXPECT_EQ(differingBytes(*png, readBack), 0);
+
+  // A second context that prefaults Mesa's colour buffer draws the same (and starts all zero).
+  auto second = OsMesaContext::create(size, {.prefaultColourBuffer = true});
+  ASSERT_TRUE(second.ok()) << second.error().message;
+  EXPECT_EQ((*second)->pixels()[0] | (*second)->pixels()[size.width * size.height * 4 - 1], 0);
+  {
+    auto renderer = Renderer::create();
+    ASSERT_TRUE(renderer.ok()) << renderer.error().message;
+    (*renderer)->draw(everyProgramScene(view), view, size);
+    (*second)->present();
+    EXPECT_EQ(differingBytes(readFramebuffer(size), readBack), 0);
+  }
+  second->reset();
+  ASSERT_TRUE(context_->makeCurrent().ok());  // The fixture's renderer is destroyed on its own context.
+}
 
 TEST_F(GlTest, TypicalScenesAreSaved) {
   const Size size{900, 560};
