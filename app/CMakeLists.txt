@@ -2,6 +2,7 @@
 # and the `continuum` executable, which also runs the headless verbs of continuum_cli.
 find_package(PkgConfig REQUIRED)
 find_package(glfw3 3.3 REQUIRED)
+find_package(Threads REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 
 # Debian's libimgui.a ships an OpenGL 3 backend whose built-in loader fails under OSMesa; this one is
@@ -32,7 +33,7 @@ add_library(continuum_editor STATIC
   window.cpp)
 target_link_libraries(continuum_editor
   PUBLIC continuum_render continuum_cli continuum_core continuum_imgui_opengl3 PkgConfig::IMGUI glfw
-  PRIVATE continuum_warnings)
+  PRIVATE Threads::Threads continuum_warnings)
 
 add_executable(continuum main.cpp)
 target_link_libraries(continuum PRIVATE continuum_editor continuum_cli continuum_render continuum_core PkgConfig::IMGUI

@@ -1,5 +1,7 @@
 // continuum: the one executable (FORMAT.md "One executable"). A first argument naming a verb runs it
 // headless (never touching GLFW or the display); otherwise the arguments are the editor's.
+#include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -13,8 +15,15 @@
 int main(int argc, char** argv) {
   using namespace continuum;
   const std::vector<std::string> args(argv + 1, argv + argc);
-  if (!args.empty() && args.front() == "render")  // The one verb that needs GL (offscreen, never a window).
-    return app::runRenderVerb({args.begin() + 1, args.end()}, std::cin, std::cout, std::cerr);
+  if (!args.empty() && args.front() == "render") {  // The one verb that needs GL (offscreen, never a window).
+    const int code = app::runRenderVerb({args.begin() + 1, args.end()}, std::cin, std::cout, std::cerr);
+    // The picture is written (and synced) and every GL object is gone; what exit() would still run are the
+    // static destructors of Mesa and LLVM, ~20 ms of a render's ~0.2 s. The streams are all that needs it.
+    std::cout.flush();
+    std::cerr.flush();
+    std::fflush(nullptr);
+    std::_Exit(code);
+  }
   if (!args.empty() && cli::isVerb(args.front())) return cli::runVerb(args, std::cin, std::cout, std::cerr);
 
   auto options = app::parseEditorOptions(args);

@@ -1,9 +1,12 @@
 #include "app/render_verb.hpp"
 
+#include <malloc.h>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <future>
 #include <iostream>
+#include <optional>
 
 #include "app/cli/args.hpp"
 #include "app/cli/verbs.hpp"
@@ -12,6 +15,7 @@
 #include "core/io/document_io.hpp"
 #include "render/context.hpp"
 #include "render/image.hpp"
+#include "render/program.hpp"
 #include "render/renderer.hpp"
 
 namespace continuum::app {
@@ -36,6 +40,45 @@ constexpr const char* kRenderUsage =
     "  --editor-style         draw as the editor's canvas does (the document's colours, widths, combs, knots,\n"
     "                         handles, grid, and its stored view unless --view is given)\n"
     "Exit codes: 0 success, 2 usage or input error, 1 no GL context or unwritable output.\n";
+
+/// `render` is a short-lived process that spends much of its time on first touches of memory: every fresh
+/// 4 KB page costs a fault, ~10 µs on the VMs here, ~10^4 of them in a 1600 x 1000 render of 10^4 segments
+/// (the JSON tree, the picture's buffers, Mesa's colour buffer). So memory freed by any thread is kept and
+/// handed out again instead of going back to the kernel and being faulted in afresh: one malloc arena for
+/// all threads, no trimming of the heap, and blocks up to 32 MB (the picture's buffers) from the heap
+/// rather than from mmap, whose freed blocks are unmapped. Measured: ~10 % of the process's time.
+void keepFreedMemory() {
+  mallopt(M_ARENA_MAX, 1);
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's maximum on 64-bit systems.
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+}
+
+/// What the GL thread draws once the input is read.
+struct Frame {
+  render::Scene scene;
+  render::View view;
+};
+
+/// The GL side of `render`, on a thread of its own: loads libOSMesa (and LLVM), creates the context and
+/// compiles and warms up the shaders — about 0.1 s that needs nothing from the input, spent while the
+/// calling thread reads and parses it — then waits for the frame (none: the input was refused), draws it
+/// and writes the PNG straight from the context's buffer. Every GL object is made, used and destroyed on
+/// this thread. Returns the exit code and the message of a failure.
+std::pair<int, std::string> drawOffscreen(render::Size size, bool glyphs, std::future<std::optional<Frame>> frame,
+                                          const std::string& output) {
+  auto context = render::OsMesaContext::create(size, {.prefaultColourBuffer = true});
+  if (!context) return {1, "no offscreen GL context: " + context.error().message};
+  auto renderer = render::Renderer::create({render::defaultProgramCacheDir()});
+  if (!renderer) return {1, "cannot set up the renderer: " + renderer.error().message};
+  (*renderer)->warmUp(size, glyphs);
+  const std::optional<Frame> job = frame.get();
+  if (!job) return {0, {}};
+  (*renderer)->draw(job->scene, job->view, size);
+  (*context)->present();
+  const render::RgbaPixels pixels{(*context)->pixels(), size.width, size.height, /*bottomFirst=*/true};
+  if (auto st = render::writePng(pixels, output); !st) return {1, st.error().message};
+  return {0, {}};
+}
 
 /// The bounds of everything drawn plus a margin of 5 % of the larger side on every side.
 core::Box<2> withMargin(core::Box<2> box) {
@@ -117,12 +160,23 @@ int runRenderVerb(const std::vector<std::string>& args, std::istream& in, std::o
     view->add(core::Vec2(r->x1, r->y1));
   }
 
+  // From here on a second thread sets up GL while this one reads the input.
+  keepFreedMemory();
+  std::promise<std::optional<Frame>> frame;
+  const bool glyphs = options.knots || options.polygon || options.editorStyle;
+  auto gl = std::async(std::launch::async, drawOffscreen, size, glyphs, frame.get_future(), *output);
+  auto refuse = [&](const std::string& message) {
+    frame.set_value(std::nullopt);
+    gl.wait();
+    return fail(message, 2);
+  };
+
   auto text = cli::readInput(parsed->positional.empty() ? "" : parsed->positional[0], in);
-  if (!text) return fail(text.error().message, 2);
+  if (!text) return refuse(text.error().message);
   auto opened = core::openInput(*text);
-  if (!opened) return fail(opened.error().message, 2);
+  if (!opened) return refuse(opened.error().message);
   const core::Document& doc = opened->document;
-  const render::Scene scene = buildScene(doc, options);
+  render::Scene scene = buildScene(doc, options);
 
   core::Box<2> world;
   if (view) {
@@ -147,18 +201,13 @@ int runRenderVerb(const std::vector<std::string>& args, std::istream& in, std::o
       char message[200];
       std::snprintf(message, sizeof message, "--view maps %g pixels to a world unit; the renderer supports %g to %g",
                     scale, render::View::kMinScale, render::View::kMaxScale);
-      return fail(message, 2);
+      return refuse(message);
     }
   }
 
-  auto context = render::OsMesaContext::create(size);
-  if (!context) return fail("no offscreen GL context: " + context.error().message, 1);
-  auto renderer = render::Renderer::create();
-  if (!renderer) return fail("cannot set up the renderer: " + renderer.error().message, 1);
-  (*renderer)->draw(scene, v, size);
-  (*context)->present();
-  const render::Image image = render::readFramebuffer(size);
-  if (auto st = render::writePng(image, *output); !st) return fail(st.error().message, 1);
+  frame.set_value(Frame{std::move(scene), v});
+  const auto [code, message] = gl.get();
+  if (code != 0) return fail(message, code);
   return 0;
 }
 
