@@ -131,6 +131,7 @@ template <int D>
 std::vector<JointReport> classifyJoints(const BezierSpline<D>& s, double tolerance) {
   std::vector<JointReport> joints;
   const int n = s.segmentCount();
+  joints.reserve(static_cast<std::size_t>(std::max(n, 1)));
   if (s.closed) {
     joints.push_back(classifyJoint(s.segments[n - 1], s.delta(n - 1), s.segments[0], s.delta(0), tolerance));
     joints.back().index = 0;

@@ -22,6 +22,7 @@
 #include "core/continuity.hpp"
 #include "core/io/fit_io.hpp"
 #include "core/io/json_util.hpp"
+#include "core/io/plain_spline.hpp"
 #include "core/tolerances.hpp"
 
 namespace continuum::core {
@@ -560,14 +561,12 @@ Curve curveFromPieces(const std::vector<Piece>& pieces, bool closed, std::int64_
   return c;
 }
 
-/// A spline in `check` form as `handles` curves: one per maximal run of pieces that meet.
-Document splineAsDocument(const json& root) {
-  auto parsed = splineFromJson(root);
-  if (!parsed) fail(parsed.error().message);
-  if (std::holds_alternative<BezierSpline3>(*parsed)) {
+/// A spline (as `check` reads it) as `handles` curves: one per maximal run of pieces that meet.
+Document splineAsDocument(AnySpline parsed) {
+  if (std::holds_alternative<BezierSpline3>(parsed)) {
     fail("a 3D spline cannot be opened as a document (documents are 2D)");
   }
-  const BezierSpline2& s = std::get<BezierSpline2>(*parsed);
+  BezierSpline2& s = std::get<BezierSpline2>(parsed);
   const std::size_t n = s.segments.size();
 
   Box<2> box;
@@ -579,7 +578,7 @@ Document splineAsDocument(const json& root) {
   std::vector<Piece> pieces;
   pieces.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
-    Bezier2 b = s.segments[i];
+    Bezier2 b = std::move(s.segments[i]);  // s.segments is not used again.
     if (b.degree() > 3) {
       fail("segment " + std::to_string(i) + " has degree " + std::to_string(b.degree()) +
            "; documents hold cubic segments (degree ≤ 3)");
@@ -772,6 +771,14 @@ InputKind detectInputKind(std::string_view text) {
 }
 
 Result<OpenedInput> openInput(std::string_view text) {
+  // A spline in the plain shape `fit` writes is read without building a JSON tree.
+  if (auto plain = readPlainSpline(text)) {
+    return guarded([&]() -> OpenedInput {
+      Document d = splineAsDocument(std::move(*plain));
+      checkDocument(d);
+      return OpenedInput{std::move(d), InputKind::Spline, true};
+    });
+  }
   auto root = parseJson(text);
   if (!root) return root.error();
   const InputKind kind = kindOf(*root);
@@ -785,7 +792,10 @@ Result<OpenedInput> openInput(std::string_view text) {
         return OpenedInput{std::move(d), kind, true};
       }
       case InputKind::Spline: {
-        Document d = splineAsDocument(*root);
+        auto spline = splineFromJson(*root);
+        *root = nullptr;  // The JSON tree, the largest thing in memory here, is not needed any more.
+        if (!spline) fail(spline.error().message);
+        Document d = splineAsDocument(std::move(*spline));
         checkDocument(d);
         return OpenedInput{std::move(d), kind, true};
       }

@@ -112,6 +112,13 @@ bool isAcceptableNumber(double x) {
   return std::isfinite(x) && std::fabs(x) <= kMaxInputMagnitude;
 }
 
+std::optional<double> acceptedNumber(const json& value) {
+  if (!value.is_number()) return std::nullopt;
+  const double x = value.get<double>();
+  if (!isAcceptableNumber(x)) return std::nullopt;
+  return x;
+}
+
 double readNumber(const json& value, const std::string& what) {
   if (!value.is_number()) fail(what + " must be a number (got " + describe(value) + ")");
   const double x = value.get<double>();

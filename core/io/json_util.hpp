@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -40,9 +41,19 @@ std::string describe(const nlohmann::json& value);
 /// True when x is finite and |x| <= kMaxInputMagnitude (FORMAT.md "Numbers").
 bool isAcceptableNumber(double x);
 
+/// The value if it is a number readNumber accepts, else nothing (and no message is built).
+std::optional<double> acceptedNumber(const nlohmann::json& value);
+
 /// A number as FORMAT.md "Numbers" allows it: a JSON number (not null, not a bool, not a string), finite,
 /// |x| <= 1e15. `what` names the field for the message, e.g. "curve 4, knot 2: t". Throws InputError.
 double readNumber(const nlohmann::json& value, const std::string& what);
+/// The same with the name built only for a message: `what()` returns it. For the many numbers of a long
+/// array, whose names ("control_points[12345][0]") would otherwise cost a string each.
+template <class What>
+double readNumberNamed(const nlohmann::json& value, const What& what) {
+  if (const std::optional<double> x = acceptedNumber(value)) return *x;
+  return readNumber(value, what());  // Refuses it, with the message.
+}
 
 /// An integral number in [lo, hi] (3 and 3.0 both count); |lo|, |hi| <= 2^53. Throws InputError.
 std::int64_t readInteger(const nlohmann::json& value, const std::string& what, std::int64_t lo, std::int64_t hi);

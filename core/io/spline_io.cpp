@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/io/json_util.hpp"
+#include "core/io/plain_spline.hpp"
 
 namespace continuum::core {
 
@@ -19,20 +20,24 @@ using RawPoint = std::array<double, 3>;
 /// Reads the points of the input, all of one dimension (2 or 3), fixed by the first point read.
 class PointReader {
  public:
-  RawPoint read(const json& value, const std::string& what) {
+  /// `what()` names the point ("control_points[7]"); it is called only for a message or the first point.
+  template <class What>
+  RawPoint read(const json& value, const What& what) {
     if (!value.is_array() || (value.size() != 2 && value.size() != 3)) {
-      fail(what + " must be a point [x, y] or [x, y, z] (got " + describe(value) + ")");
+      fail(what() + " must be a point [x, y] or [x, y, z] (got " + describe(value) + ")");
     }
     const int dim = static_cast<int>(value.size());
     if (dimension_ == 0) {
       dimension_ = dim;
-      first_ = what;
+      first_ = what();
     } else if (dim != dimension_) {
-      fail(what + " has " + std::to_string(dim) + " coordinates but " + first_ + " has " + std::to_string(dimension_) +
-           " (points must be all 2D or all 3D)");
+      fail(what() + " has " + std::to_string(dim) + " coordinates but " + first_ + " has " +
+           std::to_string(dimension_) + " (points must be all 2D or all 3D)");
     }
     RawPoint p{0.0, 0.0, 0.0};
-    for (int k = 0; k < dim; ++k) p[k] = readNumber(value[k], what + "[" + std::to_string(k) + "]");
+    for (int k = 0; k < dim; ++k) {
+      p[k] = readNumberNamed(value[k], [&] { return what() + "[" + std::to_string(k) + "]"; });
+    }
     return p;
   }
   int dimension() const { return dimension_; }
@@ -48,7 +53,7 @@ std::vector<double> readKnots(const json& root) {
   std::vector<double> t;
   t.reserve(knots.size());
   for (std::size_t i = 0; i < knots.size(); ++i) {
-    const double ti = readNumber(knots[i], "knots[" + std::to_string(i) + "]");
+    const double ti = readNumberNamed(knots[i], [&] { return "knots[" + std::to_string(i) + "]"; });
     if (i > 0 && !(ti > t.back())) {
       fail("knots[" + std::to_string(i) + "] = " + formatNumber(ti) + " does not increase (after " +
            formatNumber(t.back()) + ")");
@@ -103,7 +108,7 @@ AnySpline parseSplineObject(const json& root) {
     std::vector<RawPoint> points;
     points.reserve(controlPoints->size());
     for (std::size_t i = 0; i < controlPoints->size(); ++i) {
-      points.push_back(reader.read((*controlPoints)[i], "control_points[" + std::to_string(i) + "]"));
+      points.push_back(reader.read((*controlPoints)[i], [&] { return "control_points[" + std::to_string(i) + "]"; }));
     }
     const auto d = static_cast<std::size_t>(degree);
     // n * d + 1 points, tested without forming n * d (which could overflow for an absurd degree).
@@ -123,16 +128,16 @@ AnySpline parseSplineObject(const json& root) {
     }
     for (std::size_t i = 0; i < segmentsJson->size(); ++i) {
       const json& seg = (*segmentsJson)[i];
-      const std::string what = "segments[" + std::to_string(i) + "]";
-      if (!seg.is_array()) fail(what + " must be an array of points (got " + describe(seg) + ")");
+      const auto what = [&] { return "segments[" + std::to_string(i) + "]"; };
+      if (!seg.is_array()) fail(what() + " must be an array of points (got " + describe(seg) + ")");
       if (seg.size() < 2) {
-        fail(what + " has " + std::to_string(seg.size()) + " point" + (seg.size() == 1 ? "" : "s") +
+        fail(what() + " has " + std::to_string(seg.size()) + " point" + (seg.size() == 1 ? "" : "s") +
              "; a segment needs at least 2 (degree >= 1)");
       }
       std::vector<RawPoint> pts;
       pts.reserve(seg.size());
       for (std::size_t k = 0; k < seg.size(); ++k)
-        pts.push_back(reader.read(seg[k], what + "[" + std::to_string(k) + "]"));
+        pts.push_back(reader.read(seg[k], [&] { return what() + "[" + std::to_string(k) + "]"; }));
       segments.push_back(std::move(pts));
     }
     if (segments.empty()) fail("segments is empty; a spline needs at least one segment");
@@ -171,6 +176,7 @@ Result<AnySpline> splineFromJson(const json& root) {
 }  // namespace io_detail
 
 Result<AnySpline> parseSpline(std::string_view text) {
+  if (auto plain = readPlainSpline(text)) return std::move(*plain);
   auto root = parseJson(text);
   if (!root) return root.error();
   return splineFromJson(*root);
