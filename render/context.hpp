@@ -62,9 +62,6 @@ class OsMesaContext final : public GlContext {
   GlProc getProcAddress(const char* name) const override;
   void present() override;
 
-  /// Leaves the calling thread with no current context, so that another thread can make this one current
-  /// (one thread prepares the renderer while another reads the input; then the context changes hands).
-  void releaseCurrent();
   /// The framebuffer in memory: RGBA, width * 4 bytes per row, rows bottom-first, all zero at first. What
   /// was drawn is there once present() returns.
   const std::uint8_t* pixels() const { return buffer_.get(); }

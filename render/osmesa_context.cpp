@@ -125,9 +125,4 @@ void OsMesaContext::present() {
   finishGl();
 }
 
-void OsMesaContext::releaseCurrent() {
-  finishGl();
-  osmesa().makeCurrent(nullptr, nullptr, 0, 0, 0);
-}
-
 }  // namespace continuum::render
