@@ -1,6 +1,7 @@
 #include "core/curvature.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cassert>
 #include <cmath>
 
@@ -34,6 +35,74 @@ std::vector<double> signChanges(const Bernstein& f, const std::vector<double>& c
     if ((a < 0 && b > 0) || (a > 0 && b < 0)) out.push_back(r);
   }
   return out;
+}
+
+/// One segment's point, velocity and acceleration at many parameters: the two hodographs are formed once
+/// and each is evaluated by de Casteljau, in the same operations as evaluate() and derivative() (so the
+/// same bits) without their per-call copies; the speed floor of curvature() is computed once too. A comb
+/// samples every segment density + 1 times, twice (auto scale, then teeth).
+template <int D>
+class SegmentJet {
+ public:
+  explicit SegmentJet(const Bezier<D>& b)
+      : b_(b), n_(b.p.size()), floor_(kCoincidentRelative * controlBounds(b).extent()) {
+    if (n_ > kMax) return;  // Larger degrees go through evaluate() and derivative().
+    std::copy(b.p.begin(), b.p.end(), p_.begin());
+    for (std::size_t j = 0; j + 1 < n_; ++j) v_[j] = static_cast<double>(n_ - 1) * (p_[j + 1] - p_[j]);
+    for (std::size_t j = 0; j + 2 < n_; ++j) a_[j] = static_cast<double>(n_ - 2) * (v_[j + 1] - v_[j]);
+  }
+
+  Vec<D> point(double u) const { return n_ > kMax ? evaluate(b_, u) : casteljau(p_, n_, u); }
+  Vec<D> velocity(double u) const {
+    if (n_ > kMax) return derivative(b_, u, 1);
+    return n_ >= 2 ? casteljau(v_, n_ - 1, u) : Vec<D>(0.0);
+  }
+  Vec<D> acceleration(double u) const {
+    if (n_ > kMax) return derivative(b_, u, 2);
+    return n_ >= 3 ? casteljau(a_, n_ - 2, u) : Vec<D>(0.0);
+  }
+  /// curvature(b, u), signed in 2D.
+  std::optional<double> curvature(double u) const {
+    const Vec<D> v = velocity(u), a = acceleration(u);
+    const double speed = glm::length(v);
+    if (speed <= floor_ || speed == 0.0) return std::nullopt;
+    if constexpr (D == 2) {
+      return signedCross(v, a) / (speed * speed * speed);
+    } else {
+      return glm::length(glm::cross(v, a)) / (speed * speed * speed);
+    }
+  }
+  /// curvatureVector(b, u).
+  std::optional<Vec<D>> curvatureVector(double u) const {
+    const Vec<D> v = velocity(u), a = acceleration(u);
+    const double vv = glm::dot(v, v);
+    if (std::sqrt(vv) <= floor_ || vv == 0.0) return std::nullopt;
+    return (a - (glm::dot(a, v) / vv) * v) / vv;
+  }
+
+ private:
+  static constexpr std::size_t kMax = 16;
+  using Points = std::array<Vec<D>, kMax>;
+
+  static Vec<D> casteljau(const Points& points, std::size_t m, double u) {
+    Points w = points;
+    for (std::size_t k = 1; k < m; ++k)
+      for (std::size_t j = 0; j + k < m; ++j) w[j] = (1.0 - u) * w[j] + u * w[j + 1];
+    return w[0];
+  }
+
+  const Bezier<D>& b_;
+  std::size_t n_;
+  double floor_;
+  Points p_, v_, a_;
+};
+
+/// A u at which the curvature of the jet's segment is defined, as close to `u` as kRetractedEndInset allows.
+template <int D>
+double definedParameter(const SegmentJet<D>& jet, double u) {
+  if (jet.curvature(u)) return u;
+  if (u < 0.5) return kRetractedEndInset;
+  return 1.0 - kRetractedEndInset;
 }
 
 /// A u at which the curvature of segment b is defined, as close to `u` as kRetractedEndInset allows.
@@ -154,11 +223,12 @@ Comb<D> curvatureComb(const BezierSpline<D>& s, double scale, int density) {
   comb.tip.reserve(s.segments.size() * (density + 1));
   for (int i = 0; i < s.segmentCount(); ++i) {
     const auto& seg = s.segments[i];
+    const SegmentJet<D> jet(seg);
     comb.segmentStart.push_back(static_cast<int>(comb.base.size()));
     for (int j = 0; j <= density; ++j) {
-      const double u = definedParameter(seg, static_cast<double>(j) / density);
-      const Vec<D> x = evaluate(seg, u);
-      const Vec<D> k = curvatureVector(seg, u).value_or(Vec<D>(0.0));
+      const double u = definedParameter(jet, static_cast<double>(j) / density);
+      const Vec<D> x = jet.point(u);
+      const Vec<D> k = jet.curvatureVector(u).value_or(Vec<D>(0.0));
       comb.base.push_back(x);
       comb.tip.push_back(x - scale * k);
     }
@@ -173,10 +243,12 @@ template <int D>
 double autoCombScale(const BezierSpline<D>& s, int density, double fraction) {
   const double extent = controlBounds(s).extent();
   double maxKappa = 0.0;  // At the comb's own teeth (no arc lengths needed).
-  for (const auto& seg : s.segments)
+  for (const auto& seg : s.segments) {
+    const SegmentJet<D> jet(seg);
     for (int j = 0; j <= density; ++j)
       maxKappa = std::max(
-          maxKappa, std::abs(curvature(seg, definedParameter(seg, static_cast<double>(j) / density)).value_or(0.0)));
+          maxKappa, std::abs(jet.curvature(definedParameter(jet, static_cast<double>(j) / density)).value_or(0.0)));
+  }
   if (maxKappa <= 0.0) return fraction * extent * extent;
   return fraction * extent / maxKappa;
 }

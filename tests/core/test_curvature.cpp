@@ -101,6 +101,71 @@ TEST(Curvature, CombTeethPointAwayFromTheCentre) {
   EXPECT_NEAR(comb.tip[2].y, -0.2, 1e-14);
 }
 
+/// The comb of MATH.md §7 computed the plain way, one evaluate() and curvatureVector() per tooth, with
+/// curvatureComb's retracted-end rule (kRetractedEndInset = 1e-3, where the curvature is undefined).
+template <int D>
+Comb<D> plainComb(const BezierSpline<D>& s, double scale, int density) {
+  Comb<D> comb;
+  for (const auto& seg : s.segments) {
+    comb.segmentStart.push_back(static_cast<int>(comb.base.size()));
+    for (int j = 0; j <= density; ++j) {
+      double u = static_cast<double>(j) / density;
+      if (!curvature(seg, u)) u = u < 0.5 ? 1e-3 : 1.0 - 1e-3;
+      const Vec<D> x = evaluate(seg, u);
+      comb.base.push_back(x);
+      comb.tip.push_back(x - scale * curvatureVector(seg, u).value_or(Vec<D>(0.0)));
+    }
+  }
+  comb.segmentStart.push_back(static_cast<int>(comb.base.size()));
+  return comb;
+}
+
+template <int D>
+void expectCombMatchesThePlainOne(std::mt19937& rng) {
+  // Degrees 1 to 6 and 17 (beyond the in-place evaluation), retracted handles among them.
+  std::uniform_real_distribution<double> coordinate(-3.0, 3.0);
+  BezierSpline<D> s;
+  s.knots = {0.0};
+  for (int degree : {1, 2, 3, 4, 5, 6, 17, 3, 3}) {
+    Bezier<D> b;
+    for (int i = 0; i <= degree; ++i) {
+      Vec<D> p;
+      for (int k = 0; k < D; ++k) p[k] = coordinate(rng);
+      b.p.push_back(p);
+    }
+    if (s.segments.size() == 7) b.p[1] = b.p[0];                // Retracted at the start.
+    if (s.segments.size() == 8) b.p[degree - 1] = b.p[degree];  // Retracted at the end.
+    s.segments.push_back(b);
+    s.knots.push_back(s.knots.back() + 1.0);
+  }
+  const double scale = 0.37;
+  const Comb<D> fast = curvatureComb(s, scale, 7), plain = plainComb(s, scale, 7);
+  ASSERT_EQ(fast.segmentStart, plain.segmentStart);
+  ASSERT_EQ(fast.base.size(), plain.base.size());
+  for (std::size_t i = 0; i < fast.base.size(); ++i) {
+    EXPECT_EQ(fast.base[i], plain.base[i]) << "tooth " << i;  // Bit for bit: the same operations.
+    EXPECT_EQ(fast.tip[i], plain.tip[i]) << "tooth " << i;
+  }
+  // The auto scale: the longest tooth is `fraction` of the extent, from the same teeth.
+  double maxKappa = 0.0;
+  for (const auto& seg : s.segments) {
+    for (int j = 0; j <= 7; ++j) {
+      double u = j / 7.0;
+      if (!curvature(seg, u)) u = u < 0.5 ? 1e-3 : 1.0 - 1e-3;
+      maxKappa = std::max(maxKappa, std::abs(curvature(seg, u).value_or(0.0)));
+    }
+  }
+  EXPECT_EQ(autoCombScale(s, 7, 0.15), 0.15 * controlBounds(s).extent() / maxKappa);
+}
+
+TEST(Curvature, CombTeethAreThePlainDefinitionBitForBit) {
+  std::mt19937 rng(17);
+  for (int round = 0; round < 20; ++round) {
+    expectCombMatchesThePlainOne<2>(rng);
+    expectCombMatchesThePlainOne<3>(rng);
+  }
+}
+
 TEST(Curvature, RetractedEndStopsInsideTheSegment) {
   const Bezier2 b{{{0, 0}, {0, 0}, {1, 1}, {2, 0}}};
   EXPECT_FALSE(curvature(b, 0.0));
