@@ -58,13 +58,7 @@ render::Scene buildScene(const core::Document& doc, const SceneOptions& o) {
       const double scale = o.combScale        ? *o.combScale
                            : curve.comb.scale ? *curve.comb.scale
                                               : core::autoCombScale(spline, density, kCombAutoFraction);
-      const core::Comb<2> c = core::curvatureComb(spline, scale, density);
-      render::SegmentSet teeth;
-      teeth.a = c.base;
-      teeth.b = c.tip;
-      teeth.widthPx = 1.0f;
-      teeth.colour = rgb(200, 70, 70, 0.75f);
-      scene.combTeeth.push_back(std::move(teeth));
+      core::Comb<2> c = core::curvatureComb(spline, scale, density);
       // The tip envelope, per segment (a G¹ joint shows as a jump between two envelopes).
       for (size_t s = 0; s + 1 < c.segmentStart.size(); ++s) {
         render::Polyline envelope;
@@ -85,6 +79,13 @@ render::Scene buildScene(const core::Document& doc, const SceneOptions& o) {
       ticks.widthPx = 1.5f;
       ticks.colour = rgb(120, 20, 20);
       if (!ticks.a.empty()) scene.ticks.push_back(std::move(ticks));
+      // The teeth take the comb's arrays (last: envelopes and ticks read the tips), not copies of them.
+      render::SegmentSet teeth;
+      teeth.a = std::move(c.base);
+      teeth.b = std::move(c.tip);
+      teeth.widthPx = 1.0f;
+      teeth.colour = rgb(200, 70, 70, 0.75f);
+      scene.combTeeth.push_back(std::move(teeth));
     }
 
     if (polygon) {
