@@ -1,6 +1,7 @@
 #include "app/render_verb.hpp"
 
 #include <malloc.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
