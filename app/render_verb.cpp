@@ -90,9 +90,28 @@ core::Box<2> withMargin(core::Box<2> box) {
   return box;
 }
 
-}  // namespace
+/// Hands the GL thread "no frame" unless a frame was handed over: declared after the thread's future, it runs
+/// first when an exception unwinds this function, so the future's destructor does not wait for a thread
+/// that waits for a frame.
+class FrameGuard {
+ public:
+  explicit FrameGuard(std::promise<std::optional<Frame>>& frame) : frame_(frame) {}
+  FrameGuard(const FrameGuard&) = delete;
+  FrameGuard& operator=(const FrameGuard&) = delete;
+  ~FrameGuard() {
+    if (!handed_) frame_.set_value(std::nullopt);
+  }
+  void hand(std::optional<Frame> frame) {
+    handed_ = true;
+    frame_.set_value(std::move(frame));
+  }
 
-int runRenderVerb(const std::vector<std::string>& args, std::istream& in, std::ostream& out, std::ostream& err) {
+ private:
+  std::promise<std::optional<Frame>>& frame_;
+  bool handed_ = false;
+};
+
+int renderVerb(const std::vector<std::string>& args, std::istream& in, std::ostream& out, std::ostream& err) {
   auto parsed = cli::parseArgs(args, {"o", "output", "size", "view", "stroke-width", "comb-scale", "select", "hover"},
                                {"grid", "knots", "polygon", "comb", "editor-style"});
   auto fail = [&](const std::string& message, int code) {
@@ -166,8 +185,9 @@ int runRenderVerb(const std::vector<std::string>& args, std::istream& in, std::o
   std::promise<std::optional<Frame>> frame;
   const bool glyphs = options.knots || options.polygon || options.editorStyle;
   auto gl = std::async(std::launch::async, drawOffscreen, size, glyphs, frame.get_future(), *output);
+  FrameGuard guard(frame);
   auto refuse = [&](const std::string& message) {
-    frame.set_value(std::nullopt);
+    guard.hand(std::nullopt);
     gl.wait();
     return fail(message, 2);
   };
@@ -206,10 +226,21 @@ int runRenderVerb(const std::vector<std::string>& args, std::istream& in, std::o
     }
   }
 
-  frame.set_value(Frame{std::move(scene), v});
+  guard.hand(Frame{std::move(scene), v});
   const auto [code, message] = gl.get();
   if (code != 0) return fail(message, code);
   return 0;
+}
+
+}  // namespace
+
+int runRenderVerb(const std::vector<std::string>& args, std::istream& in, std::ostream& out, std::ostream& err) {
+  try {
+    return renderVerb(args, in, out, err);
+  } catch (const std::exception& e) {  // Out of memory and the like, on either thread; as the other verbs.
+    err << "render: internal error: " << e.what() << "\n";
+    return 1;
+  }
 }
 
 }  // namespace continuum::app
