@@ -47,6 +47,7 @@ struct OsMesaOptions {
   /// Fault in, on a second thread, the memory Mesa is about to take for its colour buffer (~20 ms at
   /// 1600 x 1000 here). Pays only when the allocator hands freed memory out again rather than unmapping
   /// it, as `continuum render` arranges (app/render_verb.cpp); otherwise it just costs that thread the time.
+  /// Ignored for pictures beyond 32 MB, which the allocator always unmaps.
   bool prefaultColourBuffer = false;
 };
 

@@ -84,9 +84,13 @@ core::Result<std::unique_ptr<OsMesaContext>> OsMesaContext::create(Size size, co
   // so that Mesa's allocation can take its pages.
   const std::size_t bytes = static_cast<std::size_t>(size.width) * size.height * 4;
   std::unique_ptr<std::uint8_t[]> buffer(new std::uint8_t[bytes]);
-  const std::size_t spareBytes = options.prefaultColourBuffer ? bytes + 65536 : 0;  // Mesa pads a little.
-  std::unique_ptr<std::uint8_t[]> spare(spareBytes > 0 ? new std::uint8_t[spareBytes] : nullptr);
-  std::thread clearing([data = buffer.get(), bytes, s = spare.get(), spareBytes] {
+  // glibc serves blocks above its mmap threshold (at most 32 MB) from mmap and unmaps them when freed, so a
+  // larger spare could never be reused: no prefault for pictures beyond ~2900 x 2900.
+  constexpr std::size_t kLargestReusable = std::size_t{32} << 20;
+  const std::size_t spareBytes = bytes + 65536;  // Mesa's colour buffer is a little larger than w h 4.
+  const bool prefault = options.prefaultColourBuffer && spareBytes <= kLargestReusable;
+  std::unique_ptr<std::uint8_t[]> spare(prefault ? new std::uint8_t[spareBytes] : nullptr);
+  std::jthread clearing([data = buffer.get(), bytes, s = spare.get(), spareBytes] {
     std::memset(data, 0, bytes);
     if (s != nullptr) std::memset(s, 0, spareBytes);
   });

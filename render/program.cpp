@@ -12,6 +12,7 @@
 #include <system_error>
 
 #include <glad/gl.h>
+#include <zlib.h>
 
 #include "core/io/document_io.hpp"
 
@@ -72,9 +73,14 @@ core::Result<GLuint> compileAndLink(const ProgramSource& source, bool retrievabl
 
 // ---- the cache ----------------------------------------------------------------------------------------------
 
-// A cache file: magic, key, binary format, length, the driver's bytes.
-constexpr char kMagic[8] = {'C', 'N', 'T', 'M', 'P', 'R', 'G', '1'};
-constexpr std::size_t kHeaderSize = sizeof kMagic + 8 + 4 + 4;
+// A cache file: magic, key, binary format, length and CRC-32 of the driver's bytes, the bytes. The CRC keeps
+// a damaged file from reaching a driver that might not check its own blobs (Mesa does).
+constexpr char kMagic[8] = {'C', 'N', 'T', 'M', 'P', 'R', 'G', '2'};
+constexpr std::size_t kHeaderSize = sizeof kMagic + 8 + 4 + 4 + 4;
+
+std::uint32_t crcOf(const char* bytes, std::size_t size) {
+  return static_cast<std::uint32_t>(crc32(0L, reinterpret_cast<const Bytef*>(bytes), static_cast<uInt>(size)));
+}
 
 bool binariesSupported() {
   if (GLAD_GL_ARB_get_program_binary == 0 || glProgramBinary == nullptr || glGetProgramBinary == nullptr ||
@@ -122,11 +128,14 @@ GLuint load(const std::string& path, std::uint64_t key) {
   if (getLittleEndian(data, 8, 8) != key) return 0;
   const auto format = static_cast<GLenum>(getLittleEndian(data, 16, 4));
   const std::uint64_t length = getLittleEndian(data, 20, 4);
-  if (length != data.size() - kHeaderSize) return 0;
+  if (length != data.size() - kHeaderSize || length > 0x7fffffff) return 0;
+  if (getLittleEndian(data, 24, 4) != crcOf(data.data() + kHeaderSize, length)) return 0;
   const GLuint program = glCreateProgram();
   glProgramBinary(program, format, data.data() + kHeaderSize, static_cast<GLsizei>(length));
   if (!linked(program)) {
     glDeleteProgram(program);
+    while (glGetError() != GL_NO_ERROR) {
+    }  // A refused binary may leave GL_INVALID_ENUM (a format this driver no longer offers) behind.
     return 0;
   }
   return program;
@@ -147,6 +156,7 @@ void store(GLuint program, const std::string& dir, const std::string& path, std:
   putU64(data, key);
   putU32(data, format);
   putU32(data, static_cast<std::uint32_t>(binary.size()));
+  putU32(data, crcOf(binary.data(), binary.size()));
   data += binary;
   std::error_code ignored;
   std::filesystem::create_directories(dir, ignored);

@@ -188,6 +188,15 @@ TEST(PlainSpline, AgreesOnTheSpellingsOfZeroAndOfTheBounds) {
   EXPECT_TRUE(std::signbit(p.y));
 }
 
+TEST(PlainSpline, UnderflowIsReadAsTheGeneralReaderReadsItOrDeclined) {
+  // 1e-400 underflows: strtod (the general reader) gives 0; the fast path may decline it or agree.
+  for (const char* text : {R"({"degree": 1, "knots": [0, 1], "control_points": [[0,1e-400],[1,1]]})",
+                           R"({"degree": 1, "knots": [0, 1], "control_points": [[0,4.9e-324],[1,-0e-5000]]})"}) {
+    if (readPlainSpline(text)) expectSameSpline(text);
+    EXPECT_TRUE(generalRead(text).ok()) << text;
+  }
+}
+
 TEST(PlainSpline, DeclinesAnythingUnusual) {
   const char* texts[] = {
       // Other kinds of input and unknown or repeated keys (the general reader ignores unknown keys).
@@ -211,7 +220,6 @@ TEST(PlainSpline, DeclinesAnythingUnusual) {
       R"({"degree": 1, "knots": [0, 1], "control_points": []})",
       R"({"degree": 1, "knots": [0, 1], "control_points": [[0,1e16],[1,1]]})",
       R"({"degree": 1, "knots": [0, 1], "control_points": [[0,1e400],[1,1]]})",
-      R"({"degree": 1, "knots": [0, 1], "control_points": [[0,1e-400],[1,1]]})",
       R"({"degree": 1, "knots": [0, 1], "control_points": [[0,null],[1,1]]})",
       R"({"degree": 1, "knots": [0, 1], "control_points": [[0,NaN],[1,1]]})",
       R"({"degree": 1, "knots": [0, 1], "control_points": [[0,"1"],[1,1]]})",

@@ -668,8 +668,9 @@ TEST_F(GlTest, LinkedProgramsAreCachedAndDrawTheSame) {
   EXPECT_EQ(files[1].filename().string().rfind("program-stroke-", 0), 0u) << files[1];
   drawWith(2, "both programs from the cache");
 
-  // A damaged driver binary (the bytes after our 24-byte header flipped), a truncated file and a file
-  // whose key is not the one its name promises are all compiled afresh, and the file rewritten.
+  // A damaged driver binary (every byte after our 28-byte header flipped, or one byte deep inside), a
+  // truncated file and a file whose key is not the one its name promises are all compiled afresh, and
+  // the file rewritten.
   auto edit = [](const std::filesystem::path& path, auto change) {
     std::ifstream in(path, std::ios::binary);
     std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -678,11 +679,13 @@ TEST_F(GlTest, LinkedProgramsAreCachedAndDrawTheSame) {
     std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
   };
   edit(files[0], [](std::string& b) {
-    for (std::size_t i = 24; i < b.size(); ++i) b[i] = static_cast<char>(~b[i]);
+    for (std::size_t i = 28; i < b.size(); ++i) b[i] = static_cast<char>(~b[i]);
   });
   edit(files[1], [](std::string& b) { b.resize(b.size() / 2); });
   drawWith(0, "damaged and truncated files");
   drawWith(2, "the rewritten files");
+  edit(files[0], [](std::string& b) { b[b.size() * 2 / 3] = static_cast<char>(b[b.size() * 2 / 3] ^ 0x10); });
+  drawWith(1, "one flipped bit in a driver binary");
   edit(files[1], [](std::string& b) { b[8] = static_cast<char>(b[8] + 1); });  // First byte of the key.
   drawWith(1, "a file with another key");
   std::filesystem::remove_all(dir);
@@ -731,7 +734,9 @@ TEST_F(GlTest, TheOffscreenBufferHoldsThePresentedFrame) {
   // A second context that prefaults Mesa's colour buffer draws the same (and starts all zero).
   auto second = OsMesaContext::create(size, {.prefaultColourBuffer = true});
   ASSERT_TRUE(second.ok()) << second.error().message;
-  EXPECT_EQ((*second)->pixels()[0] | (*second)->pixels()[size.width * size.height * 4 - 1], 0);
+  const std::uint8_t* fresh = (*second)->pixels();
+  EXPECT_TRUE(std::all_of(fresh, fresh + static_cast<std::size_t>(size.width) * size.height * 4,
+                          [](std::uint8_t b) { return b == 0; }));
   {
     auto renderer = Renderer::create();
     ASSERT_TRUE(renderer.ok()) << renderer.error().message;
