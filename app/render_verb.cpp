@@ -1,10 +1,13 @@
 #include "app/render_verb.hpp"
 
 #include <malloc.h>
+#include <sys/mman.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <future>
 #include <iostream>
 #include <optional>
@@ -42,16 +45,28 @@ constexpr const char* kRenderUsage =
     "                         handles, grid, and its stored view unless --view is given)\n"
     "Exit codes: 0 success, 2 usage or input error, 1 no GL context or unwritable output.\n";
 
-/// `render` is a short-lived process that spends much of its time on first touches of memory: every fresh
-/// 4 KB page costs a fault, ~10 µs on the VMs here, ~10^4 of them in a 1600 x 1000 render of 10^4 segments
-/// (the JSON tree, the picture's buffers, Mesa's colour buffer). So memory freed by any thread is kept and
-/// handed out again instead of going back to the kernel and being faulted in afresh: one malloc arena for
-/// all threads, no trimming of the heap, and blocks up to 32 MB (the picture's buffers) from the heap
-/// rather than from mmap, whose freed blocks are unmapped. Measured: ~10 % of the process's time.
-void keepFreedMemory() {
+/// `render` is a short-lived process whose time went largely to first touches of memory: every fresh 4 KB
+/// page costs a fault, ~10 µs on the VMs here, ~9,000 of them in a 1600 x 1000 render of 10^4 segments (the
+/// input, the picture's buffers, Mesa's colour buffer, LLVM's relocations). So, before the GL thread starts:
+/// - memory freed by any thread is kept and handed out again instead of going back to the kernel to be
+///   faulted in afresh: one malloc arena for all threads, no trimming of the heap, and blocks up to 32 MB
+///   (the picture's buffers) from the heap rather than from mmap, whose freed blocks are unmapped;
+/// - the heap is grown at once by a block that the kernel may back with 2 MB pages (MADV_HUGEPAGE: one
+///   fault per 2 MB; a no-op where transparent huge pages are off), then freed for everything after to use.
+/// Measured, 1600 x 1000, 10^4 segments: 9,200 faults -> 4,000, 144 -> 114 ms (medians of 21 processes).
+void prepareHeap() {
   mallopt(M_ARENA_MAX, 1);
   mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's maximum on 64-bit systems.
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  constexpr std::size_t kBlock = std::size_t{30} << 20;  // Below the mmap threshold: from the heap.
+  constexpr std::uintptr_t kHugePage = std::uintptr_t{2} << 20;
+  void* volatile block = std::malloc(kBlock);  // volatile: the compiler may not drop the malloc/free pair.
+  if (block == nullptr) return;
+  const auto start = reinterpret_cast<std::uintptr_t>(static_cast<void*>(block));
+  const std::uintptr_t lo = (start + kHugePage - 1) & ~(kHugePage - 1);
+  const std::uintptr_t hi = (start + kBlock) & ~(kHugePage - 1);
+  if (hi > lo) (void)madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE);
+  std::free(block);
 }
 
 /// What the GL thread draws once the input is read.
@@ -181,7 +196,7 @@ int renderVerb(const std::vector<std::string>& args, std::istream& in, std::ostr
   }
 
   // From here on a second thread sets up GL while this one reads the input.
-  keepFreedMemory();
+  prepareHeap();
   std::promise<std::optional<Frame>> frame;
   const bool glyphs = options.knots || options.polygon || options.editorStyle;
   auto gl = std::async(std::launch::async, drawOffscreen, size, glyphs, frame.get_future(), *output);
