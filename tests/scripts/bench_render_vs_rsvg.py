@@ -12,12 +12,15 @@ t = x; 10^4 by default) three ways:
     per segment (density 16, auto scale: longest tooth 15 % of the control-bounds diagonal), one tip envelope
     per segment, a tick across every joint; same colours, widths and draw order. (One SVG path at opacity
     0.75 composites as a whole, so rsvg's teeth look lighter where ours overlap; the shapes are the same.)
-Then, for ROUNDS interleaved rounds (the order rotates every round, after one untimed warm-up of each),
-times whole processes:
-  - `continuum render spline.json -o ours_comb.png --size 1600x1000 --view -8,-5,8,5 --comb`, and without
-    --comb,
-  - `rsvg-convert -w 1600 -h 1000 curve.svg -o rsvg_curve.png`, and with comb.svg,
-and prints a markdown table of medians, min-max and the per-round ratios rsvg / ours, the load average, and
+Then, after one untimed warm-up of each, times whole processes in two phases of ROUNDS interleaved pairs
+(the order alternating every round):
+  1. `continuum render spline.json -o ours_curve.png --size 1600x1000 --view -8,-5,8,5` against
+     `rsvg-convert -w 1600 -h 1000 curve.svg -o rsvg_curve.png`;
+  2. the same two with the comb: `render ... --comb` against rsvg-convert with comb.svg (7-10 s each).
+Each comparison interleaves only its two programs: on these VMs the cost of fresh memory for a process
+depends on what ran just before it, and a long, memory-hungry run between the curve pairs moved their ratio
+from 1.2-1.4 to 0.9-1.1 within the same hour. `render --comb` is also compared with rsvg's curve alone (the
+medians of the two phases of the same run). It prints a markdown table of medians, min-max and the per-round ratios rsvg / ours, the load average, and
 how alike the pictures are (if numpy and PIL are there). With --render-bench PATH it also runs render_bench
 (frames drawn by the Renderer against ImGui's draw list, one offscreen 1600 x 1000 frame of the same spline
 with its comb) RB_RUNS times and adds its medians to the table.
@@ -228,7 +231,7 @@ def main():
     ap.add_argument("--rsvg", default="rsvg-convert", help="the rsvg-convert executable")
     ap.add_argument("--render-bench", metavar="PATH", help="also run this render_bench")
     ap.add_argument("--frames", type=int, default=15, help="render_bench frames (default 15)")
-    ap.add_argument("--rb-runs", type=int, default=3, help="render_bench runs, interleaved with the rounds")
+    ap.add_argument("--rb-runs", type=int, default=3, help="render_bench runs, after the process rounds")
     ap.add_argument("--rounds", type=int, default=7, help="interleaved rounds (default 7, at least 5)")
     ap.add_argument("--segments", type=int, default=10000)
     ap.add_argument("--check", action="store_true", help="exit 1 when a goal is missed")
@@ -275,14 +278,11 @@ def main():
         run_timed(commands[name])
     times = {name: [] for name in names}
     rb = []
-    rb_every = max(1, args.rounds // max(1, args.rb_runs))
-    for r in range(args.rounds):
-        order = names[r % len(names):] + names[:r % len(names)]
-        for name in order:
-            times[name].append(run_timed(commands[name]))
-        if bench_exe and len(rb) < args.rb_runs and (r % rb_every == rb_every - 1 or r == args.rounds - 1):
-            rb.append(render_bench(bench_exe, args.frames))
-    while bench_exe and len(rb) < args.rb_runs:
+    for pair in (("ours_curve", "rsvg_curve"), ("ours_comb", "rsvg_comb")):  # See the module's docstring.
+        for r in range(args.rounds):
+            for name in (pair if r % 2 == 0 else pair[::-1]):
+                times[name].append(run_timed(commands[name]))
+    for _ in range(args.rb_runs if bench_exe else 0):
         rb.append(render_bench(bench_exe, args.frames))
     load_after = os.getloadavg()
 
@@ -298,7 +298,8 @@ def main():
 
     print(f"Scene: waveSpline({args.segments}), {len(base)} comb teeth, {len(start) - 1} envelopes, "
           f"{len(start) - 2} ticks; comb scale {comb_scale:.6g}; {WIDTH}x{HEIGHT}, --view {view}. "
-          f"{args.rounds} interleaved rounds of whole processes after one warm-up each; {rsvg_version}; "
+          f"{args.rounds} interleaved pairs of whole processes per comparison after one warm-up each; "
+          f"{rsvg_version}; "
           f"{platform.machine()}, "
           f"{os.cpu_count()} cores, load average {load_before[0]:.2f} before, {load_after[0]:.2f} after; "
           f"SVG {os.path.getsize(path('curve.svg')) / 1e6:.1f} MB (curve), "
