@@ -39,8 +39,9 @@ std::vector<double> signChanges(const Bernstein& f, const std::vector<double>& c
 
 /// One segment's point, velocity and acceleration at many parameters: the two hodographs are formed once
 /// and each is evaluated by de Casteljau, in the same operations as evaluate() and derivative() (so the
-/// same bits) without their per-call copies; the speed floor of curvature() is computed once too. A comb
-/// samples every segment density + 1 times, twice (auto scale, then teeth).
+/// same bits) without their per-call copies; the speed floor is computed once too. The one place of the
+/// curvature formulas (curvature() and curvatureVector() use it for a single u). A comb samples every
+/// segment density + 1 times, twice (auto scale, then teeth).
 template <int D>
 class SegmentJet {
  public:
@@ -105,14 +106,6 @@ double definedParameter(const SegmentJet<D>& jet, double u) {
   return 1.0 - kRetractedEndInset;
 }
 
-/// A u at which the curvature of segment b is defined, as close to `u` as kRetractedEndInset allows.
-template <int D>
-double definedParameter(const Bezier<D>& b, double u) {
-  if (curvature(b, u)) return u;
-  if (u < 0.5) return kRetractedEndInset;
-  return 1.0 - kRetractedEndInset;
-}
-
 template <int D>
 struct SegmentLengths {
   std::vector<double> cumulative;  // cumulative[i] = arc length up to the start of segment i.
@@ -145,22 +138,12 @@ CurvatureSample<D> sampleAt(const BezierSpline<D>& s, int segment, double u, dou
 
 template <int D>
 std::optional<double> curvature(const Bezier<D>& b, double u) {
-  const Vec<D> v = derivative(b, u, 1), a = derivative(b, u, 2);
-  const double speed = glm::length(v);
-  if (speed <= kCoincidentRelative * controlBounds(b).extent() || speed == 0.0) return std::nullopt;
-  if constexpr (D == 2) {
-    return signedCross(v, a) / (speed * speed * speed);
-  } else {
-    return glm::length(glm::cross(v, a)) / (speed * speed * speed);
-  }
+  return SegmentJet<D>(b).curvature(u);
 }
 
 template <int D>
 std::optional<Vec<D>> curvatureVector(const Bezier<D>& b, double u) {
-  const Vec<D> v = derivative(b, u, 1), a = derivative(b, u, 2);
-  const double vv = glm::dot(v, v);
-  if (std::sqrt(vv) <= kCoincidentRelative * controlBounds(b).extent() || vv == 0.0) return std::nullopt;
-  return (a - (glm::dot(a, v) / vv) * v) / vv;
+  return SegmentJet<D>(b).curvatureVector(u);
 }
 
 template <int D>
@@ -171,8 +154,9 @@ std::vector<CurvatureSample<D>> sampleCurvatureUniform(const BezierSpline<D>& s,
   out.reserve(s.segments.size() * (perSegment + 1));
   for (int i = 0; i < s.segmentCount(); ++i) {
     const auto& seg = s.segments[i];
+    const SegmentJet<D> jet(seg);
     for (int j = 0; j <= perSegment; ++j) {
-      const double u = definedParameter(seg, static_cast<double>(j) / perSegment);
+      const double u = definedParameter(jet, static_cast<double>(j) / perSegment);
       const double arc = lengths.cumulative[i] + (u > 0.0 ? arcLength(seg, lengths.tolerance, 0.0, u) : 0.0);
       out.push_back(sampleAt(s, i, u, arc));
     }
@@ -209,7 +193,7 @@ std::vector<CurvatureSample<D>> sampleCurvatureByArcLength(const BezierSpline<D>
       u = next;
     }
     u = std::clamp(u, 0.0, 1.0);
-    CurvatureSample<D> c = sampleAt(s, segment, definedParameter(seg, u), target);
+    CurvatureSample<D> c = sampleAt(s, segment, definedParameter(SegmentJet<D>(seg), u), target);
     out.push_back(c);
   }
   return out;

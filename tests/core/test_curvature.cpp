@@ -9,6 +9,7 @@
 #include <glm/geometric.hpp>
 
 #include "core/curvature.hpp"
+#include "core/tolerances.hpp"
 
 namespace continuum::core {
 namespace {
@@ -101,19 +102,47 @@ TEST(Curvature, CombTeethPointAwayFromTheCentre) {
   EXPECT_NEAR(comb.tip[2].y, -0.2, 1e-14);
 }
 
-/// The comb of MATH.md §7 computed the plain way, one evaluate() and curvatureVector() per tooth, with
-/// curvatureComb's retracted-end rule (kRetractedEndInset = 1e-3, where the curvature is undefined).
+/// MATH.md §2 from derivative() alone, with curvature()'s floor: no speed, no curvature.
+template <int D>
+bool plainDefined(const Bezier<D>& b, double u) {
+  const double speed = glm::length(derivative(b, u, 1));
+  return !(speed <= kCoincidentRelative * controlBounds(b).extent() || speed == 0.0);
+}
+template <int D>
+Vec<D> plainCurvatureVector(const Bezier<D>& b, double u) {
+  const Vec<D> v = derivative(b, u, 1), a = derivative(b, u, 2);
+  const double vv = glm::dot(v, v);
+  return (a - (glm::dot(a, v) / vv) * v) / vv;
+}
+template <int D>
+double plainCurvatureMagnitude(const Bezier<D>& b, double u) {
+  const Vec<D> v = derivative(b, u, 1), a = derivative(b, u, 2);
+  const double speed = glm::length(v);
+  if constexpr (D == 2) {
+    return std::abs(v.x * a.y - v.y * a.x) / (speed * speed * speed);
+  } else {
+    return glm::length(glm::cross(v, a)) / (speed * speed * speed);
+  }
+}
+/// The parameter of tooth j: curvatureComb's retracted-end rule (kRetractedEndInset = 1e-3).
+template <int D>
+double plainToothParameter(const Bezier<D>& b, int j, int density) {
+  const double u = static_cast<double>(j) / density;
+  if (plainDefined(b, u)) return u;
+  return u < 0.5 ? 1e-3 : 1.0 - 1e-3;
+}
+
+/// The comb of MATH.md §7 computed the plain way, one evaluate() and two derivative() per tooth.
 template <int D>
 Comb<D> plainComb(const BezierSpline<D>& s, double scale, int density) {
   Comb<D> comb;
   for (const auto& seg : s.segments) {
     comb.segmentStart.push_back(static_cast<int>(comb.base.size()));
     for (int j = 0; j <= density; ++j) {
-      double u = static_cast<double>(j) / density;
-      if (!curvature(seg, u)) u = u < 0.5 ? 1e-3 : 1.0 - 1e-3;
+      const double u = plainToothParameter(seg, j, density);
       const Vec<D> x = evaluate(seg, u);
       comb.base.push_back(x);
-      comb.tip.push_back(x - scale * curvatureVector(seg, u).value_or(Vec<D>(0.0)));
+      comb.tip.push_back(plainDefined(seg, u) ? x - scale * plainCurvatureVector(seg, u) : x);
     }
   }
   comb.segmentStart.push_back(static_cast<int>(comb.base.size()));
@@ -150,9 +179,8 @@ void expectCombMatchesThePlainOne(std::mt19937& rng) {
   double maxKappa = 0.0;
   for (const auto& seg : s.segments) {
     for (int j = 0; j <= 7; ++j) {
-      double u = j / 7.0;
-      if (!curvature(seg, u)) u = u < 0.5 ? 1e-3 : 1.0 - 1e-3;
-      maxKappa = std::max(maxKappa, std::abs(curvature(seg, u).value_or(0.0)));
+      const double u = plainToothParameter(seg, j, 7);
+      if (plainDefined(seg, u)) maxKappa = std::max(maxKappa, plainCurvatureMagnitude(seg, u));
     }
   }
   EXPECT_EQ(autoCombScale(s, 7, 0.15), 0.15 * controlBounds(s).extent() / maxKappa);
