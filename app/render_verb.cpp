@@ -200,6 +200,9 @@ int renderVerb(const std::vector<std::string>& args, std::istream& in, std::ostr
   std::promise<std::optional<Frame>> frame;
   const bool glyphs = options.knots || options.polygon || options.editorStyle;
   auto gl = std::async(std::launch::async, drawOffscreen, size, glyphs, frame.get_future(), *output);
+  // What this thread does from here (about 20 ms for 10^4 segments) has slack while the GL thread loads
+  // libOSMesa (about 60 ms): it yields to that thread rather than share the two cores evenly with it.
+  render::lowerThisThreadsPriority();
   FrameGuard guard(frame);
   auto refuse = [&](const std::string& message) {
     guard.hand(std::nullopt);

@@ -51,6 +51,11 @@ struct OsMesaOptions {
   bool prefaultColourBuffer = false;
 };
 
+/// Lowers the calling thread's scheduling priority (nice +10; others keep theirs). For helper threads whose
+/// work has slack while another thread's is what everything waits for: on two cores, three busy threads
+/// would otherwise share them evenly. A no-op where the system refuses.
+void lowerThisThreadsPriority();
+
 /// An offscreen GL 3.3 core context rendering into an RGBA8 buffer in memory (Mesa's OSMesa).
 class OsMesaContext final : public GlContext {
  public:
