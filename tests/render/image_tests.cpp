@@ -33,13 +33,26 @@ std::uint32_t bigEndian(const std::string& s, std::size_t at) {
          std::uint32_t{static_cast<std::uint8_t>(s[at + 3])};
 }
 
-/// A picture with long runs of background (what the encoder is tuned for), curves of noise and a gradient.
+/// A picture with long runs of background (what the encoder is tuned for), curves of noise and a gradient,
+/// bands of rows equal to the row above, and rows of runs of equal bytes of every length from 1 to 300
+/// (which the encoder codes as copies of up to 258 bytes).
 Image testImage(int width, int height, unsigned seed) {
   std::mt19937 rng(seed);
   Image image{width, height, std::vector<std::uint8_t>(static_cast<std::size_t>(width) * height * 3, 255)};
+  const std::size_t row = static_cast<std::size_t>(width) * 3;
   for (int y = 0; y < height; ++y) {
+    std::uint8_t* line = image.rgb.data() + static_cast<std::size_t>(y) * row;
+    if (y % 23 >= 10 && y % 23 < 16) continue;  // Background, equal to the row above from the second on.
+    if (y % 23 == 16) {
+      std::size_t at = 0;
+      for (std::size_t run = 1; at < row; run = run % 300 + 1) {
+        const auto value = static_cast<std::uint8_t>(run % 2 == 0 ? 7 : 200 + run % 50);
+        for (std::size_t i = 0; i < run && at < row; ++i) line[at++] = value;
+      }
+      continue;
+    }
     for (int x = 0; x < width; ++x) {
-      std::uint8_t* p = image.rgb.data() + (static_cast<std::size_t>(y) * width + x) * 3;
+      std::uint8_t* p = line + static_cast<std::size_t>(x) * 3;
       if ((x + 3 * y) % 17 < 3) {
         for (int c = 0; c < 3; ++c) p[c] = static_cast<std::uint8_t>(rng());
       } else if (y % 9 == 4) {
