@@ -51,28 +51,40 @@ constexpr const char* kRenderUsage =
 /// - memory freed by any thread is kept and handed out again instead of going back to the kernel to be
 ///   faulted in afresh: one malloc arena for all threads, no trimming of the heap, and blocks up to 32 MB
 ///   (the picture's buffers) from the heap rather than from mmap, whose freed blocks are unmapped;
-/// - the heap is grown at once by a block that the kernel may back with 2 MB pages (MADV_HUGEPAGE: one
-///   fault per 2 MB; a no-op where transparent huge pages are off), then freed for everything after to use.
-/// Measured, 1600 x 1000, 10^4 segments: 9,200 faults -> 4,000, 144 -> 114 ms (medians of 21 processes).
+/// - the heap is grown at once by 90 MB that the kernel may back with 2 MB pages (MADV_HUGEPAGE: one
+///   fault per 2 MB, a no-op where transparent huge pages are off), then freed for everything after to use;
+///   only what is used is ever faulted in. A render of 10^4 segments uses ~22 MB of heap, with its comb
+///   ~45 MB, most of it Mesa's for the vertices of the one big draw call.
+/// Measured, 1600 x 1000, 10^4 segments: 9,200 faults -> 4,000, 144 -> 114 ms (medians of 21 processes); with
+/// the comb, 90 MB instead of 30: draw and PNG 45-61 -> 23-30 ms.
 void prepareHeap() {
   mallopt(M_ARENA_MAX, 1);
   mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's maximum on 64-bit systems.
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
-  constexpr std::size_t kBlock = std::size_t{30} << 20;  // Below the mmap threshold: from the heap.
+  // Blocks below the mmap threshold come from the heap, one after the other.
+  constexpr std::size_t kBlock = std::size_t{30} << 20;
+  constexpr int kBlocks = 3;
   constexpr std::uintptr_t kHugePage = std::uintptr_t{2} << 20;
-  void* volatile block = std::malloc(kBlock);  // volatile: the compiler may not drop the malloc/free pair.
-  if (block == nullptr) return;
-  const auto start = reinterpret_cast<std::uintptr_t>(static_cast<void*>(block));
+  void* volatile blocks[kBlocks] = {};  // volatile: the compiler may not drop the malloc/free pairs.
+  int n = 0;
+  for (; n < kBlocks; ++n) {
+    void* block = std::malloc(kBlock);
+    if (block == nullptr) break;
+    blocks[n] = block;
+  }
+  if (n == 0) return;
+  const auto start = reinterpret_cast<std::uintptr_t>(static_cast<void*>(blocks[0]));
+  const auto end = reinterpret_cast<std::uintptr_t>(static_cast<void*>(blocks[n - 1])) + kBlock;
   const std::uintptr_t lo = (start + kHugePage - 1) & ~(kHugePage - 1);
-  const std::uintptr_t hi = (start + kBlock) & ~(kHugePage - 1);
+  const std::uintptr_t hi = end & ~(kHugePage - 1);
   if (hi > lo) (void)madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE);
-  std::free(block);
+  while (n > 0) std::free(blocks[--n]);
 }
 
-/// What the GL thread draws once the input is read.
+/// What the GL thread draws once the input is read: the geometry is built by the reading thread, which
+/// has time for it while the GL thread loads the library (a 10^4-segment spline with its comb: ~35 ms).
 struct Frame {
-  render::Scene scene;
-  render::View view;
+  render::PreparedFrame prepared;
 };
 
 /// The GL side of `render`, on a thread of its own: loads libOSMesa (and LLVM), creates the context and
@@ -89,7 +101,7 @@ std::pair<int, std::string> drawOffscreen(render::Size size, bool glyphs, std::f
   (*renderer)->warmUp(size, glyphs);
   const std::optional<Frame> job = frame.get();
   if (!job) return {0, {}};
-  (*renderer)->draw(job->scene, job->view, size);
+  (*renderer)->draw(job->prepared);
   (*context)->present();
   const render::RgbaPixels pixels{(*context)->pixels(), size.width, size.height, /*bottomFirst=*/true};
   if (auto st = render::writePng(pixels, output); !st) return {1, st.error().message};
@@ -244,7 +256,9 @@ int renderVerb(const std::vector<std::string>& args, std::istream& in, std::ostr
     }
   }
 
-  guard.hand(Frame{std::move(scene), v});
+  Frame prepared;
+  render::Renderer::prepare(scene, v, size, 1.0, prepared.prepared);
+  guard.hand(std::move(prepared));
   const auto [code, message] = gl.get();
   if (code != 0) return fail(message, code);
   return 0;

@@ -118,16 +118,33 @@ void Renderer::drawGlyphInstances(int count) {
 }
 
 void Renderer::draw(const Scene& scene, const View& view, Size framebuffer, double pixelRatio) {
-  stats_ = {};
-  if (framebuffer.width <= 0 || framebuffer.height <= 0) return;
+  prepare(scene, view, framebuffer, pixelRatio, frame_);
+  draw(frame_);
+}
+
+void Renderer::prepare(const Scene& scene, const View& view, Size framebuffer, double pixelRatio, PreparedFrame& out) {
   const auto start = std::chrono::steady_clock::now();
-  buildSceneGeometry(scene, view, framebuffer.width, framebuffer.height, pixelRatio > 0.0 ? pixelRatio : 1.0,
-                     geometry_);
-  stats_.buildMilliseconds =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  stats_.geometry = geometry_.counts;
-  stats_.strokeVertices = geometry_.strokes.vertices.size();
-  stats_.strokeTriangles = geometry_.strokes.triangleCount();
+  out.framebuffer = framebuffer;
+  out.pixelRatio = pixelRatio > 0.0 ? pixelRatio : 1.0;
+  out.background = scene.background;
+  out.selection = scene.selection;
+  out.hover = scene.hover;
+  if (framebuffer.width > 0 && framebuffer.height > 0)
+    buildSceneGeometry(scene, view, framebuffer.width, framebuffer.height, out.pixelRatio, out.geometry);
+  else
+    out.geometry.clear();
+  out.buildMilliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+void Renderer::draw(const PreparedFrame& frame) {
+  stats_ = {};
+  const Size framebuffer = frame.framebuffer;
+  if (framebuffer.width <= 0 || framebuffer.height <= 0) return;
+  const SceneGeometry& geometry = frame.geometry;
+  stats_.buildMilliseconds = frame.buildMilliseconds;
+  stats_.geometry = geometry.counts;
+  stats_.strokeVertices = geometry.strokes.vertices.size();
+  stats_.strokeTriangles = geometry.strokes.triangleCount();
 
   // Every piece of state the passes rely on.
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
@@ -147,20 +164,20 @@ void Renderer::draw(const Scene& scene, const View& view, Size framebuffer, doub
   glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // The shaders write premultiplied colour.
 
   // The canvas, in GL's window coordinates (origin bottom-left), whole pixels covering the clip.
-  const ScreenRect& clip = geometry_.clip;
+  const ScreenRect& clip = geometry.clip;
   const int x0 = static_cast<int>(std::floor(clip.x));
   const int x1 = static_cast<int>(std::ceil(clip.x + clip.width));
   const int top = static_cast<int>(std::floor(clip.y));
   const int bottom = static_cast<int>(std::ceil(clip.y + clip.height));
   glEnable(GL_SCISSOR_TEST);
   glScissor(x0, framebuffer.height - bottom, std::max(0, x1 - x0), std::max(0, bottom - top));
-  const Rgba& bg = scene.background;
+  const Rgba& bg = frame.background;
   glClearColor(bg.r * bg.a, bg.g * bg.a, bg.b * bg.a, bg.a);
   glClear(GL_COLOR_BUFFER_BIT);
 
   const auto width = static_cast<float>(framebuffer.width);
   const auto height = static_cast<float>(framebuffer.height);
-  const StrokeMesh& strokes = geometry_.strokes;
+  const StrokeMesh& strokes = geometry.strokes;
   if (!strokes.indices.empty()) {
     glUseProgram(strokeProgram_);
     glUniform2f(strokeFramebufferSize_, width, height);
@@ -172,13 +189,13 @@ void Renderer::draw(const Scene& scene, const View& view, Size framebuffer, doub
                  strokes.indices.data(), GL_STREAM_DRAW);
     drawTriangles(static_cast<int>(strokes.indices.size()));
   }
-  const std::vector<GlyphInstance>& glyphs = geometry_.glyphs;
+  const std::vector<GlyphInstance>& glyphs = geometry.glyphs;
   if (!glyphs.empty()) {
     glUseProgram(glyphProgram_);
     glUniform2f(glyphFramebufferSize_, width, height);
-    glUniform1f(glyphPixelRatio_, static_cast<float>(pixelRatio > 0.0 ? pixelRatio : 1.0));
-    glUniform4f(glyphSelection_, scene.selection.r, scene.selection.g, scene.selection.b, scene.selection.a);
-    glUniform4f(glyphHover_, scene.hover.r, scene.hover.g, scene.hover.b, scene.hover.a);
+    glUniform1f(glyphPixelRatio_, static_cast<float>(frame.pixelRatio));
+    glUniform4f(glyphSelection_, frame.selection.r, frame.selection.g, frame.selection.b, frame.selection.a);
+    glUniform4f(glyphHover_, frame.hover.r, frame.hover.g, frame.hover.b, frame.hover.a);
     glBindVertexArray(glyphVao_);
     glBindBuffer(GL_ARRAY_BUFFER, glyphBuffer_);
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(glyphs.size() * sizeof(GlyphInstance)), glyphs.data(),

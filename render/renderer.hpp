@@ -36,6 +36,15 @@ struct RenderStats {
   double buildMilliseconds = 0.0;  ///< CPU time spent building the geometry.
 };
 
+/// A frame's geometry, built ahead of drawing (Renderer::prepare) on any thread: all of draw()'s CPU work.
+struct PreparedFrame {
+  SceneGeometry geometry;
+  Size framebuffer;
+  double pixelRatio = 1.0;
+  Rgba background, selection, hover;  ///< The scene's colours the GPU needs.
+  double buildMilliseconds = 0.0;
+};
+
 struct RendererOptions {
   /// Where linked programs are cached between runs (render/program.hpp; app code passes
   /// defaultProgramCacheDir()); empty: always compile.
@@ -56,6 +65,11 @@ class Renderer {
   /// `pixelRatio` = framebuffer pixels per screen coordinate (the View works in screen coordinates; scene
   /// widths and glyph sizes are in screen pixels and scale with it).
   void draw(const Scene& scene, const View& view, Size framebuffer, double pixelRatio = 1.0);
+
+  /// The two halves of draw(scene, ...): prepare() flattens and tessellates without GL, so it may run on
+  /// another thread (reusing `out`'s storage); draw(frame) uploads and draws what it built.
+  static void prepare(const Scene& scene, const View& view, Size framebuffer, double pixelRatio, PreparedFrame& out);
+  void draw(const PreparedFrame& frame);
 
   /// Draws a tiny scene (one short stroke, and one glyph if `glyphs`) into the default framebuffer and waits
   /// for it, so that the driver prepares the pipelines of the programs draw() uses now instead of during the
@@ -89,7 +103,7 @@ class Renderer {
   int glyphHover_ = -1;
   int programsFromCache_ = 0;
 
-  SceneGeometry geometry_;  // Reused from frame to frame.
+  PreparedFrame frame_;  // draw(scene, ...)'s, reused from frame to frame.
   RenderStats stats_;
 };
 

@@ -3,7 +3,8 @@
 // inked, no gaps along thin strokes) for lines and circles at several widths and zooms; glyph shapes and
 // states are distinct; comb teeth, the grid and the canvas clip land where the View says; a 10^4-segment
 // spline with its comb and 10^4 glyphs takes a handful of draw calls; programs loaded from the program cache,
-// a warmed-up renderer and the OSMesa buffer read directly give the same pixels. Typical scenes are saved as
+// a warmed-up renderer, a frame prepared on another thread and the OSMesa buffer read directly give the same
+// pixels. Typical scenes are saved as
 // PNGs in CONTINUUM_RENDER_OUTPUT_DIR for a look.
 //
 // These suites are named Gl*. Without an offscreen context each skips and the program exits 77 (ctest:
@@ -18,6 +19,7 @@
 #include <iterator>
 #include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -704,6 +706,33 @@ TEST_F(GlTest, WarmingUpChangesNoPixelOfTheNextFrame) {
   // Warming up draws: it must not leave its count in the stats of the frame that follows.
   renderer_->warmUp(size, true);
   EXPECT_EQ(renderer_->stats().drawCalls, 0);
+}
+
+TEST_F(GlTest, AFramePreparedOnAnotherThreadDrawsTheSame) {
+  const Size size{280, 80};
+  REQUIRE_GL(size);
+  const View view = makeView(size, {0.0, 0.0}, 1.0);
+  Scene scene = everyProgramScene(view);
+  scene.background = rgb(240, 250, 230);
+  scene.selection = rgb(200, 30, 30);
+  const Image direct = render(scene, view, 1.5);
+  const RenderStats directStats = renderer_->stats();
+  ASSERT_GT(directStats.drawCalls, 1);
+
+  PreparedFrame frame;
+  std::thread([&] { Renderer::prepare(scene, view, size, 1.5, frame); }).join();  // No GL on that thread.
+  renderer_->draw(frame);
+  context_->present();
+  EXPECT_EQ(differingBytes(readFramebuffer(size), direct), 0);
+  EXPECT_EQ(renderer_->stats().drawCalls, directStats.drawCalls);
+  EXPECT_EQ(renderer_->stats().strokeTriangles, directStats.strokeTriangles);
+  EXPECT_EQ(renderer_->stats().geometry.glyphs, directStats.geometry.glyphs);
+
+  // Preparing again reuses the frame's storage and forgets what was there.
+  Renderer::prepare(Scene{}, view, size, 1.0, frame);
+  renderer_->draw(frame);
+  EXPECT_EQ(renderer_->stats().drawCalls, 0);
+  EXPECT_EQ(frame.geometry.strokes.vertices.size(), 0u);
 }
 
 TEST_F(GlTest, TheOffscreenBufferHoldsThePresentedFrame) {
