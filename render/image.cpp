@@ -64,7 +64,11 @@ void putChunk(std::string& out, const char* type, const std::string& data) {
 class RunLengthDeflate {
  public:
   /// Starts a block; `last` marks it the final block of the stream.
-  explicit RunLengthDeflate(bool last) : last_(last) { putBits(last ? 0b011 : 0b010, 3); }  // BFINAL, BTYPE 01.
+  /// `expectedBytes`: room to reserve for the stream.
+  RunLengthDeflate(bool last, std::size_t expectedBytes) : last_(last) {
+    bytes_.reserve(expectedBytes);
+    putBits(last ? 0b011 : 0b010, 3);  // BFINAL, BTYPE 01.
+  }
 
   /// Encodes `size` bytes.
   void put(const std::uint8_t* bytes, std::size_t size) {
@@ -80,11 +84,14 @@ class RunLengthDeflate {
   /// Encodes `count` copies of `value`.
   void putRun(std::uint8_t value, std::size_t count) {
     if (count == 0) return;
-    // Adler-32 (RFC 1950) over a run: a += k v; b += k a + v k (k + 1) / 2, modulo 65521.
-    const std::uint64_t k = count % kAdlerModulus;
-    b_ = (b_ + k * a_ + value * (k * (k + 1) / 2 % kAdlerModulus)) % kAdlerModulus;
-    a_ = (a_ + k * value) % kAdlerModulus;
+    // Adler-32 (RFC 1950) over a run: a += k v; b += k a + v k (k + 1) / 2, modulo 65521 — reduced only
+    // every kReduceEvery bytes (and for the result), which 64 bits allow.
+    const std::uint64_t k = count;
+    b_ += k * a_ + value * (k * (k + 1) / 2);
+    a_ += k * value;
     length_ += count;
+    sinceReduced_ += count;
+    if (sinceReduced_ >= kReduceEvery) reduce();
     putLiteral(value);
     std::size_t left = count - 1;
     while (left >= 3) {
@@ -96,10 +103,10 @@ class RunLengthDeflate {
     for (; left > 0; --left) putLiteral(value);
   }
 
-  /// Ends the block and appends the stream so far to `out`. A final block is padded to a whole byte; any
-  /// other is followed by an empty stored block, which aligns it the same way (zlib's Z_SYNC_FLUSH), so
-  /// that the next part can follow.
-  void finish(std::string& out) {
+  /// Ends the block and returns the stream. A final block is padded to a whole byte; any other is followed
+  /// by an empty stored block, which aligns it the same way (zlib's Z_SYNC_FLUSH), so that the next part
+  /// can follow.
+  std::string finish() && {
     putBits(0, 7);              // End of block, code 256.
     if (!last_) putBits(0, 3);  // An empty stored block: BFINAL 0, BTYPE 00, LEN 0, NLEN 0xffff.
     putBits(0, (8 - bits_ % 8) % 8);
@@ -109,14 +116,26 @@ class RunLengthDeflate {
       bits_ -= 8;
     }
     if (!last_) bytes_.append("\x00\x00\xff\xff", 4);
-    out += bytes_;
+    return std::move(bytes_);
   }
 
-  std::uint32_t adler() const { return static_cast<std::uint32_t>((b_ << 16) | a_); }
+  std::uint32_t adler() {
+    reduce();
+    return static_cast<std::uint32_t>((b_ << 16) | a_);
+  }
   std::uint64_t length() const { return length_; }
 
  private:
   static constexpr std::uint64_t kAdlerModulus = 65521;
+  /// Unreduced, after n bytes a < 65521 + 255 n and b < 65521 (1 + n) + 255 n (n + 1) / 2 + k a for a run of
+  /// k < 2^16 (each put() or putRun() call passes at most a row, under 2^16 bytes): below 2^63 for n < 2^24.
+  static constexpr std::uint64_t kReduceEvery = std::uint64_t{1} << 22;
+
+  void reduce() {
+    a_ %= kAdlerModulus;
+    b_ %= kAdlerModulus;
+    sinceReduced_ = 0;
+  }
 
   /// A Huffman code with any extra bits after it, as they go into the stream (least significant bit first).
   struct Code {
@@ -205,7 +224,7 @@ class RunLengthDeflate {
   std::uint64_t accumulator_ = 0;
   int bits_ = 0;
   std::uint64_t a_ = 1, b_ = 0;
-  std::uint64_t length_ = 0;
+  std::uint64_t length_ = 0, sinceReduced_ = 0;
 };
 
 /// The rows of a picture to be written: `channels` bytes a pixel (3: RGB; 4: RGBA, alpha not written).
@@ -236,7 +255,8 @@ struct DeflatedRows {
 DeflatedRows deflateRows(const PixelRows& rows, int y0, int y1, bool last) {
   const std::size_t row = static_cast<std::size_t>(rows.width) * 3;
   const int channels = rows.channels;
-  RunLengthDeflate stream(last);
+  // Pictures of curves come to 1-10 % of their filtered size; beyond the reserve the stream grows as usual.
+  RunLengthDeflate stream(last, (row + 1) * static_cast<std::size_t>(y1 - y0) / 10 + 64);
   std::vector<std::uint8_t> filtered(row + 1);
   filtered[0] = 2;
   std::uint8_t* f = filtered.data() + 1;
@@ -260,9 +280,9 @@ DeflatedRows deflateRows(const PixelRows& rows, int y0, int y1, bool last) {
     stream.put(filtered.data(), filtered.size());
   }
   DeflatedRows out;
-  stream.finish(out.bytes);
   out.adler = stream.adler();
   out.length = stream.length();
+  out.bytes = std::move(stream).finish();
   return out;
 }
 
@@ -275,20 +295,25 @@ std::string encodePng(const PixelRows& rows) {
   if (split > 0) top = std::async(std::launch::async, [&] { return deflateRows(rows, 0, split, false); });
   const DeflatedRows bottom = deflateRows(rows, split, rows.height, true);
   const DeflatedRows first = split > 0 ? top.get() : DeflatedRows{};
-  std::string idat("\x78\x01", 2);  // zlib: deflate, 32 KB window, fastest.
-  idat.reserve(2 + first.bytes.size() + bottom.bytes.size() + 4);
-  idat += first.bytes;
-  idat += bottom.bytes;
-  putBigEndian(idat, static_cast<std::uint32_t>(
-                         adler32_combine(first.adler, bottom.adler, static_cast<z_off_t>(bottom.length))));
-
   std::string header;
   putBigEndian(header, static_cast<std::uint32_t>(rows.width));
   putBigEndian(header, static_cast<std::uint32_t>(rows.height));
   header += std::string("\x08\x02\x00\x00\x00", 5);  // 8 bits, RGB, deflate, adaptive filtering, no interlace.
   std::string png("\x89PNG\r\n\x1a\n", 8);
+  const std::size_t idatBytes = 2 + first.bytes.size() + bottom.bytes.size() + 4;
+  png.reserve(8 + 25 + 12 + idatBytes + 12);
   putChunk(png, "IHDR", header);
-  putChunk(png, "IDAT", idat);
+  // The IDAT chunk is written in place, the streams copied once: a zlib header (deflate, 32 KB window,
+  // fastest), the two halves, the Adler-32 of the whole, then the chunk's CRC.
+  putBigEndian(png, static_cast<std::uint32_t>(idatBytes));
+  const std::size_t typeAt = png.size();
+  png += "IDAT\x78\x01";
+  png += first.bytes;
+  png += bottom.bytes;
+  putBigEndian(
+      png, static_cast<std::uint32_t>(adler32_combine(first.adler, bottom.adler, static_cast<z_off_t>(bottom.length))));
+  const auto* idat = reinterpret_cast<const Bytef*>(png.data() + typeAt);
+  putBigEndian(png, static_cast<std::uint32_t>(crc32(0L, idat, static_cast<uInt>(png.size() - typeAt))));
   putChunk(png, "IEND", std::string());
   return png;
 }
