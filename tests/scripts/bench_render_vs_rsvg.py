@@ -19,16 +19,16 @@ Then, after one untimed warm-up of each, times whole processes in two phases of 
   2. the same two with the comb: `render ... --comb` against rsvg-convert with comb.svg (7-10 s each).
 Each comparison interleaves only its two programs: on these VMs the cost of fresh memory for a process
 depends on what ran just before it, and a long, memory-hungry run between the curve pairs moved their ratio
-from 1.2-1.4 to 0.9-1.1 within the same hour. `render --comb` is also compared with rsvg's curve alone (the
-medians of the two phases of the same run). It prints a markdown table of medians, min-max and the per-round ratios rsvg / ours, the load average, and
-how alike the pictures are (if numpy and PIL are there). With --render-bench PATH it also runs render_bench
+from 1.2-1.4 to 0.9-1.1 within the same hour. `render --comb` is also set beside rsvg's curve alone (the
+medians of the two phases of the same run), for information: the two draw different pictures. It prints a
+markdown table of medians, min-max and the per-round ratios rsvg / ours, the load average, and how alike the
+pictures are (if numpy and PIL are there). With --render-bench PATH it also runs render_bench
 (frames drawn by the Renderer against ImGui's draw list, one offscreen 1600 x 1000 frame of the same spline
 with its comb) RB_RUNS times and adds its medians to the table.
 
 A report, not a test: exits 0 whatever the numbers (1 if a program fails, 77 if rsvg-convert is missing)
-unless --check is given, which makes a missed goal exit 1. Goals: ours faster than rsvg-convert for the
-curve (with and without our comb against rsvg's curve alone, and comb against comb); with --render-bench,
-ImGui / Renderer >= 3.
+unless --check is given, which makes a missed goal exit 1. Goals: ours faster than rsvg-convert drawing the
+same picture, the curve and the curve with its comb; with --render-bench, ImGui / Renderer >= 3.
 
 Usage: bench_render_vs_rsvg.py [CONTINUUM_EXE] [--render-bench PATH] [--frames F] [--rb-runs N]
                                [--rounds R] [--segments N] [--rsvg EXE] [--check] [--keep DIR]
@@ -310,15 +310,16 @@ def main():
     print(f"| `rsvg-convert` curve (1 path) | {fmt_s(med['rsvg_curve'])} | {spread('rsvg_curve')} | | | |")
     print(f"| `rsvg-convert` curve + comb (4 paths) | {fmt_s(med['rsvg_comb'])} | {spread('rsvg_comb')} | | | |")
     goals = []
-    for ours, base_name, label in (("ours_curve", "rsvg_curve", "`continuum render` curve"),
-                                   ("ours_comb", "rsvg_curve", "`continuum render --comb`"),
-                                   ("ours_comb", "rsvg_comb", "`continuum render --comb` vs rsvg with comb")):
+    for ours, base_name, label, is_goal in (
+            ("ours_curve", "rsvg_curve", "`continuum render` curve", True),
+            ("ours_comb", "rsvg_comb", "`continuum render --comb` vs rsvg with comb", True),
+            ("ours_comb", "rsvg_curve", "`continuum render --comb` vs rsvg's curve alone (other pictures)", False)):
         m, lo, hi = ratio(base_name, ours)
-        ok = m > 1.0
-        goals.append((f"{label}: rsvg / ours = {m:.2f} > 1", ok))
+        if is_goal:
+            goals.append((f"{label}: rsvg / ours = {m:.2f} > 1", m > 1.0))
         against = "curve" if base_name == "rsvg_curve" else "curve + comb"
         print(f"| {label} | {fmt_s(med[ours])} | {spread(ours)} | rsvg {against} / ours = {m:.2f} | "
-              f"{lo:.2f}–{hi:.2f} | > 1 |")
+              f"{lo:.2f}–{hi:.2f} | {'> 1' if is_goal else 'information'} |")
     if rb:
         ours_ms = statistics.median(x[0] for x in rb)
         cpu_ms = statistics.median(x[1] for x in rb)
