@@ -46,6 +46,7 @@ add_library(continuum_render STATIC
   osmesa_context.cpp
   gl_loader.cpp
   frame.cpp
+  deflate.cpp
   image.cpp
   view.cpp
   scene.cpp

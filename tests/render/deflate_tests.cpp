@@ -1,0 +1,163 @@
+// The run-length deflate encoder (render/deflate.hpp), checked against zlib: whatever it writes, in one part
+// or several concatenated, zlib must inflate back to the very bytes (and accept the Adler-32 it kept, which
+// must equal zlib's own), for data of every shape — empty, single bytes, runs of every length around the
+// 3-byte and 258-byte limits, random bytes of all 256 values over many blocks, skewed counts that force the
+// 15-bit code length limit, megabytes of zeros — and its output must stay about as small as zlib's Z_RLE.
+#include <algorithm>
+#include <cstdint>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <zlib.h>
+
+#include "render/deflate.hpp"
+
+namespace continuum::render {
+namespace {
+
+using Bytes = std::vector<std::uint8_t>;
+
+/// Encodes `data` as `parts` parts split at even positions, fed in calls of at most `call` bytes, and wraps
+/// them as one zlib stream: header, the parts, the combined Adler-32. Also checks each part's Adler-32
+/// against zlib's.
+std::string encode(const Bytes& data, int parts, std::size_t call = 4096) {
+  std::string stream("\x78\x01", 2);
+  uLong adler = 1;
+  for (int p = 0; p < parts; ++p) {
+    const std::size_t begin = data.size() * p / parts, end = data.size() * (p + 1) / parts;
+    RunLengthDeflate part(p == parts - 1);
+    for (std::size_t at = begin; at < end; at += call) part.put(data.data() + at, std::min(call, end - at));
+    EXPECT_EQ(part.length(), end - begin);
+    EXPECT_EQ(part.adler(), adler32(1, data.data() + begin, static_cast<uInt>(end - begin))) << "part " << p;
+    adler = adler32_combine(adler, part.adler(), static_cast<z_off_t>(end - begin));
+    stream += std::move(part).finish();
+  }
+  for (int shift = 24; shift >= 0; shift -= 8) stream.push_back(static_cast<char>(adler >> shift));
+  return stream;
+}
+
+/// Inflates a zlib stream with zlib, which also checks the Adler-32 at its end.
+Bytes inflateAll(const std::string& stream, std::size_t expectedSize) {
+  Bytes out(expectedSize + 1);
+  z_stream z{};
+  EXPECT_EQ(inflateInit(&z), Z_OK);
+  z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(stream.data()));
+  z.avail_in = static_cast<uInt>(stream.size());
+  z.next_out = out.data();
+  z.avail_out = static_cast<uInt>(out.size());
+  EXPECT_EQ(inflate(&z, Z_FINISH), Z_STREAM_END) << (z.msg ? z.msg : "");
+  EXPECT_EQ(z.avail_in, 0u) << "bytes after the end of the stream";
+  out.resize(out.size() - z.avail_out);
+  inflateEnd(&z);
+  return out;
+}
+
+/// zlib's own Z_RLE at level 1 on the same bytes: the size to compare with.
+std::size_t zlibRleSize(const Bytes& data) {
+  z_stream z{};
+  deflateInit2(&z, 1, Z_DEFLATED, 15, 8, Z_RLE);
+  std::string out(deflateBound(&z, data.size()), '\0');
+  z.next_in = const_cast<Bytef*>(data.data());
+  z.avail_in = static_cast<uInt>(data.size());
+  z.next_out = reinterpret_cast<Bytef*>(out.data());
+  z.avail_out = static_cast<uInt>(out.size());
+  deflate(&z, Z_FINISH);
+  const std::size_t size = out.size() - z.avail_out;
+  deflateEnd(&z);
+  return size;
+}
+
+void expectRoundTrip(const Bytes& data, const char* what) {
+  for (const int parts : {1, 2, 3}) {
+    for (const std::size_t call : {std::size_t{1}, std::size_t{4801}, std::size_t{65536}}) {
+      if (call == 1 && data.size() > 100000) continue;
+      const Bytes back = inflateAll(encode(data, parts, call), data.size());
+      EXPECT_TRUE(back == data) << what << ": " << parts << " parts, calls of " << call << " bytes";
+    }
+  }
+}
+
+TEST(RunLengthDeflate, NothingAndSingleBytes) {
+  expectRoundTrip({}, "empty");
+  expectRoundTrip({0}, "one zero");
+  expectRoundTrip({255}, "one 255");
+  expectRoundTrip({7, 7}, "two equal");
+  expectRoundTrip({1, 2, 3}, "three different");
+}
+
+TEST(RunLengthDeflate, RunsOfEveryLengthAroundTheCopyLimits) {
+  Bytes data;
+  for (std::size_t run = 1; run <= 600; ++run) data.insert(data.end(), run, static_cast<std::uint8_t>(run % 3 * 100));
+  expectRoundTrip(data, "runs of 1-600");
+  for (const std::size_t run : {257, 258, 259, 260, 261, 516, 517, 518, 519}) {
+    Bytes one(run, 9);
+    one.push_back(10);
+    expectRoundTrip(one, "one run near 258 and 516");
+  }
+}
+
+TEST(RunLengthDeflate, RandomBytesOverManyBlocks) {
+  std::mt19937 rng(5);
+  Bytes data(300000);
+  for (auto& b : data) b = static_cast<std::uint8_t>(rng());
+  expectRoundTrip(data, "random bytes");
+  const std::size_t size = encode(data, 1).size();
+  EXPECT_LT(size, data.size() + data.size() / 50) << "incompressible data grows by at most 2 %";
+}
+
+TEST(RunLengthDeflate, SkewedCountsStayWithinFifteenBitCodes) {
+  // 19 byte values counted like the Fibonacci numbers 1, 1, 2, ..., 4181 (10,945 bytes, within one block),
+  // shuffled: an optimal Huffman code for them is 18 levels deep, and the encoder must limit it to 15.
+  std::vector<std::uint8_t> pool;
+  std::uint64_t f0 = 1, f1 = 1;
+  for (int symbol = 0; symbol < 19; ++symbol) {
+    pool.insert(pool.end(), f0, static_cast<std::uint8_t>(symbol * 13));
+    const std::uint64_t next = f0 + f1;
+    f0 = f1;
+    f1 = next;
+  }
+  ASSERT_EQ(pool.size(), 10945u);
+  std::mt19937 rng(3);
+  Bytes data;
+  for (int copy = 0; copy < 4; ++copy) {
+    std::shuffle(pool.begin(), pool.end(), rng);
+    data.insert(data.end(), pool.begin(), pool.end());
+  }
+  expectRoundTrip(data, "Fibonacci counts");
+}
+
+TEST(RunLengthDeflate, MegabytesOfZerosAndTheirChecksum) {
+  // 20 MB: the Adler-32 sums are reduced several times along the way.
+  Bytes data(20u << 20, 0);
+  data[12345] = 1;
+  data[data.size() - 1] = 200;
+  expectRoundTrip(data, "zeros");
+  EXPECT_LT(encode(data, 2).size(), data.size() / 500);
+}
+
+TEST(RunLengthDeflate, PictureRowsAreAboutAsSmallAsZlibMakesThem) {
+  // Rows of a picture of thin curves after the Up filter: filter byte 2, zeros, a few short bursts where an
+  // anti-aliased curve crosses the row.
+  std::mt19937 rng(11);
+  Bytes data;
+  const std::size_t row = 1600 * 3;
+  for (int y = 0; y < 1000; ++y) {
+    Bytes r(row + 1, 0);
+    r[0] = 2;
+    const int bursts = static_cast<int>(rng() % 6);
+    for (int b = 0; b < bursts; ++b) {
+      const std::size_t at = 1 + rng() % (row - 12);
+      for (std::size_t i = 0; i < 9; ++i) r[at + i] = static_cast<std::uint8_t>(rng() % 40 + 220);
+    }
+    data.insert(data.end(), r.begin(), r.end());
+  }
+  expectRoundTrip(data, "picture rows");
+  // Fed a row a call, as the PNG writer does (a run never continues into the next call), in two parts.
+  const std::size_t ours = encode(data, 2, row + 1).size(), zlib = zlibRleSize(data);
+  EXPECT_LT(ours, zlib + zlib / 100) << "ours " << ours << " bytes, zlib's Z_RLE " << zlib;
+}
+
+}  // namespace
+}  // namespace continuum::render
