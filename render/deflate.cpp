@@ -12,8 +12,9 @@ namespace {
 
 constexpr std::uint64_t kAdlerModulus = 65521;
 /// Unreduced, after n bytes a < 65521 + 255 n and b < 65521 (1 + n) + 255 n (n + 1) / 2: below 2^63 for
-/// n < 2^24. The check comes after each call, which passes at most a row of a picture (under 2^16 bytes).
+/// n < 2^24. The sums are checked after every piece of at most kLargestCall bytes.
 constexpr std::uint64_t kReduceEvery = std::uint64_t{1} << 22;
+constexpr std::size_t kLargestCall = std::size_t{1} << 16;
 /// Codes per block: enough for the Huffman codes to pay for their description, few enough to follow
 /// changes in the data (and to bound the memory).
 constexpr std::size_t kBlockCodes = std::size_t{1} << 14;
@@ -153,32 +154,7 @@ RunLengthDeflate::RunLengthDeflate(bool last, std::size_t expectedBytes) : last_
   codes_.reserve(kBlockCodes + 512);
 }
 
-void RunLengthDeflate::put(const std::uint8_t* bytes, std::size_t size) {
-  std::size_t i = 0;
-  while (i < size) {
-    const std::uint8_t value = bytes[i];
-    const std::size_t end = runEnd(bytes, i + 1, size, value);
-    if (end - i >= 3) {
-      run(value, end - i);
-      i = end;
-      continue;
-    }
-    for (; i < end; ++i) {  // Literals, mostly single bytes; the Adler-32 byte by byte.
-      a_ += value;
-      b_ += a_;
-      codes_.push_back(value);
-    }
-  }
-  counted(size);
-}
-
-void RunLengthDeflate::putRun(std::uint8_t value, std::size_t count) {
-  if (count == 0) return;
-  run(value, count);
-  counted(count);
-}
-
-void RunLengthDeflate::run(std::uint8_t value, std::size_t count) {
+inline void RunLengthDeflate::run(std::uint8_t value, std::size_t count) {
   // Adler-32 over a run of k: a += k v; b += k a + v k (k + 1) / 2.
   const std::uint64_t k = count;
   b_ += k * a_ + value * (k * (k + 1) / 2);
@@ -191,6 +167,36 @@ void RunLengthDeflate::run(std::uint8_t value, std::size_t count) {
     left -= copy;
   }
   for (; left > 0; --left) codes_.push_back(value);
+}
+
+void RunLengthDeflate::put(const std::uint8_t* bytes, std::size_t size) {
+  for (std::size_t chunk = 0; chunk < size; chunk += kLargestCall) {
+    const std::size_t end = std::min(size, chunk + kLargestCall);
+    for (std::size_t i = chunk; i < end;) {
+      const std::uint8_t value = bytes[i];
+      const std::size_t runEnds = runEnd(bytes, i + 1, end, value);
+      if (runEnds - i >= 3) {
+        run(value, runEnds - i);
+        i = runEnds;
+        continue;
+      }
+      for (; i < runEnds; ++i) {  // Literals, mostly single bytes; the Adler-32 byte by byte.
+        a_ += value;
+        b_ += a_;
+        codes_.push_back(value);
+      }
+    }
+    counted(end - chunk);
+  }
+}
+
+void RunLengthDeflate::putRun(std::uint8_t value, std::size_t count) {
+  for (std::size_t left = count; left > 0;) {
+    const std::size_t part = std::min(left, kLargestCall);
+    run(value, part);
+    counted(part);
+    left -= part;
+  }
 }
 
 void RunLengthDeflate::counted(std::size_t bytes) {

@@ -23,9 +23,9 @@ class RunLengthDeflate {
   /// for the compressed part.
   explicit RunLengthDeflate(bool last, std::size_t expectedBytes = 0);
 
-  /// Encodes `size` bytes (at most 2^16 a call).
+  /// Encodes `size` bytes.
   void put(const std::uint8_t* bytes, std::size_t size);
-  /// Encodes `count` copies of `value` (at most 2^16 a call).
+  /// Encodes `count` copies of `value`.
   void putRun(std::uint8_t value, std::size_t count);
 
   /// Ends the part and returns it: raw deflate data, without zlib's header or checksum.

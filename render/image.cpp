@@ -68,16 +68,17 @@ struct PixelRows {
   }
 };
 
-/// Rows [y0, y1) with filter 2 ("Up": the difference to the row above, the row above y0 included; for the
-/// top row the row itself), straight from the picture into the stream: a row equal to the one above — most
-/// of a picture of curves — is a run of zeros and is not even subtracted. (RGBA rows that differ in alpha
-/// only are subtracted the long way.)
+/// A part of a zlib stream's deflate data.
 struct DeflatedRows {
   std::string bytes;
   std::uint32_t adler = 1;   ///< Adler-32 of the filtered rows.
   std::uint64_t length = 0;  ///< Bytes of filtered rows.
 };
 
+/// Rows [y0, y1) with filter 2 ("Up": the difference to the row above, the row above y0 included; for the
+/// top row the row itself), straight from the picture into the stream: a row equal to the one above — most
+/// of a picture of curves — is a run of zeros and is not even subtracted. (RGBA rows that differ in alpha
+/// only are subtracted the long way.)
 DeflatedRows deflateRows(const PixelRows& rows, int y0, int y1, bool last) {
   const std::size_t row = static_cast<std::size_t>(rows.width) * 3;
   const int channels = rows.channels;

@@ -135,6 +135,21 @@ TEST(RunLengthDeflate, MegabytesOfZerosAndTheirChecksum) {
   data[data.size() - 1] = 200;
   expectRoundTrip(data, "zeros");
   EXPECT_LT(encode(data, 2).size(), data.size() / 500);
+  // All of it in one call, and runs of 255 of 10 MB and more passed to putRun at once.
+  EXPECT_TRUE(inflateAll(encode(data, 1, data.size()), data.size()) == data) << "one call";
+  RunLengthDeflate runs(true);
+  runs.putRun(255, 10u << 20);
+  runs.putRun(3, 1);
+  runs.putRun(255, (12u << 20) + 7);
+  Bytes expected(10u << 20, 255);
+  expected.push_back(3);
+  expected.insert(expected.end(), (12u << 20) + 7, 255);
+  EXPECT_EQ(runs.length(), expected.size());
+  EXPECT_EQ(runs.adler(), adler32(1, expected.data(), static_cast<uInt>(expected.size())));
+  const std::uint32_t adler = runs.adler();
+  std::string stream = std::string("\x78\x01", 2) + std::move(runs).finish();
+  for (int shift = 24; shift >= 0; shift -= 8) stream.push_back(static_cast<char>(adler >> shift));
+  EXPECT_TRUE(inflateAll(stream, expected.size()) == expected) << "long runs";
 }
 
 TEST(RunLengthDeflate, PictureRowsAreAboutAsSmallAsZlibMakesThem) {
