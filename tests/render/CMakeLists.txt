@@ -1,4 +1,4 @@
-# Renderer tests (label render): the CPU geometry of render/flatten.hpp, deflate and PNG writing as one ctest entry per
+# Renderer tests (label render): the CPU geometry of render/flatten.hpp and PNG writing as one ctest entry per
 # test, and the pixel tests (suites named Gl*, label gl too) as one entry that renders offscreen (OSMesa). Without an
 # offscreen context the pixel tests skip loudly (exit 77), or fail when CI=true. Rendered PNGs go to
 # ${CMAKE_CURRENT_BINARY_DIR}/output. render_bench (not a test) times the renderer against ImGui's draw list.
@@ -6,7 +6,7 @@ set(CONTINUUM_RENDER_OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/output)
 file(MAKE_DIRECTORY ${CONTINUUM_RENDER_OUTPUT_DIR})
 
 find_package(ZLIB REQUIRED)
-add_executable(render_tests deflate_tests.cpp flatten_tests.cpp image_tests.cpp renderer_tests.cpp test_scenes.cpp)
+add_executable(render_tests flatten_tests.cpp image_tests.cpp renderer_tests.cpp test_scenes.cpp)
 target_link_libraries(render_tests PRIVATE continuum_render continuum_core GTest::gtest ZLIB::ZLIB continuum_warnings)
 target_compile_definitions(render_tests PRIVATE CONTINUUM_RENDER_OUTPUT_DIR="${CONTINUUM_RENDER_OUTPUT_DIR}")
 gtest_discover_tests(render_tests TEST_FILTER "-Gl*" DISCOVERY_TIMEOUT 60 PROPERTIES LABELS render)
