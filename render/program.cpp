@@ -10,6 +10,8 @@
 #include <iterator>
 #include <string_view>
 #include <system_error>
+#include <utility>
+#include <vector>
 
 #include <glad/gl.h>
 #include <zlib.h>
@@ -141,8 +143,33 @@ GLuint load(const std::string& path, std::uint64_t key) {
   return program;
 }
 
+/// Keeps the kKeptPerProgram most recently used files of the program `name` in `dir` and deletes the rest:
+/// every new driver version or shader change adds a file, and machines with two drivers (a GPU's for the
+/// window, llvmpipe's offscreen) use two at once. Loading a file marks it used (its time is set to now).
+constexpr std::size_t kKeptPerProgram = 4;
+
+void prune(const std::string& dir, const std::string& name) {
+  namespace fs = std::filesystem;
+  const std::string prefix = "program-" + name + "-";
+  std::vector<std::pair<fs::file_time_type, fs::path>> files;
+  std::error_code error;
+  for (fs::directory_iterator it(dir, error), end; !error && it != end; it.increment(error)) {
+    const std::string file = it->path().filename().string();
+    if (file.size() != prefix.size() + 16 + 4 || file.compare(0, prefix.size(), prefix) != 0 ||
+        file.compare(file.size() - 4, 4, ".bin") != 0)
+      continue;
+    std::error_code timeError;
+    const auto time = fs::last_write_time(it->path(), timeError);
+    if (!timeError) files.emplace_back(time, it->path());
+  }
+  if (files.size() <= kKeptPerProgram) return;
+  std::sort(files.begin(), files.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  for (std::size_t i = kKeptPerProgram; i < files.size(); ++i) fs::remove(files[i].second, error);
+}
+
 /// Stores the binary of a linked program; failures only cost the next run its compile.
-void store(GLuint program, const std::string& dir, const std::string& path, std::uint64_t key) {
+void store(GLuint program, const std::string& dir, const std::string& path, std::uint64_t key,
+           const std::string& name) {
   GLint length = 0;
   glGetProgramiv(program, GL_PROGRAM_BINARY_LENGTH, &length);
   if (length <= 0) return;
@@ -160,7 +187,7 @@ void store(GLuint program, const std::string& dir, const std::string& path, std:
   data += binary;
   std::error_code ignored;
   std::filesystem::create_directories(dir, ignored);
-  (void)core::writeFileAtomic(path, data);
+  if (core::writeFileAtomic(path, data)) prune(dir, name);
 }
 
 }  // namespace
@@ -175,11 +202,15 @@ core::Result<LinkedProgram> linkProgram(const ProgramSource& source, const std::
     char hex[17];
     std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(key));
     path = cacheDir + "/program-" + source.name + "-" + hex + ".bin";
-    if (const GLuint program = load(path, key); program != 0) return LinkedProgram{program, true};
+    if (const GLuint program = load(path, key); program != 0) {
+      std::error_code ignored;  // Marks the file used, for prune().
+      std::filesystem::last_write_time(path, std::filesystem::file_time_type::clock::now(), ignored);
+      return LinkedProgram{program, true};
+    }
   }
   auto program = compileAndLink(source, caching);
   if (!program) return program.error();
-  if (caching) store(*program, cacheDir, path, key);
+  if (caching) store(*program, cacheDir, path, key, source.name);
   return LinkedProgram{*program, false};
 }
 

@@ -5,7 +5,8 @@
 // The cache is best effort: a binary is used only when it was stored by the same driver (vendor, renderer,
 // version strings) for the same sources, and only if the driver accepts it; anything else (no file, another
 // driver, a damaged or rejected file, an unwritable directory) falls back to compiling, and the fresh binary
-// replaces the file. One file per program: DIR/program-NAME-KEY.bin, KEY a hash of driver and sources.
+// replaces the file. One file per program and key: DIR/program-NAME-KEY.bin, KEY a hash of driver and
+// sources; the 4 most recently used of each program are kept, older ones deleted when a new one is written.
 // Includes no GL header; the context must be current and glad loaded.
 #pragma once
 

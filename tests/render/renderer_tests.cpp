@@ -10,6 +10,7 @@
 // These suites are named Gl*. Without an offscreen context each skips and the program exits 77 (ctest:
 // skipped), with the reason on stderr; under CI=true they fail instead.
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -691,6 +692,53 @@ TEST_F(GlTest, LinkedProgramsAreCachedAndDrawTheSame) {
   edit(files[1], [](std::string& b) { b[8] = static_cast<char>(b[8] + 1); });  // First byte of the key.
   drawWith(1, "a file with another key");
   std::filesystem::remove_all(dir);
+}
+
+TEST_F(GlTest, TheProgramCacheKeepsTheFourFilesLastUsedPerProgram) {
+  const Size size{64, 64};
+  REQUIRE_GL(size);
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(kOutputDir) / "program-cache-prune";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  // Six files of older drivers, 1 to 6 days old, and files that are not the cache's.
+  const auto now = fs::file_time_type::clock::now();
+  std::vector<fs::path> old;
+  for (int day = 1; day <= 6; ++day) {
+    const fs::path path = dir / ("program-stroke-00000000000000a" + std::to_string(day) + ".bin");
+    std::ofstream(path) << "an older driver's binary";
+    fs::last_write_time(path, now - std::chrono::hours(24 * day));
+    old.push_back(path);
+  }
+  const fs::path others[] = {dir / "notes.txt", dir / "program-stroke-short.bin",
+                             dir / "program-strokes-0000000000000001.bin"};
+  for (const fs::path& p : others) {
+    std::ofstream(p) << "not a cache file";
+    fs::last_write_time(p, now - std::chrono::hours(24 * 30));
+  }
+
+  auto first = Renderer::create({dir.string()});
+  ASSERT_TRUE(first.ok()) << first.error().message;
+  EXPECT_EQ((*first)->programsFromCache(), 0);
+  // The new stroke file and the three youngest old ones are kept; the glyph program has one file.
+  for (int day = 1; day <= 6; ++day) EXPECT_EQ(fs::exists(old[day - 1]), day <= 3) << old[day - 1];
+  for (const fs::path& p : others) EXPECT_TRUE(fs::exists(p)) << p;
+  std::vector<fs::path> stroke, glyph;
+  for (const fs::path& p : cacheFiles(dir)) {
+    const std::string name = p.filename().string();
+    if (name.rfind("program-stroke-", 0) == 0 && name.size() == 35) stroke.push_back(p);
+    if (name.rfind("program-glyph-", 0) == 0) glyph.push_back(p);
+  }
+  EXPECT_EQ(stroke.size(), 4u);
+  ASSERT_EQ(glyph.size(), 1u);
+
+  // A file loaded from the cache counts as used now: set it back a week, load it, and it is young again.
+  fs::last_write_time(glyph[0], now - std::chrono::hours(24 * 7));
+  auto second = Renderer::create({dir.string()});
+  ASSERT_TRUE(second.ok()) << second.error().message;
+  EXPECT_EQ((*second)->programsFromCache(), 2);
+  EXPECT_GT(fs::last_write_time(glyph[0]), now - std::chrono::hours(1));
+  fs::remove_all(dir);
 }
 
 TEST_F(GlTest, WarmingUpChangesNoPixelOfTheNextFrame) {
