@@ -72,12 +72,17 @@ void prepareHeap() {
     if (block == nullptr) break;
     blocks[n] = block;
   }
-  if (n == 0) return;
-  const auto start = reinterpret_cast<std::uintptr_t>(static_cast<void*>(blocks[0]));
-  const auto end = reinterpret_cast<std::uintptr_t>(static_cast<void*>(blocks[n - 1])) + kBlock;
-  const std::uintptr_t lo = (start + kHugePage - 1) & ~(kHugePage - 1);
-  const std::uintptr_t hi = end & ~(kHugePage - 1);
-  if (hi > lo) (void)madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE);
+  // The advice goes to each span of blocks that follow one another (glibc puts a 16-byte header between
+  // them); a block from anywhere else (the heap could not grow) is a span of its own.
+  auto at = [&](int i) { return reinterpret_cast<std::uintptr_t>(static_cast<void*>(blocks[i])); };
+  for (int first = 0; first < n;) {
+    int last = first;
+    while (last + 1 < n && at(last + 1) > at(last) && at(last + 1) - at(last) <= kBlock + 64) ++last;
+    const std::uintptr_t lo = (at(first) + kHugePage - 1) & ~(kHugePage - 1);
+    const std::uintptr_t hi = (at(last) + kBlock) & ~(kHugePage - 1);
+    if (hi > lo) (void)madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE);
+    first = last + 1;
+  }
   while (n > 0) std::free(blocks[--n]);
 }
 
@@ -212,9 +217,6 @@ int renderVerb(const std::vector<std::string>& args, std::istream& in, std::ostr
   std::promise<std::optional<Frame>> frame;
   const bool glyphs = options.knots || options.polygon || options.editorStyle;
   auto gl = std::async(std::launch::async, drawOffscreen, size, glyphs, frame.get_future(), *output);
-  // What this thread does from here (about 20 ms for 10^4 segments) has slack while the GL thread loads
-  // libOSMesa (about 60 ms): it yields to that thread rather than share the two cores evenly with it.
-  render::lowerThisThreadsPriority();
   FrameGuard guard(frame);
   auto refuse = [&](const std::string& message) {
     guard.hand(std::nullopt);

@@ -45,16 +45,12 @@ class GlContext {
 
 struct OsMesaOptions {
   /// Fault in, on a second thread, the memory Mesa is about to take for its colour buffer (~20 ms at
-  /// 1600 x 1000 here). Pays only when the allocator hands freed memory out again rather than unmapping
-  /// it, as `continuum render` arranges (app/render_verb.cpp); otherwise it just costs that thread the time.
+  /// 1600 x 1000 here). Pays only when the allocator hands memory freed by that thread to this one rather
+  /// than unmapping it or keeping it in the other thread's arena: one malloc arena for all threads, as
+  /// `continuum render` arranges (app/render_verb.cpp); otherwise it just costs that thread the time.
   /// Ignored for pictures beyond 32 MB, which the allocator always unmaps.
   bool prefaultColourBuffer = false;
 };
-
-/// Lowers the calling thread's scheduling priority (nice +10; others keep theirs). For helper threads whose
-/// work has slack while another thread's is what everything waits for: on two cores, three busy threads
-/// would otherwise share them evenly. A no-op where the system refuses.
-void lowerThisThreadsPriority();
 
 /// An offscreen GL 3.3 core context rendering into an RGBA8 buffer in memory (Mesa's OSMesa).
 class OsMesaContext final : public GlContext {

@@ -15,8 +15,8 @@ constexpr std::uint64_t kAdlerModulus = 65521;
 /// n < 2^24. The sums are checked after every piece of at most kLargestCall bytes.
 constexpr std::uint64_t kReduceEvery = std::uint64_t{1} << 22;
 constexpr std::size_t kLargestCall = std::size_t{1} << 16;
-/// Codes per block: enough for the Huffman codes to pay for their description, few enough to follow
-/// changes in the data (and to bound the memory).
+/// Codes per block (a block ends before the first run beyond): enough for the Huffman codes to pay for
+/// their description, few enough to follow changes in the data, as zlib's blocks do.
 constexpr std::size_t kBlockCodes = std::size_t{1} << 14;
 constexpr int kMaxCodeLength = 15;       // Literal/length and distance codes (RFC 1951 3.2.7).
 constexpr int kMaxCodeLengthLength = 7;  // The code of the code lengths.
@@ -86,26 +86,6 @@ std::vector<int> optimalLengths(const std::vector<std::uint64_t>& counts) {
   return lengths;
 }
 
-/// Code lengths for `counts`, none longer than `limit`: the counts are halved (rounding up, so that no
-/// symbol loses its code) until the optimal code fits, which it does at the latest once they are all 1. At
-/// least two symbols get a code, so that the code is complete: inflaters refuse incomplete codes other than
-/// a single code of one bit.
-std::vector<int> limitedLengths(std::vector<std::uint64_t> counts, int limit) {
-  std::size_t used =
-      static_cast<std::size_t>(std::count_if(counts.begin(), counts.end(), [](auto c) { return c > 0; }));
-  for (std::size_t s = 0; used < 2 && s < counts.size(); ++s) {
-    if (counts[s] == 0) {
-      counts[s] = 1;
-      ++used;
-    }
-  }
-  for (;;) {
-    std::vector<int> lengths = optimalLengths(counts);
-    if (*std::max_element(lengths.begin(), lengths.end()) <= limit) return lengths;
-    for (auto& c : counts) c = (c + 1) / 2;
-  }
-}
-
 /// The canonical codes of RFC 1951 3.2.2 for `lengths`, bit-reversed: Huffman codes go into the stream most
 /// significant bit first, everything else least significant bit first.
 std::vector<std::uint32_t> canonicalCodes(const std::vector<int>& lengths) {
@@ -149,6 +129,32 @@ std::size_t runEnd(const std::uint8_t* bytes, std::size_t from, std::size_t size
 
 }  // namespace
 
+namespace deflate_detail {
+
+/// Code lengths for `counts`, none longer than `limit`: the counts are halved (rounding up, so that no
+/// symbol loses its code) until the optimal code fits, which it does at the latest once they are all 1. At
+/// least two symbols get a code, so that the code is complete: inflaters refuse incomplete codes other than
+/// a single code of one bit.
+std::vector<int> limitedLengths(std::vector<std::uint64_t> counts, int limit) {
+  std::size_t used =
+      static_cast<std::size_t>(std::count_if(counts.begin(), counts.end(), [](auto c) { return c > 0; }));
+  for (std::size_t s = 0; used < 2 && s < counts.size(); ++s) {
+    if (counts[s] == 0) {
+      counts[s] = 1;
+      ++used;
+    }
+  }
+  for (;;) {
+    std::vector<int> lengths = optimalLengths(counts);
+    if (*std::max_element(lengths.begin(), lengths.end()) <= limit) return lengths;
+    for (auto& c : counts) c = (c + 1) / 2;
+  }
+}
+
+}  // namespace deflate_detail
+
+using deflate_detail::limitedLengths;
+
 RunLengthDeflate::RunLengthDeflate(bool last, std::size_t expectedBytes) : last_(last) {
   bytes_.reserve(expectedBytes);
   codes_.reserve(kBlockCodes + 512);
@@ -173,6 +179,7 @@ void RunLengthDeflate::put(const std::uint8_t* bytes, std::size_t size) {
   for (std::size_t chunk = 0; chunk < size; chunk += kLargestCall) {
     const std::size_t end = std::min(size, chunk + kLargestCall);
     for (std::size_t i = chunk; i < end;) {
+      if (codes_.size() >= kBlockCodes) flushBlock(false);
       const std::uint8_t value = bytes[i];
       const std::size_t runEnds = runEnd(bytes, i + 1, end, value);
       if (runEnds - i >= 3) {

@@ -1,7 +1,7 @@
 // A deflate (RFC 1951) encoder for data made mostly of runs of equal bytes, such as the rows of a picture of
 // curves after PNG's "Up" filter: a run of k equal bytes becomes the byte and copies of it at distance 1 (up
 // to 258 bytes a copy, the last one or two bytes as literals) — the coding zlib's Z_RLE strategy chooses —
-// without zlib's search: finding a run compares 8 bytes at a time. Blocks of up to 16,384 codes each get
+// without zlib's search: finding a run compares 8 bytes at a time. Blocks of about 16,384 codes each get
 // their own Huffman codes (RFC 1951 3.2.7), built from the counts of what they hold. The Adler-32 (RFC 1950)
 // of the data is kept along the way, per run rather than per byte.
 //
@@ -51,5 +51,11 @@ class RunLengthDeflate {
   std::uint64_t a_ = 1, b_ = 0;
   std::uint64_t length_ = 0, sinceReduced_ = 0;
 };
+
+namespace deflate_detail {
+/// Code lengths of a prefix code for `counts` (0: no code), none longer than `limit` (at least log2 of the
+/// number of symbols), and complete: at least two symbols get a code. Exposed for its tests.
+std::vector<int> limitedLengths(std::vector<std::uint64_t> counts, int limit);
+}  // namespace deflate_detail
 
 }  // namespace continuum::render

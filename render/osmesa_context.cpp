@@ -6,11 +6,9 @@
 #include <dlfcn.h>
 #include <link.h>
 #include <sys/mman.h>
-#include <sys/resource.h>
 
 #include <algorithm>
 #include <atomic>
-#include <cerrno>
 #include <chrono>
 #include <cstring>
 #include <new>
@@ -46,58 +44,83 @@ struct WritableSegment {
   std::uintptr_t begin = 0, end = 0;
 };
 
+/// The writable segments of the objects loaded now. Empty if memory runs out: the callback runs while the
+/// loader holds its lock, and must not throw through it.
 std::vector<WritableSegment> writableSegments() {
   std::vector<WritableSegment> found;
-  dl_iterate_phdr(
+  const int failed = dl_iterate_phdr(
       [](dl_phdr_info* info, std::size_t, void* out) {
         const std::uintptr_t page = 4096;
-        for (int i = 0; i < info->dlpi_phnum; ++i) {
-          const ElfW(Phdr)& ph = info->dlpi_phdr[i];
-          if (ph.p_type != PT_LOAD || (ph.p_flags & PF_W) == 0 || ph.p_filesz == 0) continue;
-          const std::uintptr_t begin = (info->dlpi_addr + ph.p_vaddr) & ~(page - 1);
-          const std::uintptr_t end = (info->dlpi_addr + ph.p_vaddr + ph.p_filesz + page - 1) & ~(page - 1);
-          static_cast<std::vector<WritableSegment>*>(out)->push_back(
-              {info->dlpi_name != nullptr ? info->dlpi_name : "", begin, end});
+        try {
+          for (int i = 0; i < info->dlpi_phnum; ++i) {
+            const ElfW(Phdr)& ph = info->dlpi_phdr[i];
+            if (ph.p_type != PT_LOAD || (ph.p_flags & PF_W) == 0 || ph.p_filesz == 0) continue;
+            const std::uintptr_t begin = (info->dlpi_addr + ph.p_vaddr) & ~(page - 1);
+            const std::uintptr_t end = (info->dlpi_addr + ph.p_vaddr + ph.p_filesz + page - 1) & ~(page - 1);
+            static_cast<std::vector<WritableSegment>*>(out)->push_back(
+                {info->dlpi_name != nullptr ? info->dlpi_name : "", begin, end});
+          }
+        } catch (...) {
+          return 1;
         }
         return 0;
       },
       &found);
+  if (failed != 0) found.clear();
   return found;
 }
 
+#ifdef MADV_POPULATE_WRITE
+/// Whether the kernel knows MADV_POPULATE_WRITE (Linux 5.14), tried on a page of our own: on a segment the
+/// loader has already made read-only again, it fails with the same EINVAL an older kernel gives.
+bool populateWriteWorks() {
+  void* page = mmap(nullptr, 4096, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  if (page == MAP_FAILED) return false;
+  const bool works = madvise(page, 4096, MADV_POPULATE_WRITE) == 0;
+  munmap(page, 4096);
+  return works;
+}
+#endif
+
 /// Runs `load` (a dlopen) while a second thread faults in the writable segments of the objects it maps,
 /// as soon as each appears and before the loader relocates it. The loader maps libOSMesa and its
-/// libraries within a few milliseconds and then spends ~60 ms relocating them, mostly LLVM: ~380,000
+/// libraries within a few milliseconds and then spends ~50 ms relocating them, mostly LLVM: ~380,000
 /// relocations written over 8.5 MB, each fresh page a copy-on-write fault (~10 µs on the VMs here; ~2,100
-/// of them). MADV_POPULATE_WRITE takes those faults in one call at about half the cost per page, on the
-/// other core, and changes no byte: a page the loader has written already is left as it is. LLVM goes
-/// first, being relocated before libOSMesa and being most of the work. Where the kernel lacks the advice
-/// (before Linux 5.14) the thread gives up at its first refusal.
+/// of them). MADV_POPULATE_WRITE takes those faults in one call, on the other core, and changes no byte: a
+/// page the loader has written already is left as it is, and a segment it has already made read-only again
+/// is refused and skipped. LLVM goes first, being relocated before libOSMesa and being most of the work.
+/// Nothing of this happens where the kernel lacks the advice (before Linux 5.14).
 template <class Load>
 void* loadWithPrefault(Load load) {
 #ifdef MADV_POPULATE_WRITE
+  if (!populateWriteWorks()) return load();
   std::atomic<bool> loaded{false};
   std::vector<std::string> seen;  // Objects loaded before: relocated long ago.
   for (const WritableSegment& s : writableSegments()) seen.push_back(s.object);
-  std::jthread prefault([&loaded, seen = std::move(seen)]() mutable {
-    while (!loaded.load(std::memory_order_relaxed)) {
-      std::vector<WritableSegment> fresh;
-      for (WritableSegment& s : writableSegments())
-        if (std::find(seen.begin(), seen.end(), s.object) == seen.end()) fresh.push_back(std::move(s));
-      auto next = std::find_if(fresh.begin(), fresh.end(),
-                               [](const WritableSegment& s) { return s.object.find("libLLVM") != std::string::npos; });
-      if (next == fresh.end()) next = fresh.begin();
-      if (next == fresh.end()) {
-        std::this_thread::sleep_for(std::chrono::microseconds(100));
-        continue;
+  // Stops when the loading ends, or when the jthread is asked to (load() threw and it is being destroyed).
+  std::jthread prefault([&loaded, seen = std::move(seen)](std::stop_token stop) mutable {
+    auto done = [&] { return loaded.load(std::memory_order_relaxed) || stop.stop_requested(); };
+    try {
+      while (!done()) {
+        std::vector<WritableSegment> fresh;
+        for (WritableSegment& s : writableSegments())
+          if (std::find(seen.begin(), seen.end(), s.object) == seen.end()) fresh.push_back(std::move(s));
+        auto next = std::find_if(fresh.begin(), fresh.end(), [](const WritableSegment& s) {
+          return s.object.find("libLLVM") != std::string::npos;
+        });
+        if (next == fresh.end()) next = fresh.begin();
+        if (next == fresh.end()) {
+          std::this_thread::sleep_for(std::chrono::microseconds(100));
+          continue;
+        }
+        seen.push_back(next->object);
+        constexpr std::uintptr_t kChunk = std::uintptr_t{1} << 20;  // Checks for the end of loading in between.
+        for (std::uintptr_t at = next->begin; at < next->end && !done(); at += kChunk) {
+          if (madvise(reinterpret_cast<void*>(at), std::min(kChunk, next->end - at), MADV_POPULATE_WRITE) != 0)
+            break;  // Read-only again (relocated), or unmapped (the load failed): on to the next object.
+        }
       }
-      seen.push_back(next->object);
-      constexpr std::uintptr_t kChunk = std::uintptr_t{1} << 20;  // Checks for the end of loading in between.
-      for (std::uintptr_t at = next->begin; at < next->end && !loaded.load(std::memory_order_relaxed); at += kChunk) {
-        if (madvise(reinterpret_cast<void*>(at), std::min(kChunk, next->end - at), MADV_POPULATE_WRITE) != 0 &&
-            errno == EINVAL)
-          return;
-      }
+    } catch (...) {  // Out of memory: the prefault is only an optimization.
     }
   });
   void* library = load();
@@ -139,10 +162,6 @@ GlProc osmesaProc(const char* name) {
 
 }  // namespace
 
-void lowerThisThreadsPriority() {
-  (void)setpriority(PRIO_PROCESS, 0, 10);  // Linux: nice is per thread, and `who` 0 is the calling one.
-}
-
 core::Result<std::unique_ptr<OsMesaContext>> OsMesaContext::create(Size size, const OsMesaOptions& options) {
   if (size.width <= 0 || size.height <= 0 || size.width > 16384 || size.height > 16384) {
     return core::Error{"offscreen size " + std::to_string(size.width) + "x" + std::to_string(size.height) +
@@ -163,10 +182,9 @@ core::Result<std::unique_ptr<OsMesaContext>> OsMesaContext::create(Size size, co
                             0};
   // The buffer is allocated and cleared on a second thread while this one loads the library and creates
   // the context: the first touch of fresh memory costs a page fault per 4 KB (~17 ms for 1600 x 1000 on the
-  // VMs here), loading libOSMesa and LLVM ~60 ms. With prefaultColourBuffer that thread also touches a block
+  // VMs here), loading libOSMesa and LLVM ~50 ms. With prefaultColourBuffer that thread also touches a block
   // as large as the colour buffer Mesa allocates when the context is first made current; it is freed just
-  // before, so that Mesa's allocation can take its pages. The thread runs at a lower priority: on two cores
-  // it would otherwise take turns with the loading, which is what everything waits for.
+  // before, so that Mesa's allocation can take its pages.
   const std::size_t bytes = static_cast<std::size_t>(size.width) * size.height * 4;
   // glibc serves blocks above its mmap threshold (at most 32 MB) from mmap and unmaps them when freed, so a
   // larger spare could never be reused: no prefault for pictures beyond ~2900 x 2900.
@@ -175,7 +193,6 @@ core::Result<std::unique_ptr<OsMesaContext>> OsMesaContext::create(Size size, co
   const bool prefault = options.prefaultColourBuffer && spareBytes <= kLargestReusable;
   std::unique_ptr<std::uint8_t[]> buffer, spare;
   std::jthread clearing([&buffer, bytes, &spare, spareBytes, prefault] {
-    lowerThisThreadsPriority();
     buffer.reset(new (std::nothrow) std::uint8_t[bytes]);  // Out of memory is thrown below, on this thread.
     if (buffer == nullptr) return;
     std::memset(buffer.get(), 0, bytes);
@@ -187,11 +204,11 @@ core::Result<std::unique_ptr<OsMesaContext>> OsMesaContext::create(Size size, co
   OSMesaContext context = error.empty() ? osmesa().createContextAttribs(attributes, nullptr) : nullptr;
   clearing.join();
   spare.reset();
+  if (!error.empty()) return core::Error{error};
   if (buffer == nullptr) {
     if (context != nullptr) osmesa().destroyContext(context);
     throw std::bad_alloc();
   }
-  if (!error.empty()) return core::Error{error};
   if (context == nullptr) return core::Error{"OSMesa could not create an OpenGL 3.3 core context"};
   std::unique_ptr<OsMesaContext> result(new OsMesaContext(context, size, std::move(buffer)));
   if (auto current = result->makeCurrent(); !current) return current.error();

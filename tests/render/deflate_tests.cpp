@@ -2,9 +2,13 @@
 // or several concatenated, zlib must inflate back to the very bytes (and accept the Adler-32 it kept, which
 // must equal zlib's own), for data of every shape — empty, single bytes, runs of every length around the
 // 3-byte and 258-byte limits, random bytes of all 256 values over many blocks, skewed counts that force the
-// 15-bit code length limit, megabytes of zeros — and its output must stay about as small as zlib's Z_RLE.
+// 15-bit code length limit, random shapes, megabytes of zeros, 4 GB for the checksum — and its output must
+// stay about as small as zlib's Z_RLE. Its code lengths are checked on their own: complete, within the
+// limits, and optimal (against Huffman's rule run here) wherever the optimal code fits.
 #include <algorithm>
 #include <cstdint>
+#include <functional>
+#include <queue>
 #include <random>
 #include <string>
 #include <vector>
@@ -128,6 +132,123 @@ TEST(RunLengthDeflate, SkewedCountsStayWithinFifteenBitCodes) {
   expectRoundTrip(data, "Fibonacci counts");
 }
 
+/// The cost sum(count * length) of an optimal prefix code, by Huffman's rule with a priority queue: the sum
+/// of the weights of all merged nodes.
+std::uint64_t optimalCost(const std::vector<std::uint64_t>& counts) {
+  std::priority_queue<std::uint64_t, std::vector<std::uint64_t>, std::greater<>> queue;
+  for (const auto c : counts)
+    if (c > 0) queue.push(c);
+  std::uint64_t cost = 0;
+  while (queue.size() > 1) {
+    const std::uint64_t a = queue.top();
+    queue.pop();
+    const std::uint64_t b = queue.top();
+    queue.pop();
+    cost += a + b;
+    queue.push(a + b);
+  }
+  return cost;
+}
+
+TEST(RunLengthDeflate, CodeLengthsAreCompleteWithinTheLimitAndOptimalWhenThatFits) {
+  std::mt19937_64 rng(17);
+  int limited = 0, optimal = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const bool lengthCode = trial % 3 == 0;  // The 19-symbol code of the code lengths, limit 7.
+    const std::size_t symbols = lengthCode ? 19 : 2 + rng() % 285;
+    const int limit = lengthCode ? 7 : 15;
+    std::vector<std::uint64_t> counts(symbols, 0);
+    const int shape = trial % 4;
+    std::uint64_t f0 = 1, f1 = 1;
+    for (auto& c : counts) {
+      if (rng() % 3 == 0) continue;  // Unused.
+      if (shape == 0) {
+        c = 1 + rng() % 100;
+      } else if (shape == 1) {
+        c = std::uint64_t{1} << (rng() % 40);  // Very skewed.
+      } else if (shape == 2) {
+        c = f0;  // Fibonacci: the deepest optimal codes.
+        const std::uint64_t next = f0 + f1;
+        f0 = f1;
+        f1 = next;
+      } else {
+        c = rng() % 3 == 0 ? 1 + rng() % 1000000 : 1;
+      }
+    }
+    const std::vector<int> lengths = deflate_detail::limitedLengths(counts, limit);
+    ASSERT_EQ(lengths.size(), symbols);
+    // Kraft: a complete code has sum 2^-length = 1, here in units of 2^-limit.
+    std::uint64_t kraft = 0, cost = 0;
+    int coded = 0, longest = 0;
+    for (std::size_t i = 0; i < symbols; ++i) {
+      if (counts[i] > 0) {
+        ASSERT_GT(lengths[i], 0) << "a used symbol has no code, trial " << trial;
+      }
+      ASSERT_LE(lengths[i], limit) << "trial " << trial;
+      if (lengths[i] == 0) continue;
+      ++coded;
+      longest = std::max(longest, lengths[i]);
+      kraft += std::uint64_t{1} << (limit - lengths[i]);
+      cost += counts[i] * static_cast<std::uint64_t>(lengths[i]);
+    }
+    ASSERT_GE(coded, 2) << "trial " << trial;
+    ASSERT_EQ(kraft, std::uint64_t{1} << limit) << "incomplete or over-full code, trial " << trial;
+    // Where the counts' optimal code fits within the limit, it is the one given (no halving happened).
+    const std::vector<int> unlimited = deflate_detail::limitedLengths(counts, 64);
+    const int deepest = *std::max_element(unlimited.begin(), unlimited.end());
+    if (deepest <= limit && std::count_if(counts.begin(), counts.end(), [](auto c) { return c > 0; }) >= 2) {
+      EXPECT_EQ(cost, optimalCost(counts)) << "trial " << trial;
+      ++optimal;
+    }
+    limited += deepest > limit;
+  }
+  EXPECT_GT(limited, 300) << "trials that needed the limit";
+  EXPECT_GT(optimal, 300) << "trials checked for optimality";
+}
+
+TEST(RunLengthDeflate, RandomShapesRoundTrip) {
+  // Runs of random lengths over a few values, Zipf-like and uniform bytes, picture rows: random calls of
+  // put() and putRun(), in 1-4 parts.
+  std::mt19937 rng(23);
+  for (int trial = 0; trial < 120; ++trial) {
+    const int shape = trial % 4;
+    const std::size_t size = rng() % (trial % 10 == 0 ? 2000000 : 60000);
+    Bytes data;
+    data.reserve(size);
+    while (data.size() < size) {
+      const std::uint8_t value = shape == 0   ? static_cast<std::uint8_t>(rng() % 3)
+                                 : shape == 1 ? static_cast<std::uint8_t>(rng() % (1 + rng() % 256))
+                                 : shape == 2 ? static_cast<std::uint8_t>(rng())
+                                              : static_cast<std::uint8_t>(rng() % 8 == 0 ? rng() % 40 : 0);
+      const std::size_t run = shape == 2 ? 1 : 1 + rng() % (rng() % 4 == 0 ? 2000 : 6);
+      data.insert(data.end(), std::min(run, size - data.size()), value);
+    }
+    const int parts = 1 + trial % 4;
+    std::string stream("\x78\x01", 2);
+    uLong adler = 1;
+    for (int p = 0; p < parts; ++p) {
+      const std::size_t begin = data.size() * p / parts, end = data.size() * (p + 1) / parts;
+      RunLengthDeflate part(p == parts - 1);
+      for (std::size_t at = begin; at < end;) {
+        const std::size_t n = std::min<std::size_t>(end - at, 1 + rng() % 9000);
+        if (rng() % 4 == 0 && std::count(data.begin() + static_cast<std::ptrdiff_t>(at),
+                                         data.begin() + static_cast<std::ptrdiff_t>(at + n),
+                                         data[at]) == static_cast<std::ptrdiff_t>(n)) {
+          part.putRun(data[at], n);
+        } else {
+          part.put(data.data() + at, n);
+        }
+        at += n;
+      }
+      ASSERT_EQ(part.adler(), adler32(1, data.data() + begin, static_cast<uInt>(end - begin))) << "trial " << trial;
+      adler = adler32_combine(adler, part.adler(), static_cast<z_off_t>(end - begin));
+      stream += std::move(part).finish();
+    }
+    for (int shift = 24; shift >= 0; shift -= 8) stream.push_back(static_cast<char>(adler >> shift));
+    ASSERT_TRUE(inflateAll(stream, data.size()) == data) << "trial " << trial << ", " << data.size() << " bytes";
+  }
+}
+
 TEST(RunLengthDeflate, MegabytesOfZerosAndTheirChecksum) {
   // 20 MB: the Adler-32 sums are reduced several times along the way.
   Bytes data(20u << 20, 0);
@@ -150,6 +271,26 @@ TEST(RunLengthDeflate, MegabytesOfZerosAndTheirChecksum) {
   std::string stream = std::string("\x78\x01", 2) + std::move(runs).finish();
   for (int shift = 24; shift >= 0; shift -= 8) stream.push_back(static_cast<char>(adler >> shift));
   EXPECT_TRUE(inflateAll(stream, expected.size()) == expected) << "long runs";
+}
+
+TEST(RunLengthDeflate, TheChecksumOfFourGigabytesIsZlibs) {
+  // Adler-32's sums, kept unreduced between reductions, would overflow 64 bits after ~2^28 bytes of 255
+  // if the reductions did not come as often as they must.
+  const std::size_t block = std::size_t{1} << 20;
+  const Bytes ones(block, 255);
+  const uLong blockAdler = adler32(1, ones.data(), static_cast<uInt>(block));
+  uLong expected = 1;
+  RunLengthDeflate run(true);
+  for (int i = 0; i < 4096; ++i) {
+    expected = adler32_combine(expected, blockAdler, static_cast<z_off_t>(block));
+    if (i % 2 == 0) {
+      run.putRun(255, block);
+    } else {
+      run.put(ones.data(), block);
+    }
+  }
+  EXPECT_EQ(run.length(), std::uint64_t{4096} * block);
+  EXPECT_EQ(run.adler(), expected);
 }
 
 TEST(RunLengthDeflate, PictureRowsAreAboutAsSmallAsZlibMakesThem) {

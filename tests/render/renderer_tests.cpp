@@ -757,18 +757,26 @@ TEST_F(GlTest, WarmingUpChangesNoPixelOfTheNextFrame) {
 }
 
 TEST_F(GlTest, AFramePreparedOnAnotherThreadDrawsTheSame) {
+  // As `continuum render` does it: another thread builds the frame while this one draws (warm-ups here);
+  // the frame must not need the scene afterwards, and a frame prepared again must keep nothing of before.
   const Size size{280, 80};
   REQUIRE_GL(size);
   const View view = makeView(size, {0.0, 0.0}, 1.0);
-  Scene scene = everyProgramScene(view);
-  scene.background = rgb(240, 250, 230);
-  scene.selection = rgb(200, 30, 30);
-  const Image direct = render(scene, view, 1.5);
-  const RenderStats directStats = renderer_->stats();
-  ASSERT_GT(directStats.drawCalls, 1);
-
   PreparedFrame frame;
-  std::thread([&] { Renderer::prepare(scene, view, size, 1.5, frame); }).join();  // No GL on that thread.
+  Image direct;
+  RenderStats directStats;
+  {
+    Scene scene = everyProgramScene(view);
+    scene.background = rgb(240, 250, 230);
+    scene.selection = rgb(200, 30, 30);
+    direct = render(scene, view, 1.5);
+    directStats = renderer_->stats();
+    std::thread builder([&] { Renderer::prepare(scene, view, size, 1.5, frame); });
+    for (int i = 0; i < 4; ++i) renderer_->warmUp(size, true);
+    builder.join();
+  }  // The scene is gone.
+  ASSERT_GT(directStats.drawCalls, 1);
+  ASSERT_GT(directStats.geometry.glyphs, 0u);
   renderer_->draw(frame);
   context_->present();
   EXPECT_EQ(differingBytes(readFramebuffer(size), direct), 0);
@@ -776,11 +784,21 @@ TEST_F(GlTest, AFramePreparedOnAnotherThreadDrawsTheSame) {
   EXPECT_EQ(renderer_->stats().strokeTriangles, directStats.strokeTriangles);
   EXPECT_EQ(renderer_->stats().geometry.glyphs, directStats.geometry.glyphs);
 
-  // Preparing again reuses the frame's storage and forgets what was there.
-  Renderer::prepare(Scene{}, view, size, 1.0, frame);
+  // A smaller scene (one stroke, no glyphs, another background) prepared into the same frame.
+  Scene small;
+  CurveStroke stroke;
+  stroke.bezier = {view.toWorld({20.0, 60.0}), view.toWorld({60.0, 10.0}), view.toWorld({120.0, 10.0}),
+                   view.toWorld({160.0, 60.0})};
+  small.curves.push_back(stroke);
+  small.background = rgb(250, 240, 255);
+  const Image smallDirect = render(small, view);
+  Renderer::prepare(small, view, size, 1.0, frame);
+  EXPECT_TRUE(frame.geometry.glyphs.empty());
   renderer_->draw(frame);
-  EXPECT_EQ(renderer_->stats().drawCalls, 0);
-  EXPECT_EQ(frame.geometry.strokes.vertices.size(), 0u);
+  context_->present();
+  EXPECT_EQ(differingBytes(readFramebuffer(size), smallDirect), 0);
+  EXPECT_EQ(renderer_->stats().drawCalls, 1);
+  EXPECT_EQ(renderer_->stats().geometry.glyphs, 0u);
 }
 
 TEST_F(GlTest, TheOffscreenBufferHoldsThePresentedFrame) {
