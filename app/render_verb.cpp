@@ -87,16 +87,17 @@ void prepareHeap() {
 }
 
 /// What the GL thread draws once the input is read: the geometry is built by the reading thread, which
-/// has time for it while the GL thread loads the library (a 10^4-segment spline with its comb: ~35 ms).
+/// has time for it while the GL thread loads the library (a 10^4-segment spline with its comb: ~15 ms of
+/// CPU here).
 struct Frame {
   render::PreparedFrame prepared;
 };
 
 /// The GL side of `render`, on a thread of its own: loads libOSMesa (and LLVM), creates the context and
-/// compiles and warms up the shaders — about 0.1 s that needs nothing from the input, spent while the
-/// calling thread reads and parses it — then waits for the frame (none: the input was refused), draws it
-/// and writes the PNG straight from the context's buffer. Every GL object is made, used and destroyed on
-/// this thread. Returns the exit code and the message of a failure.
+/// compiles and warms up the shaders — about 75 ms here that need nothing from the input, spent while the
+/// calling thread reads and parses it and builds the frame — then waits for the frame (none: the input was
+/// refused), draws it and writes the PNG straight from the context's buffer. Every GL object is made, used
+/// and destroyed on this thread. Returns the exit code and the message of a failure.
 std::pair<int, std::string> drawOffscreen(render::Size size, bool glyphs, std::future<std::optional<Frame>> frame,
                                           const std::string& output) {
   auto context = render::OsMesaContext::create(size, {.prefaultColourBuffer = true});
