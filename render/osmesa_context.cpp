@@ -14,6 +14,7 @@
 #include <new>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "render/context.hpp"
@@ -95,8 +96,10 @@ void* loadWithPrefault(Load load) {
 #ifdef MADV_POPULATE_WRITE
   if (!populateWriteWorks()) return load();
   std::atomic<bool> loaded{false};
-  std::vector<std::string> seen;  // Objects loaded before: relocated long ago.
-  for (const WritableSegment& s : writableSegments()) seen.push_back(s.object);
+  // Segments seen, by object and address (an object unloaded by a failed attempt may come back elsewhere);
+  // those of objects loaded before were relocated long ago.
+  std::vector<std::pair<std::string, std::uintptr_t>> seen;
+  for (const WritableSegment& s : writableSegments()) seen.emplace_back(s.object, s.begin);
   // Stops when the loading ends, or when the jthread is asked to (load() threw and it is being destroyed).
   std::jthread prefault([&loaded, seen = std::move(seen)](std::stop_token stop) mutable {
     auto done = [&] { return loaded.load(std::memory_order_relaxed) || stop.stop_requested(); };
@@ -104,7 +107,8 @@ void* loadWithPrefault(Load load) {
       while (!done()) {
         std::vector<WritableSegment> fresh;
         for (WritableSegment& s : writableSegments())
-          if (std::find(seen.begin(), seen.end(), s.object) == seen.end()) fresh.push_back(std::move(s));
+          if (std::find(seen.begin(), seen.end(), std::pair(s.object, s.begin)) == seen.end())
+            fresh.push_back(std::move(s));
         auto next = std::find_if(fresh.begin(), fresh.end(), [](const WritableSegment& s) {
           return s.object.find("libLLVM") != std::string::npos;
         });
@@ -113,7 +117,7 @@ void* loadWithPrefault(Load load) {
           std::this_thread::sleep_for(std::chrono::microseconds(100));
           continue;
         }
-        seen.push_back(next->object);
+        seen.emplace_back(next->object, next->begin);
         constexpr std::uintptr_t kChunk = std::uintptr_t{1} << 20;  // Checks for the end of loading in between.
         for (std::uintptr_t at = next->begin; at < next->end && !done(); at += kChunk) {
           if (madvise(reinterpret_cast<void*>(at), std::min(kChunk, next->end - at), MADV_POPULATE_WRITE) != 0)
