@@ -147,12 +147,10 @@ template <int D>
 Vec<D> evaluate(const Bezier<D>& b, double u) {
   assert(!b.p.empty());
   const size_t n = b.p.size();
-  if (n <= 16) {
-    std::array<Vec<D>, 16> w;
+  if (n <= kStackPoints) {
+    StackPoints<D> w;
     std::copy(b.p.begin(), b.p.end(), w.begin());
-    for (size_t r = 1; r < n; ++r)
-      for (size_t j = 0; j + r < n; ++j) w[j] = (1.0 - u) * w[j] + u * w[j + 1];
-    return w[0];
+    return casteljauInPlace(w, n, u);
   }
   std::vector<Vec<D>> w(b.p);
   for (size_t r = 1; r < n; ++r)
@@ -175,19 +173,17 @@ Vec<D> derivative(const Bezier<D>& b, double u, int r) {
   assert(r >= 0);
   if (r > b.degree()) return Vec<D>(0.0);
   const size_t n = b.p.size();
-  if (n <= 16) {
+  if (n <= kStackPoints) {
     // The hodograph r times and de Casteljau in place, in the same order of operations as hodograph() and
     // evaluate() (so the same bits), without allocating: curvature plots and combs call this per sample.
-    std::array<Vec<D>, 16> w;
+    StackPoints<D> w;
     std::copy(b.p.begin(), b.p.end(), w.begin());
     size_t m = n;  // Points of the current hodograph.
     for (int i = 0; i < r; ++i, --m) {
       const double d = static_cast<double>(m - 1);
       for (size_t j = 0; j + 1 < m; ++j) w[j] = d * (w[j + 1] - w[j]);
     }
-    for (size_t k = 1; k < m; ++k)
-      for (size_t j = 0; j + k < m; ++j) w[j] = (1.0 - u) * w[j] + u * w[j + 1];
-    return w[0];
+    return casteljauInPlace(w, m, u);
   }
   Bezier<D> h = b;
   for (int i = 0; i < r; ++i) h = hodograph(h);

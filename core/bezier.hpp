@@ -3,6 +3,8 @@
 // bezier.cpp for both. Must never include GL, GLFW, glad or ImGui headers.
 #pragma once
 
+#include <array>
+#include <cstddef>
 #include <span>
 #include <utility>
 #include <vector>
@@ -23,6 +25,20 @@ struct Bezier {
 
 using Bezier2 = Bezier<2>;
 using Bezier3 = Bezier<3>;
+
+/// Control points held on the stack: curves of up to kStackPoints points are evaluated without allocating.
+inline constexpr std::size_t kStackPoints = 16;
+template <int D>
+using StackPoints = std::array<Vec<D>, kStackPoints>;
+
+/// de Casteljau's algorithm on the first m points of w (1 <= m <= kStackPoints), in place: the point at u.
+/// The one order of operations evaluate(), derivative() and the curvature code share (so the same bits).
+template <int D>
+Vec<D> casteljauInPlace(StackPoints<D>& w, std::size_t m, double u) {
+  for (std::size_t k = 1; k < m; ++k)
+    for (std::size_t j = 0; j + k < m; ++j) w[j] = (1.0 - u) * w[j] + u * w[j + 1];
+  return w[0];
+}
 
 /// Point at u by de Casteljau's algorithm (numerically stable for u in [0, 1]).
 template <int D>

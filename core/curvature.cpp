@@ -1,7 +1,6 @@
 #include "core/curvature.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cassert>
 #include <cmath>
 
@@ -82,15 +81,10 @@ class SegmentJet {
   }
 
  private:
-  static constexpr std::size_t kMax = 16;
-  using Points = std::array<Vec<D>, kMax>;
+  static constexpr std::size_t kMax = kStackPoints;
+  using Points = StackPoints<D>;
 
-  static Vec<D> casteljau(const Points& points, std::size_t m, double u) {
-    Points w = points;
-    for (std::size_t k = 1; k < m; ++k)
-      for (std::size_t j = 0; j + k < m; ++j) w[j] = (1.0 - u) * w[j] + u * w[j + 1];
-    return w[0];
-  }
+  static Vec<D> casteljau(Points points, std::size_t m, double u) { return casteljauInPlace(points, m, u); }
 
   const Bezier<D>& b_;
   std::size_t n_;
