@@ -770,15 +770,20 @@ InputKind detectInputKind(std::string_view text) {
   return kindOf(*root);
 }
 
+namespace {
+
+/// A document made from another kind of input: checked as a saved one would be, and marked imported.
+OpenedInput imported(Document d, InputKind kind) {
+  checkDocument(d);
+  return OpenedInput{std::move(d), kind, true};
+}
+
+}  // namespace
+
 Result<OpenedInput> openInput(std::string_view text) {
   // A spline in the plain shape `fit` writes is read without building a JSON tree.
-  if (auto plain = readPlainSpline(text)) {
-    return guarded([&]() -> OpenedInput {
-      Document d = splineAsDocument(std::move(*plain));
-      checkDocument(d);
-      return OpenedInput{std::move(d), InputKind::Spline, true};
-    });
-  }
+  if (auto plain = readPlainSpline(text))
+    return guarded([&] { return imported(splineAsDocument(std::move(*plain)), InputKind::Spline); });
   auto root = parseJson(text);
   if (!root) return root.error();
   const InputKind kind = kindOf(*root);
@@ -786,18 +791,13 @@ Result<OpenedInput> openInput(std::string_view text) {
     switch (kind) {
       case InputKind::Document:
         return OpenedInput{readDocument(*root), kind, false};
-      case InputKind::FitInput: {
-        Document d = fitInputAsDocument(text);
-        checkDocument(d);
-        return OpenedInput{std::move(d), kind, true};
-      }
+      case InputKind::FitInput:
+        return imported(fitInputAsDocument(text), kind);
       case InputKind::Spline: {
         auto spline = splineFromJson(*root);
         *root = nullptr;  // The JSON tree, the largest thing in memory here, is not needed any more.
         if (!spline) fail(spline.error().message);
-        Document d = splineAsDocument(std::move(*spline));
-        checkDocument(d);
-        return OpenedInput{std::move(d), kind, true};
+        return imported(splineAsDocument(std::move(*spline)), kind);
       }
       case InputKind::Unknown:
         break;
