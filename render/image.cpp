@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <cstring>
 #include <future>
+#include <initializer_list>
+#include <string_view>
 
 #include <glad/gl.h>
 #include <stb_image.h>
@@ -43,12 +45,14 @@ void putBigEndian(std::string& out, std::uint32_t v) {
   out.append(bytes, 4);
 }
 
-/// One PNG chunk: length, type, data, CRC-32 of type and data.
-void putChunk(std::string& out, const char* type, const std::string& data) {
-  putBigEndian(out, static_cast<std::uint32_t>(data.size()));
+/// One PNG chunk: length, type, data (the pieces, each copied once), CRC-32 of type and data.
+void putChunk(std::string& out, const char* type, std::initializer_list<std::string_view> data) {
+  std::size_t length = 0;
+  for (const std::string_view piece : data) length += piece.size();
+  putBigEndian(out, static_cast<std::uint32_t>(length));
   const std::size_t start = out.size();
   out.append(type, 4);
-  out += data;
+  for (const std::string_view piece : data) out += piece;
   const auto* bytes = reinterpret_cast<const Bytef*>(out.data() + start);
   putBigEndian(out, static_cast<std::uint32_t>(crc32(0L, bytes, static_cast<uInt>(out.size() - start))));
 }
@@ -126,22 +130,15 @@ std::string encodePng(const PixelRows& rows) {
   putBigEndian(header, static_cast<std::uint32_t>(rows.width));
   putBigEndian(header, static_cast<std::uint32_t>(rows.height));
   header += std::string("\x08\x02\x00\x00\x00", 5);  // 8 bits, RGB, deflate, adaptive filtering, no interlace.
+  std::string adler;
+  putBigEndian(adler, static_cast<std::uint32_t>(
+                          adler32_combine(first.adler, bottom.adler, static_cast<z_off_t>(bottom.length))));
   std::string png("\x89PNG\r\n\x1a\n", 8);
-  const std::size_t idatBytes = 2 + first.bytes.size() + bottom.bytes.size() + 4;
-  png.reserve(8 + 25 + 12 + idatBytes + 12);
-  putChunk(png, "IHDR", header);
-  // The IDAT chunk is written in place, the streams copied once: a zlib header (deflate, 32 KB window,
-  // fastest), the two halves, the Adler-32 of the whole, then the chunk's CRC.
-  putBigEndian(png, static_cast<std::uint32_t>(idatBytes));
-  const std::size_t typeAt = png.size();
-  png += "IDAT\x78\x01";
-  png += first.bytes;
-  png += bottom.bytes;
-  putBigEndian(
-      png, static_cast<std::uint32_t>(adler32_combine(first.adler, bottom.adler, static_cast<z_off_t>(bottom.length))));
-  const auto* idat = reinterpret_cast<const Bytef*>(png.data() + typeAt);
-  putBigEndian(png, static_cast<std::uint32_t>(crc32(0L, idat, static_cast<uInt>(png.size() - typeAt))));
-  putChunk(png, "IEND", std::string());
+  png.reserve(8 + 25 + 12 + 2 + first.bytes.size() + bottom.bytes.size() + 4 + 12);
+  putChunk(png, "IHDR", {header});
+  // The zlib stream: its header (deflate, 32 KB window, fastest), the two halves, the Adler-32 of the whole.
+  putChunk(png, "IDAT", {std::string_view("\x78\x01", 2), first.bytes, bottom.bytes, adler});
+  putChunk(png, "IEND", {});
   return png;
 }
 
