@@ -12,6 +12,7 @@
 #include "app/scene_builder.hpp"
 #include "core/bezier.hpp"
 #include "core/io/document_io.hpp"
+#include "core/io/file.hpp"
 #include "core/spline.hpp"
 
 namespace continuum::app {

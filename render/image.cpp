@@ -11,7 +11,7 @@
 #include <stb_image.h>
 #include <zlib.h>
 
-#include "core/io/document_io.hpp"
+#include "core/io/file.hpp"
 #include "render/deflate.hpp"
 
 namespace continuum::render {

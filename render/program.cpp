@@ -16,7 +16,7 @@
 #include <glad/gl.h>
 #include <zlib.h>
 
-#include "core/io/document_io.hpp"
+#include "core/io/file.hpp"
 
 namespace continuum::render {
 

@@ -4,7 +4,7 @@
 #include <sstream>
 
 #include "app/cli/verbs.hpp"
-#include "core/io/document_io.hpp"
+#include "core/io/file.hpp"
 
 namespace continuum::cli {
 

@@ -31,15 +31,6 @@ Status validateDocument(const Document& d);
 /// non-finite number, instead of writing `null`. An open curve's t_close is written when it is not 0.
 Result<std::string> serializeDocument(const Document& d);
 
-/// Read a whole file (error names the path and the system's reason).
-Result<std::string> readFile(const std::string& path);
-
-/// Write `text` to `path` atomically: a temporary file "<path>.tmp-<pid>-<n>" in the same folder, written,
-/// fsync'ed and closed (every return checked), then renamed over `path`; a replaced file keeps its permission
-/// bits. On any failure the old file is untouched, the temporary is removed, and the error names `path` and
-/// the system's reason ("cannot save a.json: write failed: File too large").
-Status writeFileAtomic(const std::string& path, std::string_view text);
-
 /// Load / save a document file. loadDocument's parse errors are prefixed with the path; it reads documents
 /// only (openFile opens every input kind).
 Result<Document> loadDocument(const std::string& path);

@@ -21,6 +21,7 @@
 
 #include "core/continuity.hpp"
 #include "core/io/document_io.hpp"
+#include "core/io/file.hpp"
 
 namespace continuum::core {
 namespace {
