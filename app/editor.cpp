@@ -162,15 +162,8 @@ void Editor::buildFrame() {
       }
       for (const core::Bezier2& segment : core::toSpline(curve).segments) bounds.add(core::bounds(segment));
     }
-    if (bounds.empty()) {
-      view_ = render::View::fitting(toBox(core::WorldRect{}), layout_.canvas);
-    } else {
-      const core::Vec2 size = bounds.hi - bounds.lo;
-      const double margin = kFitMargin * std::max(size.x, size.y);
-      bounds.lo -= core::Vec2{margin, margin};
-      bounds.hi += core::Vec2{margin, margin};
-      view_ = render::View::fitting(bounds, layout_.canvas);
-    }
+    view_ =
+        render::View::fitting(bounds.empty() ? toBox(core::WorldRect{}) : core::withViewMargin(bounds), layout_.canvas);
     pendingFitAll_ = false;
   } else if (pendingView_) {
     view_ = render::View::fitting(toBox(*pendingView_), layout_.canvas);

@@ -38,8 +38,6 @@ class Editor {
   /// Zoom factor per wheel notch and per `=` / `-`.
   static constexpr double kWheelZoomStep = 1.2;
   static constexpr double kKeyZoomStep = 1.25;
-  /// Margin added on each side by fit all, as a fraction of the larger side of the curves' bounds.
-  static constexpr double kFitMargin = 0.05;
   /// How long a message stays on the canvas in presentation mode (seconds).
   static constexpr double kPresentationMessageSeconds = 6.0;
 
@@ -49,7 +47,8 @@ class Editor {
   void setDocument(core::Document document, std::string path, bool imported);
   /// Shows `rect` exactly, filling the canvas, from the next frame on (when the canvas size is known).
   void requestView(const core::WorldRect& rect);
-  /// Fits all curves (their bounds plus kFitMargin) into the canvas; the default view when there are none.
+  /// Fits all curves (their bounds framed by core::withViewMargin) into the canvas; the default view when there are
+  /// none.
   void fitAll();
   /// Presentation mode hides the panels only; the canvas stays editable. The view keeps its centre and scale.
   void setPresentation(bool on);

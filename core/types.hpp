@@ -27,4 +27,10 @@ struct Box {
   double extent() const;
 };
 
+/// The view that frames `bounds`: the box grown on every side by a twentieth (5 %) of its larger side, or by
+/// 1 world unit when it is a single point, clamped to the coordinates a document may hold (±1e15) and never
+/// empty. An empty box stays empty. The one rule behind the editor's fit all, `render`'s default view and
+/// the view of an imported input.
+Box<2> withViewMargin(const Box<2>& bounds);
+
 }  // namespace continuum::core

@@ -31,9 +31,6 @@ constexpr const char* kFormatName = "continuum-document";
 constexpr std::int64_t kMaxId = 1'000'000'000'000'000;
 /// Comb teeth intervals per segment: at least one; the cap keeps a typo from asking for millions of teeth.
 constexpr std::int64_t kMaxCombDensity = 4096;
-/// An imported input's view adds 5 % of the bounding box's larger side on each side (FORMAT.md `render`);
-/// dividing by 20 rather than multiplying by 0.05 keeps round sizes round (7 / 20 = 0.35 exactly rounded).
-constexpr double kViewMarginDivisor = 20.0;
 
 std::string curveWhere(std::int64_t id) {
   return "curve " + std::to_string(id);
@@ -409,21 +406,7 @@ InputKind kindOf(const json& root) {
   return InputKind::Unknown;
 }
 
-/// [lo - m, hi + m] clamped to the numbers a document may hold, and never empty.
-void expand(double lo, double hi, double margin, double& outLo, double& outHi) {
-  outLo = std::max(lo - margin, -kMaxInputMagnitude);
-  outHi = std::min(hi + margin, kMaxInputMagnitude);
-  if (!(outLo < outHi)) {  // a zero-size axis at a magnitude where the margin is below rounding
-    if (outLo > -kMaxInputMagnitude) {
-      outLo = std::nextafter(outLo, -kMaxInputMagnitude);
-    } else {
-      outHi = std::nextafter(outHi, kMaxInputMagnitude);
-    }
-  }
-}
-
-/// The bounding box of every knot and handle plus a 5 % margin of its larger side on each side (a zero-size
-/// box gets ±1 world unit).
+/// The bounding box of every knot and handle framed by withViewMargin.
 WorldRect viewAround(const Document& d) {
   Box<2> box;
   for (const Curve& c : d.curves) {
@@ -434,14 +417,8 @@ WorldRect viewAround(const Document& d) {
     }
   }
   if (box.empty()) return WorldRect{};
-  const double w = box.hi.x - box.lo.x;
-  const double h = box.hi.y - box.lo.y;
-  const double size = std::max(w, h);
-  const double margin = size > 0.0 ? size / kViewMarginDivisor : 1.0;
-  WorldRect v;
-  expand(box.lo.x, box.hi.x, margin, v.x0, v.x1);
-  expand(box.lo.y, box.hi.y, margin, v.y0, v.y1);
-  return v;
+  const Box<2> framed = withViewMargin(box);
+  return WorldRect{framed.lo.x, framed.lo.y, framed.hi.x, framed.hi.y};
 }
 
 /// A fit input (FORMAT.md `fit`) as one `interpolate` curve through the points, with the settings of the file
