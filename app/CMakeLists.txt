@@ -21,13 +21,13 @@ target_include_directories(continuum_imgui_opengl3 PRIVATE "${IMGUI_INCLUDEDIR}/
 target_link_libraries(continuum_imgui_opengl3 PRIVATE PkgConfig::IMGUI continuum_glad)
 
 add_library(continuum_editor STATIC
+  cli/render.cpp
   editor.cpp
   editor_frame.cpp
   imgui_session.cpp
   keys.cpp
   offscreen.cpp
   options.cpp
-  render_verb.cpp
   scene_builder.cpp
   ui_style.cpp
   window.cpp)

@@ -1,29 +1,20 @@
 // continuum: the one executable (FORMAT.md "One executable"). A first argument naming a verb runs it
 // headless (never touching GLFW or the display); otherwise the arguments are the editor's.
-#include <cstdio>
-#include <cstdlib>
 #include <iostream>
 #include <string>
 #include <vector>
 
 #include "app/cli/cli.hpp"
+#include "app/cli/render.hpp"
 #include "app/offscreen.hpp"
 #include "app/options.hpp"
-#include "app/render_verb.hpp"
 #include "app/window.hpp"
 
 int main(int argc, char** argv) {
   using namespace continuum;
   const std::vector<std::string> args(argv + 1, argv + argc);
-  if (!args.empty() && args.front() == "render") {  // The one verb that needs GL (offscreen, never a window).
-    const int code = app::runRenderVerb({args.begin() + 1, args.end()}, std::cin, std::cout, std::cerr);
-    // The picture is written (and synced) and every GL object is gone; what exit() would still run are the
-    // static destructors of Mesa and LLVM, ~20 ms of a render's ~0.2 s. The streams are all that needs it.
-    std::cout.flush();
-    std::cerr.flush();
-    std::fflush(nullptr);
-    std::_Exit(code);
-  }
+  if (!args.empty() && args.front() == "render")  // The one verb that needs GL (offscreen, never a window).
+    return app::runRenderVerb({args.begin() + 1, args.end()}, std::cin, std::cout, std::cerr);
   if (!args.empty() && cli::isVerb(args.front())) return cli::runVerb(args, std::cin, std::cout, std::cerr);
 
   auto options = app::parseEditorOptions(args);

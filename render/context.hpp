@@ -63,6 +63,8 @@ class OsMesaContext final : public GlContext {
   Size framebufferSize() const override { return size_; }
   GlProc getProcAddress(const char* name) const override;
   void present() override;
+  /// Gives the context a buffer of `size` and makes it current on it; a refused size changes nothing.
+  core::Status resize(Size size);
 
   /// The framebuffer in memory: RGBA, width * 4 bytes per row, rows bottom-first, all zero at first. What
   /// was drawn is there once present() returns.

@@ -235,6 +235,23 @@ core::Status OsMesaContext::makeCurrent() {
   return core::Ok{};
 }
 
+core::Status OsMesaContext::resize(Size size) {
+  if (size.width <= 0 || size.height <= 0 || size.width > 16384 || size.height > 16384)
+    return core::Error{"offscreen size " + std::to_string(size.width) + "x" + std::to_string(size.height) +
+                       " is out of range (1 to 16384 pixels each way)"};
+  std::unique_ptr<std::uint8_t[]> buffer(new std::uint8_t[static_cast<std::size_t>(size.width) * size.height * 4]());
+  std::swap(buffer, buffer_);
+  const Size old = size_;
+  size_ = size;
+  if (auto st = makeCurrent(); !st) {
+    std::swap(buffer, buffer_);
+    size_ = old;
+    (void)makeCurrent();
+    return st;
+  }
+  return core::Ok{};
+}
+
 GlProc OsMesaContext::getProcAddress(const char* name) const {
   return osmesaProc(name);
 }

@@ -12,6 +12,13 @@ std::optional<std::string> ParsedArgs::value(const std::string& name) const {
   return it->second;
 }
 
+std::vector<std::string> ParsedArgs::all(const std::string& name) const {
+  std::vector<std::string> found;
+  for (const auto& [option, v] : everyValue)
+    if (option == name) found.push_back(v);
+  return found;
+}
+
 core::Result<ParsedArgs> parseArgs(const std::vector<std::string>& args, const std::set<std::string>& valued,
                                    const std::set<std::string>& switches) {
   ParsedArgs parsed;
@@ -36,13 +43,10 @@ core::Result<ParsedArgs> parseArgs(const std::vector<std::string>& args, const s
       name = name.substr(0, eq);
     }
     if (valued.count(name)) {
-      if (inlineValue) {
-        parsed.values[name] = *inlineValue;
-      } else if (i + 1 < args.size()) {
-        parsed.values[name] = args[++i];  // The value may begin with '-'.
-      } else {
-        return core::Error{"option " + a + " needs a value"};
-      }
+      if (!inlineValue && i + 1 == args.size()) return core::Error{"option " + a + " needs a value"};
+      const std::string& v = inlineValue ? *inlineValue : args[++i];  // The value may begin with '-'.
+      parsed.values[name] = v;
+      parsed.everyValue.emplace_back(name, v);
     } else if (switches.count(name)) {
       if (inlineValue) return core::Error{"option --" + name + " takes no value"};
       parsed.flags.insert(name);

@@ -6,6 +6,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/result.hpp"
@@ -14,11 +15,14 @@ namespace continuum::cli {
 
 struct ParsedArgs {
   std::vector<std::string> positional;
-  std::map<std::string, std::string> values;  ///< Options that take a value, by name without "--".
-  std::set<std::string> flags;                ///< Options without a value that were given.
-  bool help = false;                          ///< `--help` or `-h` was given.
+  std::map<std::string, std::string> values;  ///< Options that take a value, by name without "--"; the last given.
+  std::vector<std::pair<std::string, std::string>> everyValue;  ///< Every valued option in the order given.
+  std::set<std::string> flags;                                  ///< Options without a value that were given.
+  bool help = false;                                            ///< `--help` or `-h` was given.
 
   std::optional<std::string> value(const std::string& name) const;
+  /// Every value given to the option `name`, in order.
+  std::vector<std::string> all(const std::string& name) const;
   bool flag(const std::string& name) const { return flags.count(name) != 0; }
 };
 

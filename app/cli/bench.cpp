@@ -167,34 +167,17 @@ int benchDrag(const std::vector<Vec<D>>& points, const core::FitInput& in, const
 core::Result<core::FitSettings> resolveFitSettings(const ParsedArgs& args, const core::FitInput& input);
 
 int runBench(const std::vector<std::string>& args, std::istream& in, std::ostream& out, std::ostream& err) {
-  auto parsed = parseArgs(args, {"param", "end"}, {"closed", "open"});
-  if (!parsed) {
-    err << "bench: " << parsed.error().message << "\n";
-    return 2;
-  }
-  if (parsed->help) {
-    out << kBenchUsage;
-    return 0;
-  }
-  if (parsed->positional.size() != 2 || (parsed->positional[0] != "fit" && parsed->positional[0] != "drag")) {
-    err << "bench: expected `bench fit FILE` or `bench drag FILE` (see continuum bench --help)\n";
-    return 2;
-  }
-  auto text = readInput(parsed->positional[1], in);
-  if (!text) {
-    err << "bench: " << text.error().message << "\n";
-    return 2;
-  }
+  Verb verb("bench", kBenchUsage, in, out, err);
+  auto parsed = verb.parse(args, {"param", "end"}, {"closed", "open"});
+  if (!parsed) return verb.exitCode();
+  if (parsed->positional.size() != 2 || (parsed->positional[0] != "fit" && parsed->positional[0] != "drag"))
+    return verb.fail("expected `bench fit FILE` or `bench drag FILE` (see continuum bench --help)");
+  auto text = verb.read(parsed->positional[1]);
+  if (!text) return verb.fail(text.error().message);
   auto input = core::parseFitInput(*text);
-  if (!input) {
-    err << "bench: " << input.error().message << "\n";
-    return 2;
-  }
+  if (!input) return verb.fail(input.error().message);
   auto settings = resolveFitSettings(*parsed, *input);
-  if (!settings) {
-    err << "bench: " << settings.error().message << "\n";
-    return 2;
-  }
+  if (!settings) return verb.fail(settings.error().message);
   const bool drag = parsed->positional[0] == "drag";
   return std::visit(
       [&](const auto& pts) {

@@ -24,38 +24,19 @@ constexpr const char* kCheckUsage =
 }  // namespace
 
 int runCheck(const std::vector<std::string>& args, std::istream& in, std::ostream& out, std::ostream& err) {
-  auto parsed = parseArgs(args, {"tol"}, {});
-  if (!parsed) {
-    err << "check: " << parsed.error().message << "\n";
-    return 2;
-  }
-  if (parsed->help) {
-    out << kCheckUsage;
-    return 0;
-  }
-  if (parsed->positional.size() > 1) {
-    err << "check: expected at most one input file, got " << parsed->positional.size() << "\n";
-    return 2;
-  }
+  Verb verb("check", kCheckUsage, in, out, err);
+  auto parsed = verb.parse(args, {"tol"}, {});
+  if (!parsed) return verb.exitCode();
   double tolerance = core::kDefaultJointTolerance;
   if (auto tol = parsed->value("tol")) {
     auto v = parseNumber(*tol);
-    if (!v || !(*v > 0.0)) {
-      err << "check: --tol needs a positive finite number, got '" << *tol << "'\n";
-      return 2;
-    }
+    if (!v || !(*v > 0.0)) return verb.fail("--tol needs a positive finite number, got '" + *tol + "'");
     tolerance = *v;
   }
-  auto text = readInput(parsed->positional.empty() ? "" : parsed->positional[0], in);
-  if (!text) {
-    err << "check: " << text.error().message << "\n";
-    return 2;
-  }
+  auto text = verb.readOneInput(*parsed);
+  if (!text) return verb.fail(text.error().message);
   auto spline = core::parseSpline(*text);
-  if (!spline) {
-    err << "check: " << spline.error().message << "\n";
-    return 2;
-  }
+  if (!spline) return verb.fail(spline.error().message);
   const auto joints = std::visit([&](const auto& s) { return core::classifyJoints(s, tolerance); }, *spline);
   out << core::checkReportJson(tolerance, joints) << "\n";
   return out.good() ? 0 : 1;

@@ -45,6 +45,36 @@ int runVerb(const std::vector<std::string>& args, std::istream& in, std::ostream
   return 2;
 }
 
+std::optional<ParsedArgs> Verb::parse(const std::vector<std::string>& args, const std::set<std::string>& valued,
+                                      const std::set<std::string>& switches) {
+  auto parsed = parseArgs(args, valued, switches);
+  if (!parsed) {
+    exitCode_ = fail(parsed.error().message);
+    return std::nullopt;
+  }
+  if (parsed->help) {
+    out_ << usage_;
+    exitCode_ = 0;
+    return std::nullopt;
+  }
+  return std::move(*parsed);
+}
+
+core::Result<std::string> Verb::readOneInput(const ParsedArgs& args) const {
+  if (args.positional.size() > 1)
+    return core::Error{"expected at most one input file, got " + std::to_string(args.positional.size())};
+  return read(args.positional.empty() ? "" : args.positional[0]);
+}
+
+core::Result<std::string> Verb::read(const std::string& path) const {
+  return readInput(path, in_);
+}
+
+int Verb::fail(std::string_view message, int code) const {
+  err_ << name_ << ": " << message << "\n";
+  return code;
+}
+
 core::Result<std::string> readInput(const std::string& path, std::istream& in) {
   if (path.empty() || path == "-") {
     std::ostringstream ss;

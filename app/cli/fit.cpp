@@ -62,39 +62,17 @@ core::Result<core::FitSettings> resolveFitSettings(const ParsedArgs& args, const
 }
 
 int runFit(const std::vector<std::string>& args, std::istream& in, std::ostream& out, std::ostream& err) {
-  auto parsed = parseArgs(args, {"param", "end"}, {"closed", "open"});
-  if (!parsed) {
-    err << "fit: " << parsed.error().message << "\n";
-    return 2;
-  }
-  if (parsed->help) {
-    out << kFitUsage;
-    return 0;
-  }
-  if (parsed->positional.size() > 1) {
-    err << "fit: expected at most one input file, got " << parsed->positional.size() << "\n";
-    return 2;
-  }
-  auto text = readInput(parsed->positional.empty() ? "" : parsed->positional[0], in);
-  if (!text) {
-    err << "fit: " << text.error().message << "\n";
-    return 2;
-  }
+  Verb verb("fit", kFitUsage, in, out, err);
+  auto parsed = verb.parse(args, {"param", "end"}, {"closed", "open"});
+  if (!parsed) return verb.exitCode();
+  auto text = verb.readOneInput(*parsed);
+  if (!text) return verb.fail(text.error().message);
   auto input = core::parseFitInput(*text);
-  if (!input) {
-    err << "fit: " << input.error().message << "\n";
-    return 2;
-  }
+  if (!input) return verb.fail(input.error().message);
   auto settings = resolveFitSettings(*parsed, *input);
-  if (!settings) {
-    err << "fit: " << settings.error().message << "\n";
-    return 2;
-  }
+  if (!settings) return verb.fail(settings.error().message);
   auto spline = core::fit(*input, *settings);
-  if (!spline) {
-    err << "fit: " << spline.error().message << "\n";
-    return 2;
-  }
+  if (!spline) return verb.fail(spline.error().message);
   std::visit([&](const auto& c) { out << core::splineJson(c) << "\n"; }, *spline);
   return out.good() ? 0 : 1;
 }

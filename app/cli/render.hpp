@@ -1,5 +1,6 @@
-// `continuum render INPUT -o OUT.png [options]` (FORMAT.md): draws a document, fit input or spline offscreen
-// (OSMesa) with the scene renderer and writes an 8-bit RGB PNG. Never touches GLFW or the display.
+// `continuum render` (FORMAT.md): one or many pictures of documents, fit inputs or splines, drawn offscreen
+// (OSMesa) through one GL context and written as 8-bit RGB PNGs. Never touches GLFW or the display. Built
+// into continuum_editor (it draws with the editor's scene builder), not into continuum_cli.
 #pragma once
 
 #include <iosfwd>

@@ -1,0 +1,338 @@
+// `continuum render` (FORMAT.md): draws documents, fit inputs and splines offscreen (OSMesa) with the scene
+// renderer and writes 8-bit RGB PNGs. One process renders any number of pictures through one GL context:
+//   continuum render IN -o OUT.png [options]
+//   continuum render IN1 -o OUT1.png IN2 -o OUT2.png ... [options]
+//   continuum render --jobs LIST [options]        LIST: INPUT<TAB>OUT.png[<TAB>options] per line
+// Each picture is exactly what a separate `render` of that job gives. While this thread draws a picture (and
+// first, while it sets up GL), the next job's input is read and its geometry built by std::async; whatever
+// that throws reaches this thread through the future. Never touches GLFW or the display.
+#include "app/cli/render.hpp"
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <future>
+#include <iostream>
+#include <optional>
+#include <sstream>
+
+#include "app/cli/verbs.hpp"
+#include "app/options.hpp"
+#include "app/scene_builder.hpp"
+#include "core/io/document_io.hpp"
+#include "render/context.hpp"
+#include "render/image.hpp"
+#include "render/renderer.hpp"
+
+namespace continuum::app {
+namespace {
+
+constexpr const char* kRenderUsage =
+    "usage: continuum render [INPUT|-] -o OUT.png [options]\n"
+    "       continuum render IN1 -o OUT1.png IN2 -o OUT2.png ... [options]\n"
+    "       continuum render --jobs LIST [options]\n"
+    "\n"
+    "Draws INPUT (a document, a fit input or a spline; '-' or no INPUT reads stdin) offscreen and writes an 8-bit RGB "
+    "PNG.\n"
+    "By default only the curves: dark strokes on an opaque white background.\n"
+    "  -o, --output OUT.png   the picture to write (replaced atomically); the k-th -o belongs to the k-th INPUT\n"
+    "  --jobs LIST            one job per line of LIST ('-' = stdin): INPUT<TAB>OUT.png, optionally followed by\n"
+    "                         <TAB> and that job's own options, which override the ones given here\n"
+    "  --size WxH             pixels (default 1200x800)\n"
+    "  --view x0,y0,x1,y1     world rectangle; one scale for x and y, the rectangle enlarged about its centre\n"
+    "                         along one axis when aspect ratios differ. Default: the bounds of everything drawn\n"
+    "                         plus a 5 % margin, centred. Pixel column c covers x in [x0 + c (x1-x0)/W, ...].\n"
+    "  --stroke-width PX      curve width in pixels (default 2)\n"
+    "  --grid --knots --polygon --comb   layers: grid and axes, knot glyphs by mode, control polygon and\n"
+    "                         handles, curvature combs\n"
+    "  --comb-scale S         comb scale in world units^2 (default auto: longest tooth 15 % of the extent)\n"
+    "  --select ID,...        draw these knots (ids) selected; --hover ID draws one hovered (screenshot tests)\n"
+    "  --editor-style         draw as the editor's canvas does (the document's colours, widths, combs, knots,\n"
+    "                         handles, grid, and its stored view unless --view is given)\n"
+    "All pictures share one GL context. A job that fails writes nothing and is reported as\n"
+    "'render: job K (INPUT): message'; the others still run.\n"
+    "Exit codes: 0 success, 2 usage or input error (in any job), 1 no GL context or unwritable output.\n";
+
+/// The options a picture is drawn with (every one but -o and --jobs).
+const std::set<std::string> kPictureOptions = {"size", "view", "stroke-width", "comb-scale", "select", "hover"};
+const std::set<std::string> kLayerFlags = {"grid", "knots", "polygon", "comb", "editor-style"};
+
+/// How one picture is drawn, from its options.
+struct PictureSettings {
+  SceneOptions scene;
+  render::Size size{1200, 800};
+  std::optional<core::Box<2>> view;
+};
+
+/// A knot id as --select and --hover take it: a positive integer within the numbers a document may hold.
+std::optional<std::int64_t> parseKnotId(const std::string& text) {
+  const auto id = cli::parseNumber(text);
+  if (!id || *id < 1 || *id != std::floor(*id) || *id > 1e15) return std::nullopt;
+  return static_cast<std::int64_t>(*id);
+}
+
+core::Result<PictureSettings> pictureSettings(const cli::ParsedArgs& args) {
+  PictureSettings s;
+  s.scene.grid = args.flag("grid");
+  s.scene.knots = args.flag("knots");
+  s.scene.polygon = args.flag("polygon");
+  s.scene.comb = args.flag("comb");
+  s.scene.editorStyle = args.flag("editor-style");
+  if (auto text = args.value("size")) {
+    auto size = parseSize(*text);
+    if (!size) return size.error();
+    s.size = *size;
+  }
+  if (auto w = args.value("stroke-width")) {
+    auto v = cli::parseNumber(*w);
+    if (!v || !(*v > 0) || *v > 1000)
+      return core::Error{"--stroke-width wants a width in pixels in (0, 1000], not '" + *w + "'"};
+    s.scene.strokeWidthPx = static_cast<float>(*v);
+  }
+  if (auto c = args.value("comb-scale")) {
+    auto v = cli::parseNumber(*c);
+    if (!v || !(*v > 0)) return core::Error{"--comb-scale wants a positive number (world units^2), not '" + *c + "'"};
+    s.scene.combScale = *v;
+  }
+  if (auto sel = args.value("select")) {
+    std::istringstream items(*sel);
+    for (std::string item; std::getline(items, item, ',');) {
+      const auto id = parseKnotId(item);
+      if (!id)
+        return core::Error{"--select wants knot ids (positive integers) separated by commas, not '" + *sel + "'"};
+      s.scene.selected.insert(*id);
+    }
+    if (s.scene.selected.empty() || sel->back() == ',')
+      return core::Error{"--select wants knot ids (positive integers) separated by commas, not '" + *sel + "'"};
+  }
+  if (auto h = args.value("hover")) {
+    const auto id = parseKnotId(*h);
+    if (!id) return core::Error{"--hover wants a knot id (a positive integer), not '" + *h + "'"};
+    s.scene.hovered = *id;
+  }
+  if (auto text = args.value("view")) {
+    auto r = parseView(*text);
+    if (!r) return r.error();
+    // The View clamps its scale so zooming can never lose all precision; a --view beyond that range would
+    // silently show another rectangle than asked for.
+    const double scale = std::min(s.size.width / (r->x1 - r->x0), s.size.height / (r->y1 - r->y0));
+    if (scale < render::View::kMinScale || scale > render::View::kMaxScale) {
+      char message[200];
+      std::snprintf(message, sizeof message, "--view maps %g pixels to a world unit; the renderer supports %g to %g",
+                    scale, render::View::kMinScale, render::View::kMaxScale);
+      return core::Error{message};
+    }
+    s.view = core::Box<2>{};
+    s.view->add(core::Vec2(r->x0, r->y0));
+    s.view->add(core::Vec2(r->x1, r->y1));
+  }
+  return s;
+}
+
+/// One picture to draw: its input, its output and how. `settings` holds the message of a job whose own options
+/// are wrong: that job fails alone.
+struct Job {
+  std::string input;  ///< A path, or "-" for stdin.
+  std::string output;
+  core::Result<PictureSettings> settings = PictureSettings{};
+};
+
+/// The options given on the command line, overridden by a job's own (its values replace them, its layers add).
+cli::ParsedArgs withJobOptions(cli::ParsedArgs shared, const cli::ParsedArgs& own) {
+  for (const auto& [name, value] : own.values) shared.values[name] = value;
+  shared.flags.insert(own.flags.begin(), own.flags.end());
+  return shared;
+}
+
+/// The jobs of a --jobs list: one per line that is not blank, INPUT<TAB>OUT.png[<TAB>options].
+core::Result<std::vector<Job>> readJobList(const std::string& text, const cli::ParsedArgs& shared) {
+  std::vector<Job> jobs;
+  std::istringstream lines(text);
+  int number = 0;
+  for (std::string line; std::getline(lines, line);) {
+    ++number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.find_first_not_of(" \t") == std::string::npos) continue;
+    const auto tab = line.find('\t');
+    if (tab == std::string::npos || tab == 0 || tab + 1 == line.size() || line[tab + 1] == '\t')
+      return core::Error{"--jobs line " + std::to_string(number) + ": expected INPUT<TAB>OUT.png[<TAB>options]"};
+    const auto tab2 = line.find('\t', tab + 1);
+    Job job{line.substr(0, tab), line.substr(tab + 1, tab2 == std::string::npos ? std::string::npos : tab2 - tab - 1)};
+    std::vector<std::string> words;
+    if (tab2 != std::string::npos) {
+      std::istringstream options(line.substr(tab2 + 1));
+      for (std::string word; options >> word;) words.push_back(word);
+    }
+    auto own = cli::parseArgs(words, kPictureOptions, kLayerFlags);
+    if (!own) {
+      job.settings = own.error();
+    } else if (own->help || !own->positional.empty()) {
+      job.settings = core::Error{"a job's options are render's options for one picture, not '" +
+                                 (own->help ? std::string("--help") : own->positional[0]) + "'"};
+    } else {
+      job.settings = pictureSettings(withJobOptions(shared, *own));
+    }
+    jobs.push_back(std::move(job));
+  }
+  return jobs;
+}
+
+/// The jobs of the command line: the k-th -o (or --output) belongs to the k-th INPUT; no INPUT reads stdin.
+core::Result<std::vector<Job>> commandLineJobs(const cli::ParsedArgs& args) {
+  std::vector<std::string> outputs;
+  for (const auto& [name, value] : args.everyValue)
+    if (name == "o" || name == "output") outputs.push_back(value);
+  if (outputs.empty()) return core::Error{"-o OUT.png is required"};
+  for (const std::string& o : outputs)
+    if (o.empty()) return core::Error{"-o wants a file name, not ''"};
+  std::vector<std::string> inputs = args.positional;
+  if (inputs.empty() && outputs.size() == 1) inputs.push_back("-");
+  if (inputs.size() != outputs.size())
+    return core::Error{"expected one -o OUT.png for each INPUT, got " + std::to_string(inputs.size()) + " inputs and " +
+                       std::to_string(outputs.size()) + " outputs"};
+  auto settings = pictureSettings(args);
+  if (!settings) return settings.error();
+  std::vector<Job> jobs;
+  for (std::size_t k = 0; k < inputs.size(); ++k) jobs.push_back({inputs[k], outputs[k], *settings});
+  return jobs;
+}
+
+/// A picture ready to draw: its geometry, built without GL.
+struct Picture {
+  render::PreparedFrame frame;
+};
+
+/// Reads the job's input and builds its frame: all of a picture's work but GL's. Errors are input errors.
+core::Result<Picture> preparePicture(const Job& job, std::istream& in) {
+  if (!job.settings) return job.settings.error();
+  const PictureSettings& s = *job.settings;
+  auto text = cli::readInput(job.input, in);
+  if (!text) return text.error();
+  auto opened = core::openInput(*text);
+  if (!opened) return opened.error();
+  const core::Document& doc = opened->document;
+  const render::Scene scene = buildScene(doc, s.scene);
+
+  const core::Box<2> stored = [&] {
+    core::Box<2> box;
+    box.add(core::Vec2(doc.view.x0, doc.view.y0));
+    box.add(core::Vec2(doc.view.x1, doc.view.y1));
+    return box;
+  }();
+  core::Box<2> world;
+  if (s.view) {
+    world = *s.view;
+  } else if (s.scene.editorStyle && opened->kind == core::InputKind::Document) {
+    world = stored;
+  } else {
+    world = core::withViewMargin(sceneBounds(scene));
+    if (world.empty()) world = stored;
+  }
+  const render::ScreenRect canvas{0.0, 0.0, static_cast<double>(s.size.width), static_cast<double>(s.size.height)};
+  Picture picture;
+  render::Renderer::prepare(scene, render::View::fitting(world, canvas), s.size, 1.0, picture.frame);
+  return picture;
+}
+
+/// What a failed job gives: an input error (2) outweighs an environment error (1).
+int worse(int code, int failure) {
+  return code == 2 || failure == 2 ? 2 : 1;
+}
+
+int renderJobs(const std::vector<Job>& jobs, std::istream& in, const cli::Verb& verb) {
+  const bool many = jobs.size() > 1;
+  auto failJob = [&](std::size_t k, const std::string& message, int code) {
+    return many ? verb.fail("job " + std::to_string(k + 1) + " (" + jobs[k].input + "): " + message, code)
+                : verb.fail(message, code);
+  };
+  auto prepare = [&](std::size_t k) {
+    return std::async(std::launch::async, preparePicture, std::cref(jobs[k]), std::ref(in));
+  };
+
+  std::future<core::Result<Picture>> next = prepare(0);
+  // GL is set up here while the first input is read. Its size is the first valid job's; others resize it.
+  render::Size size{1200, 800};
+  for (const Job& job : jobs) {
+    if (job.settings) {
+      size = job.settings->size;
+      break;
+    }
+  }
+  auto context = render::OsMesaContext::create(size);
+  if (!context) return verb.fail("no offscreen GL context: " + context.error().message, 1);
+  auto renderer = render::Renderer::create();
+  if (!renderer) return verb.fail("cannot set up the renderer: " + renderer.error().message, 1);
+
+  int code = 0;
+  for (std::size_t k = 0; k < jobs.size(); ++k) {
+    std::optional<core::Result<Picture>> picture;
+    try {
+      picture = next.get();
+    } catch (const std::exception& e) {  // Out of memory and the like, on the preparing thread.
+      code = worse(code, failJob(k, std::string("internal error: ") + e.what(), 1));
+    }
+    if (k + 1 < jobs.size()) next = prepare(k + 1);
+    if (!picture) continue;
+    if (!*picture) {
+      code = worse(code, failJob(k, picture->error().message, 2));
+      continue;
+    }
+    const render::PreparedFrame& frame = (*picture)->frame;
+    if (frame.framebuffer != (*context)->framebufferSize()) {
+      if (auto resized = (*context)->resize(frame.framebuffer); !resized) {
+        code = worse(code, failJob(k, resized.error().message, 1));
+        continue;
+      }
+    }
+    (*renderer)->draw(frame);
+    (*context)->present();
+    const render::RgbaPixels pixels{(*context)->pixels(), frame.framebuffer.width, frame.framebuffer.height,
+                                    /*bottomFirst=*/true};
+    if (auto written = render::writePng(pixels, jobs[k].output); !written)
+      code = worse(code, failJob(k, written.error().message, 1));
+  }
+  return code;
+}
+
+int renderVerb(const std::vector<std::string>& args, std::istream& in, std::ostream& out, std::ostream& err) {
+  cli::Verb verb("render", kRenderUsage, in, out, err);
+  std::set<std::string> valued = kPictureOptions;
+  valued.insert({"o", "output", "jobs"});
+  auto parsed = verb.parse(args, valued, kLayerFlags);
+  if (!parsed) return verb.exitCode();
+
+  core::Result<std::vector<Job>> jobs = std::vector<Job>{};
+  if (auto list = parsed->value("jobs")) {
+    if (!parsed->positional.empty() || parsed->value("o") || parsed->value("output"))
+      return verb.fail("--jobs LIST names every input and output; give no INPUT or -o beside it");
+    if (auto shared = pictureSettings(*parsed); !shared) return verb.fail(shared.error().message);
+    auto text = verb.read(*list);
+    if (!text) return verb.fail(text.error().message);
+    jobs = readJobList(*text, *parsed);
+    if (jobs && *list == "-") {
+      for (const Job& job : *jobs)
+        if (job.input == "-") return verb.fail("--jobs - reads the list from stdin; no job can read its input there");
+    }
+  } else {
+    jobs = commandLineJobs(*parsed);
+  }
+  if (!jobs) return verb.fail(jobs.error().message);
+  if (jobs->empty()) return verb.fail("--jobs LIST holds no job");
+  int readingStdin = 0;
+  for (const Job& job : *jobs) readingStdin += job.input == "-";
+  if (readingStdin > 1) return verb.fail("only one job can read its input from stdin ('-')");
+  return renderJobs(*jobs, in, verb);
+}
+
+}  // namespace
+
+int runRenderVerb(const std::vector<std::string>& args, std::istream& in, std::ostream& out, std::ostream& err) {
+  try {
+    return renderVerb(args, in, out, err);
+  } catch (const std::exception& e) {  // Out of memory and the like; as the other verbs.
+    err << "render: internal error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace continuum::app
