@@ -16,7 +16,8 @@ std::string topLevelUsage() {
   return "usage: continuum [DOC] [--size WxH] [--view x0,y0,x1,y1] [--presentation]\n"
          "       continuum check [FILE|-] [--tol T]\n"
          "       continuum fit [FILE|-] [--param P] [--end E | --end E0,E1] [--closed | --open]\n"
-         "       continuum render INPUT -o OUT.png [--size WxH] [--view x0,y0,x1,y1] [layers...]\n"
+         "       continuum render INPUT -o OUT.png [INPUT2 -o OUT2.png ...] [--size WxH] [--view ...] [layers]\n"
+         "       continuum render --jobs LIST [options]\n"
          "       continuum bench fit|drag FILE [--param P] [--end E] [--closed]\n"
          "       continuum VERB --help\n"
          "\n"
@@ -24,7 +25,7 @@ std::string topLevelUsage() {
          "which is imported). Verbs run headless and never open a window:\n"
          "  check   classify every joint of a spline by its parametric (C) and geometric (G) continuity\n"
          "  fit     the C2 cubic spline through given points (parameterization, end conditions, closed)\n"
-         "  render  draw INPUT offscreen into a PNG (curves, knots, control polygon, combs, grid)\n"
+         "  render  draw inputs offscreen into PNGs (curves, knots, control polygon, combs, grid), many per process\n"
          "  bench   timings of fit and of an incremental drag against a full re-solve\n";
 }
 
