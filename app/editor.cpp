@@ -468,12 +468,8 @@ void Editor::drawHelp() {
 }
 
 bool openDocument(Editor& editor, const std::string& path, std::istream& standardInput) {
-  core::Result<std::string> text = std::string();
-  if (path == "-") {
-    text = std::string(std::istreambuf_iterator<char>(standardInput), std::istreambuf_iterator<char>());
-  } else {
-    text = core::readFile(path);
-  }
+  const core::Result<std::string> text =
+      path == "-" ? core::readStream(standardInput, "standard input") : core::readFile(path);
   const std::string shown = path == "-" ? std::string("standard input") : path;
   if (!text) {
     editor.setDocument(core::Document{}, "", false);

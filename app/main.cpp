@@ -1,5 +1,6 @@
 // continuum: the one executable (FORMAT.md "One executable"). A first argument naming a verb runs it
 // headless (never touching GLFW or the display); otherwise the arguments are the editor's.
+#include <csignal>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -12,6 +13,9 @@
 
 int main(int argc, char** argv) {
   using namespace continuum;
+  // Past a file-size limit (ulimit -f) a write then fails with EFBIG, which every writer reports and cleans up
+  // after (core::writeFileAtomic), instead of the process dying of SIGXFSZ with a temporary file left behind.
+  std::signal(SIGXFSZ, SIG_IGN);
   const std::vector<std::string> args(argv + 1, argv + argc);
   if (!args.empty() && args.front() == "render")  // The one verb that needs GL (offscreen, never a window).
     return app::runRenderVerb({args.begin() + 1, args.end()}, std::cin, std::cout, std::cerr);

@@ -66,4 +66,30 @@ std::optional<double> parseNumber(const std::string& text) {
   return v;
 }
 
+std::optional<std::size_t> parseByteCount(const std::string& text) {
+  std::size_t digits = 0;
+  while (digits < text.size() && text[digits] >= '0' && text[digits] <= '9') ++digits;
+  if (digits == 0 || digits > 18 || text.size() > digits + 1) return std::nullopt;
+  std::size_t value = std::stoull(text.substr(0, digits));
+  int shift = 0;
+  if (digits < text.size()) {
+    switch (text[digits]) {
+      case 'K':
+        shift = 10;
+        break;
+      case 'M':
+        shift = 20;
+        break;
+      case 'G':
+        shift = 30;
+        break;
+      default:
+        return std::nullopt;
+    }
+  }
+  constexpr std::size_t kLargest = std::size_t{1} << 62;
+  if (value == 0 || value > (kLargest >> shift)) return std::nullopt;
+  return value << shift;
+}
+
 }  // namespace continuum::cli

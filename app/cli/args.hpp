@@ -34,4 +34,8 @@ core::Result<ParsedArgs> parseArgs(const std::vector<std::string>& args, const s
 /// Parses a finite double (the whole string); none for anything else.
 std::optional<double> parseNumber(const std::string& text);
 
+/// Parses a size in bytes: a positive whole number, optionally followed by K, M or G (times 1024, 1024^2,
+/// 1024^3), e.g. 500M; none for anything else or beyond 2^62.
+std::optional<std::size_t> parseByteCount(const std::string& text);
+
 }  // namespace continuum::cli

@@ -5,6 +5,7 @@
 
 #include "app/cli/verbs.hpp"
 #include "core/io/file.hpp"
+#include "core/quote.hpp"
 
 namespace continuum::cli {
 
@@ -46,8 +47,9 @@ int runVerb(const std::vector<std::string>& args, std::istream& in, std::ostream
   return 2;
 }
 
-std::optional<ParsedArgs> Verb::parse(const std::vector<std::string>& args, const std::set<std::string>& valued,
+std::optional<ParsedArgs> Verb::parse(const std::vector<std::string>& args, std::set<std::string> valued,
                                       const std::set<std::string>& switches) {
+  valued.insert("max-input");
   auto parsed = parseArgs(args, valued, switches);
   if (!parsed) {
     exitCode_ = fail(parsed.error().message);
@@ -58,17 +60,26 @@ std::optional<ParsedArgs> Verb::parse(const std::vector<std::string>& args, cons
     exitCode_ = 0;
     return std::nullopt;
   }
+  if (auto text = parsed->value("max-input")) {
+    auto bytes = parseByteCount(*text);
+    if (!bytes) {
+      exitCode_ = fail("--max-input wants a size in bytes, optionally with K, M or G (1024-based), not '" +
+                       core::quoted(*text) + "'");
+      return std::nullopt;
+    }
+    maxInputBytes_ = *bytes;
+  }
   return std::move(*parsed);
 }
 
 core::Result<std::string> Verb::readOneInput(const ParsedArgs& args) const {
   if (args.positional.size() > 1)
     return core::Error{"expected at most one input file, got " + std::to_string(args.positional.size())};
-  return read(args.positional.empty() ? "" : args.positional[0]);
+  return read(args.positional.empty() ? "-" : args.positional[0]);
 }
 
 core::Result<std::string> Verb::read(const std::string& path) const {
-  return readInput(path, in_);
+  return readInput(path, in_, maxInputBytes_);
 }
 
 int Verb::fail(std::string_view message, int code) const {
@@ -76,15 +87,10 @@ int Verb::fail(std::string_view message, int code) const {
   return code;
 }
 
-core::Result<std::string> readInput(const std::string& path, std::istream& in) {
-  if (path.empty() || path == "-") {
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    if (in.bad()) return core::Error{"cannot read standard input"};
-    return ss.str();
-  }
+core::Result<std::string> readInput(const std::string& path, std::istream& in, std::size_t maxBytes) {
+  if (path == "-") return core::readStream(in, "standard input", maxBytes);
   // core::readFile names the path and the system's reason (a directory, a missing file, no permission).
-  return core::readFile(path);
+  return core::readFile(path, maxBytes);
 }
 
 }  // namespace continuum::cli

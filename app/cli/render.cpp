@@ -203,10 +203,10 @@ struct Picture {
 };
 
 /// Reads the job's input and builds its frame: all of a picture's work but GL's. Errors are input errors.
-core::Result<Picture> preparePicture(const Job& job, std::istream& in) {
+core::Result<Picture> preparePicture(const Job& job, const cli::Verb& verb) {
   if (!job.settings) return job.settings.error();
   const PictureSettings& s = *job.settings;
-  auto text = cli::readInput(job.input, in);
+  auto text = verb.read(job.input);
   if (!text) return text.error();
   auto opened = core::openInput(*text);
   if (!opened) return opened.error();
@@ -239,14 +239,14 @@ int worse(int code, int failure) {
   return code == 2 || failure == 2 ? 2 : 1;
 }
 
-int renderJobs(const std::vector<Job>& jobs, std::istream& in, const cli::Verb& verb) {
+int renderJobs(const std::vector<Job>& jobs, const cli::Verb& verb) {
   const bool many = jobs.size() > 1;
   auto failJob = [&](std::size_t k, const std::string& message, int code) {
     return many ? verb.fail("job " + std::to_string(k + 1) + " (" + jobs[k].input + "): " + message, code)
                 : verb.fail(message, code);
   };
   auto prepare = [&](std::size_t k) {
-    return std::async(std::launch::async, preparePicture, std::cref(jobs[k]), std::ref(in));
+    return std::async(std::launch::async, preparePicture, std::cref(jobs[k]), std::cref(verb));
   };
 
   std::future<core::Result<Picture>> next = prepare(0);
@@ -321,7 +321,7 @@ int renderVerb(const std::vector<std::string>& args, std::istream& in, std::ostr
   int readingStdin = 0;
   for (const Job& job : *jobs) readingStdin += job.input == "-";
   if (readingStdin > 1) return verb.fail("only one job can read its input from stdin ('-')");
-  return renderJobs(*jobs, in, verb);
+  return renderJobs(*jobs, verb);
 }
 
 }  // namespace
