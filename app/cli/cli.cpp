@@ -4,8 +4,8 @@
 #include <sstream>
 
 #include "app/cli/verbs.hpp"
+#include "core/excerpt.hpp"
 #include "core/io/file.hpp"
-#include "core/quote.hpp"
 
 namespace continuum::cli {
 
@@ -64,7 +64,7 @@ std::optional<ParsedArgs> Verb::parse(const std::vector<std::string>& args, std:
     auto bytes = parseByteCount(*text);
     if (!bytes) {
       exitCode_ = fail("--max-input wants a size in bytes, optionally with K, M or G (1024-based), not '" +
-                       core::quoted(*text) + "'");
+                       core::excerpt(*text) + "'");
       return std::nullopt;
     }
     maxInputBytes_ = *bytes;

@@ -4,10 +4,12 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <set>
 #include <system_error>
 
 #include <nlohmann/json.hpp>
 
+#include "core/excerpt.hpp"
 #include "core/tolerances.hpp"
 
 namespace continuum::core::io_detail {
@@ -20,6 +22,9 @@ void fail(std::string message) {
 
 namespace {
 
+/// Arrays and objects inside one another, at most: a document needs 5 levels, a spline 4.
+constexpr int kMaxJsonDepth = 64;
+
 /// nlohmann's messages begin with "[json.exception.parse_error.101] "; the user needs only the rest.
 std::string stripExceptionPrefix(const char* what) {
   std::string s = what;
@@ -30,32 +35,114 @@ std::string stripExceptionPrefix(const char* what) {
   return s;
 }
 
+/// nlohmann's messages quote the token where parsing stopped ("last read: '...'"), which may be a whole
+/// 200 MB number: every quoted part is cut to a short excerpt, so that the message stays one short line.
+std::string shortened(std::string message) {
+  std::string out;
+  for (std::size_t at = 0;;) {
+    const auto open = message.find('\'', at);
+    const auto close = open == std::string::npos ? std::string::npos : message.find('\'', open + 1);
+    if (close == std::string::npos) return out + core::excerpt(std::string_view(message).substr(at));
+    out += message.substr(at, open + 1 - at) +
+           core::excerpt(std::string_view(message).substr(open + 1, close - open - 1)) + "'";
+    at = close + 1;
+  }
+}
+
+/// Line and column (both from 1) of byte `at` of `text`.
+std::string whereIn(std::string_view text, std::size_t at) {
+  const auto lineStart = text.rfind('\n', at == 0 ? 0 : at - 1);
+  const std::size_t line = 1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + at, '\n'));
+  const std::size_t column = lineStart == std::string_view::npos || at == 0 ? at + 1 : at - lineStart;
+  return "line " + std::to_string(line) + ", column " + std::to_string(column);
+}
+
+/// Builds the JSON tree as nlohmann's own DOM parser does, and refuses on the way what it would accept
+/// silently: nesting deeper than kMaxJsonDepth (the tree's every later recursion, and our own, would go as
+/// deep) and an object that names a key twice (nlohmann keeps the last; a user would not know which counts).
+class CheckedDomParser {
+ public:
+  using Dom = nlohmann::detail::json_sax_dom_parser<json>;
+  explicit CheckedDomParser(json& root) : dom_(root) {}
+
+  bool null() { return dom_.null(); }
+  bool boolean(bool v) { return dom_.boolean(v); }
+  bool number_integer(json::number_integer_t v) { return dom_.number_integer(v); }
+  bool number_unsigned(json::number_unsigned_t v) { return dom_.number_unsigned(v); }
+  bool number_float(json::number_float_t v, const json::string_t& s) { return dom_.number_float(v, s); }
+  bool string(json::string_t& v) { return dom_.string(v); }
+  bool binary(json::binary_t& v) { return dom_.binary(v); }
+  bool start_object(std::size_t n) {
+    keys_.emplace_back();
+    return deeper() && dom_.start_object(n);
+  }
+  bool key(json::string_t& k) {
+    if (!keys_.back().insert(k).second) {
+      error_ = "duplicate key \"" + core::excerpt(k) + "\" in an object (each key may appear once)";
+      return false;
+    }
+    return dom_.key(k);
+  }
+  bool end_object() {
+    keys_.pop_back();
+    --depth_;
+    return dom_.end_object();
+  }
+  bool start_array(std::size_t n) { return deeper() && dom_.start_array(n); }
+  bool end_array() {
+    --depth_;
+    return dom_.end_array();
+  }
+  template <class Exception>
+  bool parse_error(std::size_t position, const std::string& token, const Exception& e) {
+    return dom_.parse_error(position, token, e);  // Throws e, as json::parse does.
+  }
+
+  /// Why parsing stopped early; empty when it did not.
+  const std::string& error() const { return error_; }
+
+ private:
+  bool deeper() {
+    if (++depth_ <= kMaxJsonDepth) return true;
+    error_ = "too deeply nested (more than " + std::to_string(kMaxJsonDepth) + " levels of arrays and objects)";
+    return false;
+  }
+
+  Dom dom_;
+  std::vector<std::set<std::string>> keys_;  // The keys seen so far in each object being read.
+  int depth_ = 0;
+  std::string error_;
+};
+
 }  // namespace
 
 Result<json> parseJson(std::string_view text) {
+  // nlohmann would read a NUL byte as the end of the text and ignore what follows.
+  if (const auto nul = text.find('\0'); nul != std::string_view::npos)
+    return Error{"not valid JSON: a NUL byte at " + whereIn(text, nul)};
   try {
-    return json::parse(text.begin(), text.end());
+    json root;
+    CheckedDomParser parser(root);
+    if (!json::sax_parse(text.begin(), text.end(), &parser)) return Error{"not valid JSON: " + parser.error()};
+    return root;
   } catch (const json::parse_error& e) {
     // The message already names line and column ("parse error at line 3, column 7: ...").
-    return Error{"not valid JSON: " + stripExceptionPrefix(e.what())};
+    return Error{"not valid JSON: " + shortened(stripExceptionPrefix(e.what()))};
   } catch (const json::out_of_range& e) {
     // id 406: a number literal beyond the range of a double, e.g. 1e400 ("number overflow parsing '1e400'").
     // The exception carries no position, so find the literal in the text.
-    std::string message = stripExceptionPrefix(e.what());
+    const std::string message = stripExceptionPrefix(e.what());
     const auto open = message.find('\'');
     const auto close = message.rfind('\'');
+    std::string where;
     if (open != std::string::npos && close > open + 1) {
       const auto at = text.find(std::string_view(message).substr(open + 1, close - open - 1));
-      if (at != std::string_view::npos) {
-        const auto lineStart = text.rfind('\n', at);
-        const std::size_t line = 1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + at, '\n'));
-        const std::size_t column = lineStart == std::string_view::npos ? at + 1 : at - lineStart;
-        message += " at line " + std::to_string(line) + ", column " + std::to_string(column);
-      }
+      if (at != std::string_view::npos) where = " at " + whereIn(text, at);
     }
-    return Error{"not valid input: " + message + " (numbers must be finite and at most 1e15 in magnitude)"};
+    return Error{"not valid input: " + shortened(message) + where +
+                 " (numbers must be finite and at most 1e15 in magnitude)"};
   } catch (const json::exception& e) {
-    return Error{"not valid JSON: " + stripExceptionPrefix(e.what())};
+    return Error{"not valid JSON: " + shortened(stripExceptionPrefix(e.what()))};
   }
 }
 
@@ -102,10 +189,33 @@ std::string quote(std::string_view text) {
 }
 
 std::string describe(const json& value) {
-  std::string s = value.dump(-1, ' ', false, json::error_handler_t::replace);
-  constexpr std::size_t kMaxLength = 40;
-  if (s.size() > kMaxLength) s = s.substr(0, kMaxLength - 3) + "...";
-  return s;
+  // Never the whole value: it may be nested 10^5 levels deep or hold 10^6 numbers.
+  switch (value.type()) {
+    case json::value_t::null:
+      return "null";
+    case json::value_t::boolean:
+      return value.get<bool>() ? "true" : "false";
+    case json::value_t::string: {
+      std::string shown = "\"";
+      shown += core::excerpt(value.get_ref<const std::string&>());
+      shown += '"';
+      return shown;
+    }
+    case json::value_t::number_integer:
+    case json::value_t::number_unsigned:
+      return core::excerpt(value.dump());
+    case json::value_t::number_float: {
+      const double x = value.get<double>();
+      return std::isfinite(x) ? formatNumber(x) : (std::isnan(x) ? "NaN" : (x > 0 ? "Infinity" : "-Infinity"));
+    }
+    case json::value_t::array:
+      return value.empty() ? "[]"
+                           : "an array of " + std::to_string(value.size()) + (value.size() == 1 ? " item" : " items");
+    case json::value_t::object:
+      return value.empty() ? "{}" : "an object";
+    default:
+      return "a value of another kind";
+  }
 }
 
 bool isAcceptableNumber(double x) {

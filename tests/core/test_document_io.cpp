@@ -32,11 +32,14 @@ namespace fs = std::filesystem;
 
 /// A valid document with one open curve (id 4) of three knots (ids 5, 6, 7); `knots` replaces the knot list and
 /// `extra` is spliced into the curve object.
+/// A document with one curve (id 4) of these knots; `curveExtra` adds fields to the curve (an open curve unless
+/// it says "closed": keys may appear once) and `top` to the document.
 std::string docWith(const std::string& knots, const std::string& curveExtra = "", const std::string& top = "") {
+  const std::string closed = curveExtra.find("\"closed\"") == std::string::npos ? R"("closed": false, )" : "";
   return R"({"format": "continuum-document", "version": 1, )" + top +
          R"("view": {"x0": -1.5, "y0": -1, "x1": 1.5, "y1": 1},
-  "curves": [{"id": 4, "closed": false, "kind": "handles", )" +
-         curveExtra + R"("knots": [)" + knots + "]}]}";
+  "curves": [{"id": 4, )" +
+         closed + R"("kind": "handles", )" + curveExtra + R"("knots": [)" + knots + "]}]}";
 }
 
 const std::string kKnot0 = R"({"id": 5, "p": [0, 0], "in": [-0.5, 0], "out": [0.5, 0], "t": 0, "mode": "c1"})";

@@ -1,10 +1,10 @@
-#include "core/quote.hpp"
+#include "core/excerpt.hpp"
 
 #include <cstdio>
 
 namespace continuum::core {
 
-std::string quoted(std::string_view text) {
+std::string excerpt(std::string_view text) {
   std::size_t keep = text.size();
   if (keep > kMaxQuotedChars) {
     keep = kMaxQuotedChars;

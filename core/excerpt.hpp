@@ -1,4 +1,4 @@
-// Quoting what a user gave inside a one-line message: error messages name the offending text without
+// Excerpts of what a user gave inside a one-line message: error messages name the offending text without
 // echoing all of it, whatever it holds. Must never include GL, GLFW, glad or ImGui headers.
 #pragma once
 
@@ -14,6 +14,6 @@ inline constexpr std::size_t kMaxQuotedChars = 60;
 /// `text` fit for a one-line message: control characters (newlines, tabs, NUL) written as \n, \t, \xHH, and
 /// cut to kMaxQuotedChars bytes (never inside a UTF-8 sequence) with "..." and the full length appended when
 /// longer ("1111...(200000000 bytes)"). Not quoted itself: callers add the quotes they want.
-std::string quoted(std::string_view text);
+std::string excerpt(std::string_view text);
 
 }  // namespace continuum::core
