@@ -8,7 +8,6 @@
 
 #include "app/editor_frame.hpp"
 #include "app/keys.hpp"
-#include "render/program.hpp"
 
 namespace continuum::app {
 
@@ -20,7 +19,7 @@ core::Result<std::unique_ptr<OffscreenEditor>> OffscreenEditor::create(render::S
   if (!context) return context.error();
   std::unique_ptr<OffscreenEditor> result(new OffscreenEditor(std::move(context).value(), size, pixelRatio));
   if (auto ready = result->session_->initRenderer(); !ready) return ready.error();
-  auto renderer = render::Renderer::create({render::defaultProgramCacheDir()});
+  auto renderer = render::Renderer::create();
   if (!renderer) return core::Error{"the scene renderer could not start: " + renderer.error().message};
   result->renderer_ = std::move(renderer).value();
   return result;

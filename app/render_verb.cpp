@@ -19,7 +19,6 @@
 #include "core/io/document_io.hpp"
 #include "render/context.hpp"
 #include "render/image.hpp"
-#include "render/program.hpp"
 #include "render/renderer.hpp"
 
 namespace continuum::app {
@@ -94,17 +93,16 @@ struct Frame {
 };
 
 /// The GL side of `render`, on a thread of its own: loads libOSMesa (and LLVM), creates the context and
-/// compiles and warms up the shaders — about 75 ms here that need nothing from the input, spent while the
+/// compiles the shaders — about 75 ms here that need nothing from the input, spent while the
 /// calling thread reads and parses it and builds the frame — then waits for the frame (none: the input was
 /// refused), draws it and writes the PNG straight from the context's buffer. Every GL object is made, used
 /// and destroyed on this thread. Returns the exit code and the message of a failure.
-std::pair<int, std::string> drawOffscreen(render::Size size, bool glyphs, std::future<std::optional<Frame>> frame,
+std::pair<int, std::string> drawOffscreen(render::Size size, std::future<std::optional<Frame>> frame,
                                           const std::string& output) {
-  auto context = render::OsMesaContext::create(size, {.prefaultColourBuffer = true});
+  auto context = render::OsMesaContext::create(size);
   if (!context) return {1, "no offscreen GL context: " + context.error().message};
-  auto renderer = render::Renderer::create({render::defaultProgramCacheDir()});
+  auto renderer = render::Renderer::create();
   if (!renderer) return {1, "cannot set up the renderer: " + renderer.error().message};
-  (*renderer)->warmUp(size, glyphs);
   const std::optional<Frame> job = frame.get();
   if (!job) return {0, {}};
   (*renderer)->draw(job->prepared);
@@ -216,8 +214,7 @@ int renderVerb(const std::vector<std::string>& args, std::istream& in, std::ostr
   // From here on a second thread sets up GL while this one reads the input.
   prepareHeap();
   std::promise<std::optional<Frame>> frame;
-  const bool glyphs = options.knots || options.polygon || options.editorStyle;
-  auto gl = std::async(std::launch::async, drawOffscreen, size, glyphs, frame.get_future(), *output);
+  auto gl = std::async(std::launch::async, drawOffscreen, size, frame.get_future(), *output);
   FrameGuard guard(frame);
   auto refuse = [&](const std::string& message) {
     guard.hand(std::nullopt);

@@ -14,7 +14,6 @@
 #include "app/imgui_session.hpp"
 #include "app/keys.hpp"
 #include "render/context.hpp"
-#include "render/program.hpp"
 #include "render/renderer.hpp"
 
 namespace continuum::app {
@@ -90,7 +89,7 @@ int runWindow(const EditorOptions& options, std::istream& in, std::ostream& err)
       return 1;
     }
     // The canvas's renderer, on the window's context (current since GlfwContext::create).
-    auto renderer = render::Renderer::create({render::defaultProgramCacheDir()});
+    auto renderer = render::Renderer::create();
     if (!renderer) {
       err << "continuum: the scene renderer could not start: " << renderer.error().message << "\n";
       session.shutdownRenderer();

@@ -5,20 +5,18 @@
 find_package(PkgConfig REQUIRED)
 find_package(glfw3 3.3 REQUIRED)
 find_package(ZLIB REQUIRED)
-find_package(Threads REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_program(CONTINUUM_GLAD_EXECUTABLE glad REQUIRED DOC "glad2 generator (Debian: python3-glad)")
 
-# glad2 loader for GL 3.3 core with one extension, GL_ARB_get_program_binary (the Renderer caches linked
-# programs; core since 4.1). --reproducible uses the specification bundled with glad (it never goes online);
-# naming the extensions keeps the header small.
+# glad2 loader for GL 3.3 core and no extension (an empty --extensions; without it glad adds them all).
+# --reproducible uses the specification bundled with glad (it never goes online).
 set(CONTINUUM_GLAD_DIR ${CMAKE_CURRENT_BINARY_DIR}/glad)
 add_custom_command(
   OUTPUT ${CONTINUUM_GLAD_DIR}/include/glad/gl.h ${CONTINUUM_GLAD_DIR}/src/gl.c
-  COMMAND ${CONTINUUM_GLAD_EXECUTABLE} --quiet --api gl:core=3.3 --extensions=GL_ARB_get_program_binary --reproducible
+  COMMAND ${CONTINUUM_GLAD_EXECUTABLE} --quiet --api gl:core=3.3 --extensions= --reproducible
           --out-path ${CONTINUUM_GLAD_DIR} c
-  COMMENT "Generating the glad GL 3.3 core loader (with GL_ARB_get_program_binary)"
+  COMMENT "Generating the glad GL 3.3 core loader"
   VERBATIM)
 # Third-party generated source: compiled without Continuum's warning flags.
 add_library(continuum_glad OBJECT ${CONTINUUM_GLAD_DIR}/src/gl.c ${CONTINUUM_GLAD_DIR}/include/glad/gl.h)
@@ -46,7 +44,6 @@ add_library(continuum_render STATIC
   osmesa_context.cpp
   gl_loader.cpp
   frame.cpp
-  deflate.cpp
   image.cpp
   view.cpp
   scene.cpp
@@ -57,7 +54,7 @@ add_library(continuum_render STATIC
 target_include_directories(continuum_render PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(continuum_render
   PUBLIC continuum_core continuum_glad
-  PRIVATE glfw PkgConfig::STB ZLIB::ZLIB Threads::Threads ${CMAKE_DL_LIBS} continuum_warnings)
+  PRIVATE glfw PkgConfig::STB ZLIB::ZLIB ${CMAKE_DL_LIBS} continuum_warnings)
 # OSMesa's header only: the library is opened with dlopen (osmesa_context.cpp), so that process start-up does
 # not load LLVM for the verbs that never render.
 target_include_directories(continuum_render SYSTEM PRIVATE ${OSMESA_INCLUDE_DIRS})

@@ -7,7 +7,6 @@
 #include <cstdint>
 #include <memory>
 #include <string>
-#include <vector>
 
 #include "core/result.hpp"
 
@@ -43,21 +42,17 @@ class GlContext {
   virtual void present() = 0;
 };
 
-struct OsMesaOptions {
-  /// Fault in, on a second thread, the memory Mesa is about to take for its colour buffer (~20 ms at
-  /// 1600 x 1000 here). Pays only when the allocator hands memory freed by that thread to this one rather
-  /// than unmapping it or keeping it in the other thread's arena: one malloc arena for all threads, as
-  /// `continuum render` arranges (app/render_verb.cpp); otherwise it just costs that thread the time.
-  /// Ignored for pictures beyond 32 MB, which the allocator always unmaps.
-  bool prefaultColourBuffer = false;
-};
-
 /// An offscreen GL 3.3 core context rendering into an RGBA8 buffer in memory (Mesa's OSMesa).
 class OsMesaContext final : public GlContext {
  public:
   /// Creates the context and makes it current. Fails with a message when OSMesa cannot give GL 3.3 core.
-  static core::Result<std::unique_ptr<OsMesaContext>> create(Size size, const OsMesaOptions& options = {});
+  static core::Result<std::unique_ptr<OsMesaContext>> create(Size size);
   ~OsMesaContext() override;
+
+  /// Gives the context a new buffer of `size` (all zero) and makes it current on it, so that one context
+  /// renders pictures of several sizes. A size out of range (1 to 16384 pixels each way) is refused and
+  /// changes nothing; so is a buffer OSMesa will not take.
+  core::Status resize(Size size);
 
   core::Status makeCurrent() override;
   Size framebufferSize() const override { return size_; }
@@ -65,7 +60,7 @@ class OsMesaContext final : public GlContext {
   void present() override;
 
   /// The framebuffer in memory: RGBA, width * 4 bytes per row, rows bottom-first, all zero at first. What
-  /// was drawn is there once present() returns.
+  /// was drawn is there once present() returns. Valid until the next resize().
   const std::uint8_t* pixels() const { return buffer_.get(); }
 
  private:

@@ -3,8 +3,7 @@
 #include <cassert>
 #include <cstdint>
 #include <cstring>
-#include <future>
-#include <initializer_list>
+#include <new>
 #include <string_view>
 
 #include <glad/gl.h>
@@ -12,7 +11,6 @@
 #include <zlib.h>
 
 #include "core/io/file.hpp"
-#include "render/deflate.hpp"
 
 namespace continuum::render {
 
@@ -45,14 +43,12 @@ void putBigEndian(std::string& out, std::uint32_t v) {
   out.append(bytes, 4);
 }
 
-/// One PNG chunk: length, type, data (the pieces, each copied once), CRC-32 of type and data.
-void putChunk(std::string& out, const char* type, std::initializer_list<std::string_view> data) {
-  std::size_t length = 0;
-  for (const std::string_view piece : data) length += piece.size();
-  putBigEndian(out, static_cast<std::uint32_t>(length));
+/// One PNG chunk: length, type, data, CRC-32 of type and data.
+void putChunk(std::string& out, const char* type, std::string_view data) {
+  putBigEndian(out, static_cast<std::uint32_t>(data.size()));
   const std::size_t start = out.size();
   out.append(type, 4);
-  for (const std::string_view piece : data) out += piece;
+  out += data;
   const auto* bytes = reinterpret_cast<const Bytef*>(out.data() + start);
   putBigEndian(out, static_cast<std::uint32_t>(crc32(0L, bytes, static_cast<uInt>(out.size() - start))));
 }
@@ -65,79 +61,66 @@ struct PixelRows {
   int channels = 3;
   bool bottomFirst = false;
 
-  std::size_t stride() const { return static_cast<std::size_t>(width) * channels; }
   /// Row y counted from the top.
   const std::uint8_t* row(int y) const {
-    return data + stride() * static_cast<std::size_t>(bottomFirst ? height - 1 - y : y);
+    const auto stride = static_cast<std::size_t>(width) * channels;
+    return data + stride * static_cast<std::size_t>(bottomFirst ? height - 1 - y : y);
   }
 };
 
-/// A part of a zlib stream's deflate data.
-struct DeflatedRows {
-  std::string bytes;
-  std::uint32_t adler = 1;   ///< Adler-32 of the filtered rows.
-  std::uint64_t length = 0;  ///< Bytes of filtered rows.
-};
-
-/// Rows [y0, y1) with filter 2 ("Up": the difference to the row above, the row above y0 included; for the
-/// top row the row itself), straight from the picture into the stream: a row equal to the one above — most
-/// of a picture of curves — is a run of zeros and is not even subtracted. (RGBA rows that differ in alpha
-/// only are subtracted the long way.)
-DeflatedRows deflateRows(const PixelRows& rows, int y0, int y1, bool last) {
-  const std::size_t row = static_cast<std::size_t>(rows.width) * 3;
-  const int channels = rows.channels;
-  // Pictures of curves come to 1-10 % of their filtered size; beyond the reserve the stream grows as usual.
-  RunLengthDeflate stream(last, (row + 1) * static_cast<std::size_t>(y1 - y0) / 10 + 64);
-  std::vector<std::uint8_t> filtered(row + 1);
+/// The zlib stream of the rows, each with filter 2 ("Up": the difference to the row above; the top row as
+/// it is). A picture of curves is mostly background, which the filter turns into runs of zeros; zlib's
+/// Z_RLE strategy codes runs only, as small as its default strategy on such pictures and several times
+/// faster.
+std::string compressRows(const PixelRows& rows) {
+  z_stream z{};
+  if (deflateInit2(&z, Z_DEFAULT_COMPRESSION, Z_DEFLATED, 15, 8, Z_RLE) != Z_OK) throw std::bad_alloc();
+  std::string out;
+  std::uint8_t chunk[1 << 16];
+  // Hands zlib what is in z.next_in and keeps what it writes, until it has taken all (and, with Z_FINISH,
+  // written all it holds).
+  auto pump = [&](int flush) {
+    do {
+      z.next_out = chunk;
+      z.avail_out = sizeof chunk;
+      deflate(&z, flush);
+      out.append(reinterpret_cast<const char*>(chunk), sizeof chunk - z.avail_out);
+    } while (z.avail_out == 0);
+  };
+  const auto width = static_cast<std::size_t>(rows.width);
+  const auto channels = static_cast<std::size_t>(rows.channels);
+  std::vector<std::uint8_t> filtered(1 + width * 3);
   filtered[0] = 2;
   std::uint8_t* f = filtered.data() + 1;
-  for (int y = y0; y < y1; ++y) {
+  for (int y = 0; y < rows.height; ++y) {
     const std::uint8_t* cur = rows.row(y);
     const std::uint8_t* up = y > 0 ? rows.row(y - 1) : nullptr;
-    if (up != nullptr && std::memcmp(cur, up, rows.stride()) == 0) {
-      stream.putRun(2, 1);
-      stream.putRun(0, row);
-      continue;
+    for (std::size_t x = 0; x < width; ++x) {
+      for (std::size_t c = 0; c < 3; ++c) {
+        const std::size_t i = channels * x + c;
+        f[3 * x + c] = static_cast<std::uint8_t>(up != nullptr ? cur[i] - up[i] : cur[i]);
+      }
     }
-    if (up == nullptr) {
-      for (int x = 0; x < rows.width; ++x)
-        for (int c = 0; c < 3; ++c) f[3 * x + c] = cur[channels * x + c];
-    } else if (channels == 4) {
-      for (int x = 0; x < rows.width; ++x)
-        for (int c = 0; c < 3; ++c) f[3 * x + c] = static_cast<std::uint8_t>(cur[4 * x + c] - up[4 * x + c]);
-    } else {
-      for (std::size_t i = 0; i < row; ++i) f[i] = static_cast<std::uint8_t>(cur[i] - up[i]);
-    }
-    stream.put(filtered.data(), filtered.size());
+    z.next_in = filtered.data();
+    z.avail_in = static_cast<uInt>(filtered.size());
+    pump(Z_NO_FLUSH);
   }
-  DeflatedRows out;
-  out.adler = stream.adler();
-  out.length = stream.length();
-  out.bytes = std::move(stream).finish();
+  pump(Z_FINISH);
+  deflateEnd(&z);
   return out;
 }
 
-/// An 8-bit RGB PNG of the rows. Pictures of curves are mostly background, which the Up filter turns into
-/// runs of zeros: 1600 x 1000 compresses ~150x. The top and bottom halves are compressed on two threads as
-/// raw deflate streams and joined in one zlib stream (the Adler-32s combined).
+/// An 8-bit RGB PNG of the rows.
 std::string encodePng(const PixelRows& rows) {
-  const int split = rows.height >= 64 ? rows.height / 2 : 0;
-  std::future<DeflatedRows> top;
-  if (split > 0) top = std::async(std::launch::async, [&] { return deflateRows(rows, 0, split, false); });
-  const DeflatedRows bottom = deflateRows(rows, split, rows.height, true);
-  const DeflatedRows first = split > 0 ? top.get() : DeflatedRows{};
   std::string header;
   putBigEndian(header, static_cast<std::uint32_t>(rows.width));
   putBigEndian(header, static_cast<std::uint32_t>(rows.height));
   header += std::string("\x08\x02\x00\x00\x00", 5);  // 8 bits, RGB, deflate, adaptive filtering, no interlace.
-  std::string adler;
-  putBigEndian(adler, static_cast<std::uint32_t>(
-                          adler32_combine(first.adler, bottom.adler, static_cast<z_off_t>(bottom.length))));
+  const std::string idat = compressRows(rows);
   std::string png("\x89PNG\r\n\x1a\n", 8);
-  png.reserve(8 + 25 + 12 + 2 + first.bytes.size() + bottom.bytes.size() + 4 + 12);
-  putChunk(png, "IHDR", {header});
-  // The zlib stream: its header (deflate, 32 KB window, fastest), the two halves, the Adler-32 of the whole.
-  putChunk(png, "IDAT", {std::string_view("\x78\x01", 2), first.bytes, bottom.bytes, adler});
+  png.reserve(8 + 25 + 12 + idat.size() + 12);
+  putChunk(png, "IHDR", header);
+  putChunk(png, "IDAT", idat);
   putChunk(png, "IEND", {});
   return png;
 }

@@ -38,7 +38,8 @@ struct RgbaPixels {
   bool bottomFirst = false;
 };
 
-/// Writes an 8-bit RGB PNG atomically (temporary file, then rename). Fails with a message naming the path.
+/// Writes an 8-bit RGB PNG (every row with filter 2, "Up"; zlib's deflate) atomically (core::writeFileAtomic).
+/// Fails with a message naming the path.
 core::Status writePng(const Image& image, const std::string& path);
 /// The same for a borrowed RGBA picture; its rows are filtered and compressed one at a time, so writing
 /// needs no copy of the picture.

@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstddef>
-#include <string>
 
 #include <glad/gl.h>
 
@@ -21,20 +20,19 @@ const void* offset(std::size_t bytes) {
 
 }  // namespace
 
-core::Result<std::unique_ptr<Renderer>> Renderer::create(const RendererOptions& options) {
+core::Result<std::unique_ptr<Renderer>> Renderer::create() {
   std::unique_ptr<Renderer> renderer(new Renderer());
-  if (auto ready = renderer->init(options); !ready) return ready.error();
+  if (auto ready = renderer->init(); !ready) return ready.error();
   return renderer;
 }
 
-core::Status Renderer::init(const RendererOptions& options) {
-  auto stroke = linkProgram({"stroke", shaders::kStrokeVert, shaders::kStrokeFrag}, options.programCacheDir);
+core::Status Renderer::init() {
+  auto stroke = linkProgram({"stroke", shaders::kStrokeVert, shaders::kStrokeFrag});
   if (!stroke) return stroke.error();
-  strokeProgram_ = stroke->id;
-  auto glyph = linkProgram({"glyph", shaders::kGlyphVert, shaders::kGlyphFrag}, options.programCacheDir);
+  strokeProgram_ = *stroke;
+  auto glyph = linkProgram({"glyph", shaders::kGlyphVert, shaders::kGlyphFrag});
   if (!glyph) return glyph.error();
-  glyphProgram_ = glyph->id;
-  programsFromCache_ = int{stroke->fromCache} + int{glyph->fromCache};
+  glyphProgram_ = *glyph;
   strokeFramebufferSize_ = glGetUniformLocation(strokeProgram_, "uFramebufferSize");
   glyphFramebufferSize_ = glGetUniformLocation(glyphProgram_, "uFramebufferSize");
   glyphPixelRatio_ = glGetUniformLocation(glyphProgram_, "uPixelRatio");
@@ -90,21 +88,6 @@ Renderer::~Renderer() {
   glDeleteVertexArrays(1, &strokeVao_);
   glDeleteProgram(glyphProgram_);
   glDeleteProgram(strokeProgram_);
-}
-
-void Renderer::warmUp(Size framebuffer, bool glyphs) {
-  if (framebuffer.width <= 0 || framebuffer.height <= 0) return;
-  // A few pixels at the left edge, in the same state as any frame (draw() sets all of it); clearing the
-  // canvas also touches every page of the framebuffer once, which costs a page fault per 4 KB.
-  Scene scene;
-  CurveStroke stroke;
-  stroke.bezier = {core::Vec2(0.0, 0.0), core::Vec2(1.0, 2.0), core::Vec2(2.0, -2.0), core::Vec2(3.0, 0.0)};
-  scene.curves.push_back(std::move(stroke));
-  if (glyphs) scene.glyphs.push_back(Glyph{.position = core::Vec2(1.5, 0.0)});
-  const ScreenRect canvas{0.0, 0.0, static_cast<double>(framebuffer.width), static_cast<double>(framebuffer.height)};
-  draw(scene, View(canvas, core::Vec2(0.5 * framebuffer.width - 4.0, 0.0), 1.0), framebuffer);
-  glFinish();
-  stats_ = {};
 }
 
 void Renderer::drawTriangles(int indexCount) {

@@ -17,7 +17,6 @@
 #pragma once
 
 #include <memory>
-#include <string>
 
 #include "core/result.hpp"
 #include "render/context.hpp"
@@ -45,17 +44,11 @@ struct PreparedFrame {
   double buildMilliseconds = 0.0;
 };
 
-struct RendererOptions {
-  /// Where linked programs are cached between runs (render/program.hpp; app code passes
-  /// defaultProgramCacheDir()); empty: always compile.
-  std::string programCacheDir;
-};
-
 class Renderer {
  public:
-  /// Compiles the shaders (or loads them from the program cache) and creates the buffers on the current
-  /// context (made current, glad loaded). Fails with the shader compiler's or linker's log.
-  static core::Result<std::unique_ptr<Renderer>> create(const RendererOptions& options = {});
+  /// Compiles the shaders and creates the buffers on the current context (made current, glad loaded). Fails
+  /// with the shader compiler's or linker's log.
+  static core::Result<std::unique_ptr<Renderer>> create();
   /// Deletes the GL objects; the context that created them must be current.
   ~Renderer();
   Renderer(const Renderer&) = delete;
@@ -71,20 +64,11 @@ class Renderer {
   static void prepare(const Scene& scene, const View& view, Size framebuffer, double pixelRatio, PreparedFrame& out);
   void draw(const PreparedFrame& frame);
 
-  /// Draws a tiny scene (one short stroke, and one glyph if `glyphs`) into the default framebuffer and waits
-  /// for it, so that the driver prepares the pipelines of the programs draw() uses now instead of during the
-  /// first real frame: llvmpipe compiles (or loads from its shader cache) code for each program and state,
-  /// ~20 ms per program here. Meant for a thread that sets up GL while another reads the input. Leaves
-  /// the framebuffer's contents undefined; the next draw() clears its canvas.
-  void warmUp(Size framebuffer, bool glyphs);
-
   const RenderStats& stats() const { return stats_; }
-  /// How many of the programs came from the program cache instead of the compiler (0 to 2).
-  int programsFromCache() const { return programsFromCache_; }
 
  private:
   Renderer() = default;
-  core::Status init(const RendererOptions& options);
+  core::Status init();
   // Every draw call goes through these, so stats_.drawCalls counts them.
   void drawTriangles(int indexCount);
   void drawGlyphInstances(int count);
@@ -101,7 +85,6 @@ class Renderer {
   int glyphPixelRatio_ = -1;
   int glyphSelection_ = -1;
   int glyphHover_ = -1;
-  int programsFromCache_ = 0;
 
   PreparedFrame frame_;  // draw(scene, ...)'s, reused from frame to frame.
   RenderStats stats_;

@@ -9,14 +9,6 @@ target_compile_definitions(core_tests PRIVATE CONTINUUM_TEST_DATA_DIR="${CMAKE_C
                                               CONTINUUM_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/assets/examples")
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
 
-# The PNG writer's deflate encoder (render/deflate.cpp) needs nothing graphical either: built here on its own,
-# so that the sanitizer build (which has no other render tests) runs it too with -L 'core|render'.
-find_package(ZLIB REQUIRED)
-add_executable(deflate_tests render/deflate_tests.cpp ${PROJECT_SOURCE_DIR}/render/deflate.cpp)
-target_include_directories(deflate_tests PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(deflate_tests PRIVATE ZLIB::ZLIB GTest::gtest_main continuum_warnings)
-gtest_discover_tests(deflate_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS render)
-
 # core/ must never include GL, GLFW, glad or ImGui.
 add_test(NAME core_includes_no_graphics
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_core_includes.sh ${PROJECT_SOURCE_DIR}/core)

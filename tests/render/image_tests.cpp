@@ -1,6 +1,7 @@
 // PNG writing (render/image.hpp), checked from the outside: the file is taken apart by hand (signature,
-// chunks and their CRC-32s), its IDAT inflated by zlib (which verifies the Adler-32 of the joined halves)
-// and unfiltered here, and decoded by stb_image, an independent decoder; both must give back every pixel.
+// chunks and their CRC-32s), its IDAT inflated by zlib (which verifies the stream's Adler-32), every row's
+// filter byte read (2, "Up", as the writer promises) and the rows unfiltered here, and the file decoded by
+// stb_image, an independent decoder; both must give back every pixel.
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
@@ -33,9 +34,9 @@ std::uint32_t bigEndian(const std::string& s, std::size_t at) {
          std::uint32_t{static_cast<std::uint8_t>(s[at + 3])};
 }
 
-/// A picture with long runs of background (what the encoder is tuned for), curves of noise and a gradient,
+/// A picture with long runs of background (as pictures of curves have), curves of noise and a gradient,
 /// bands of rows equal to the row above, and rows of runs of equal bytes of every length from 1 to 300
-/// (which the encoder codes as copies of up to 258 bytes).
+/// (beyond deflate's longest copy, 258 bytes).
 Image testImage(int width, int height, unsigned seed) {
   std::mt19937 rng(seed);
   Image image{width, height, std::vector<std::uint8_t>(static_cast<std::size_t>(width) * height * 3, 255)};
@@ -66,8 +67,8 @@ Image testImage(int width, int height, unsigned seed) {
 }
 
 /// Takes the PNG apart: checks signature, IHDR, every chunk's CRC, inflates the IDATs with zlib and undoes
-/// the filters (all five kinds, whatever the writer chose). Returns the RGB rows top-first.
-std::vector<std::uint8_t> decodeByHand(const std::string& png, int& width, int& height) {
+/// the filters (all five kinds). Returns the RGB rows top-first; `filters` gets each row's filter byte.
+std::vector<std::uint8_t> decodeByHand(const std::string& png, int& width, int& height, std::vector<int>& filters) {
   EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
   std::string idat;
   std::size_t at = 8;
@@ -101,6 +102,7 @@ std::vector<std::uint8_t> decodeByHand(const std::string& png, int& width, int& 
   std::vector<std::uint8_t> rgb(row * height);
   for (int y = 0; y < height; ++y) {
     const std::uint8_t filter = raw[y * (row + 1)];
+    filters.push_back(filter);
     const std::uint8_t* in = raw.data() + y * (row + 1) + 1;
     std::uint8_t* out = rgb.data() + y * row;
     const std::uint8_t* up = y > 0 ? out - row : nullptr;
@@ -144,17 +146,19 @@ void expectSamePixels(const std::vector<std::uint8_t>& actual, const std::vector
 }
 
 TEST(Png, ImagesRoundTripThroughZlibAndStb) {
-  // Heights below and above the two-thread split (64 rows), odd sizes, a single pixel.
-  const std::pair<int, int> sizes[] = {{1, 1}, {7, 5}, {13, 63}, {31, 64}, {200, 65}, {1601, 999}};
+  // Odd sizes, a single pixel, a single row, a single column, a picture larger than zlib's window.
+  const std::pair<int, int> sizes[] = {{1, 1}, {7, 5}, {300, 1}, {1, 300}, {13, 63}, {200, 65}, {1601, 999}};
   unsigned seed = 1;
   for (const auto& [w, h] : sizes) {
     const Image image = testImage(w, h, seed++);
     const std::string path = outputPath("png_roundtrip_" + std::to_string(w) + "x" + std::to_string(h) + ".png");
     ASSERT_TRUE(writePng(image, path).ok()) << path;
     int width = 0, height = 0;
-    const std::vector<std::uint8_t> byHand = decodeByHand(readBytes(path), width, height);
+    std::vector<int> filters;
+    const std::vector<std::uint8_t> byHand = decodeByHand(readBytes(path), width, height, filters);
     EXPECT_EQ(width, w);
     EXPECT_EQ(height, h);
+    EXPECT_EQ(filters, std::vector<int>(static_cast<std::size_t>(h), 2)) << "filter Up on every row";
     expectSamePixels(byHand, image.rgb, "zlib + unfiltering");
     auto stb = readPng(path);
     ASSERT_TRUE(stb.ok()) << stb.error().message;
@@ -183,9 +187,14 @@ TEST(Png, RgbaPixelsAreWrittenWithoutAlphaInEitherRowOrder) {
     const std::string path = outputPath(flipped ? "png_rgba_bottom_first.png" : "png_rgba_top_first.png");
     ASSERT_TRUE(writePng(pixels, path).ok());
     int width = 0, height = 0;
-    expectSamePixels(decodeByHand(readBytes(path), width, height), expected.rgb, path.c_str());
+    std::vector<int> filters;
+    expectSamePixels(decodeByHand(readBytes(path), width, height, filters), expected.rgb, path.c_str());
+    EXPECT_EQ(filters, std::vector<int>(static_cast<std::size_t>(h), 2)) << "filter Up on every row";
     EXPECT_EQ(width, w);
     EXPECT_EQ(height, h);
+    auto stb = readPng(path);
+    ASSERT_TRUE(stb.ok()) << stb.error().message;
+    expectSamePixels(stb->rgb, expected.rgb, "stb_image");
   }
 }
 

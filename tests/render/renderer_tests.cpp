@@ -2,22 +2,17 @@
 // FORMAT.md contract (inked pixels within w/2 + 1 px of the true curve, pixels within w/2 - 1 px fully
 // inked, no gaps along thin strokes) for lines and circles at several widths and zooms; glyph shapes and
 // states are distinct; comb teeth, the grid and the canvas clip land where the View says; a 10^4-segment
-// spline with its comb and 10^4 glyphs takes a handful of draw calls; programs loaded from the program cache,
-// a warmed-up renderer, a frame prepared on another thread and the OSMesa buffer read directly give the same
-// pixels. Typical scenes are saved as
-// PNGs in CONTINUUM_RENDER_OUTPUT_DIR for a look.
+// spline with its comb and 10^4 glyphs takes a handful of draw calls; a frame prepared on another thread and
+// the OSMesa buffer read directly give the same pixels; one OSMesa context resized draws every size as a
+// context made at that size. Typical scenes are saved as PNGs in CONTINUUM_RENDER_OUTPUT_DIR for a look.
 //
 // These suites are named Gl*. Without an offscreen context each skips and the program exits 77 (ctest:
 // skipped), with the reason on stderr; under CI=true they fail instead.
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <iterator>
 #include <memory>
 #include <string>
 #include <thread>
@@ -608,7 +603,7 @@ const Mode kModes[] = {{GlyphShape::Square, rgb(213, 94, 0)},
                        {GlyphShape::Triangle, rgb(204, 121, 167)},
                        {GlyphShape::Ring, rgb(0, 158, 115)}};
 
-// ---- Set-up paths: the program cache, warming up, the in-memory buffer ----
+// ---- Set-up paths: another thread's frame, the in-memory buffer, resizing ----
 
 /// Strokes and glyphs of every shape: both programs at work.
 Scene everyProgramScene(const View& view) {
@@ -635,129 +630,8 @@ int differingBytes(const Image& a, const Image& b) {
   return n + static_cast<int>(a.rgb.size() > b.rgb.size() ? a.rgb.size() - b.rgb.size() : b.rgb.size() - a.rgb.size());
 }
 
-std::vector<std::filesystem::path> cacheFiles(const std::filesystem::path& dir) {
-  std::vector<std::filesystem::path> files;
-  for (const auto& entry : std::filesystem::directory_iterator(dir)) files.push_back(entry.path());
-  std::sort(files.begin(), files.end());
-  return files;
-}
-
-TEST_F(GlTest, LinkedProgramsAreCachedAndDrawTheSame) {
-  const Size size{280, 80};
-  REQUIRE_GL(size);
-  const View view = makeView(size, {0.0, 0.0}, 1.0);
-  const Scene scene = everyProgramScene(view);
-  const Image compiled = render(scene, view);  // The fixture's renderer never caches.
-  ASSERT_EQ(renderer_->programsFromCache(), 0);
-
-  const std::filesystem::path dir = std::filesystem::path(kOutputDir) / "program-cache";
-  std::filesystem::remove_all(dir);
-  auto drawWith = [&](int expectedFromCache, const char* what) {
-    auto cached = Renderer::create({dir.string()});
-    if (!cached) {
-      ADD_FAILURE() << what << ": " << cached.error().message;
-      return;
-    }
-    EXPECT_EQ((*cached)->programsFromCache(), expectedFromCache) << what;
-    (*cached)->draw(scene, view, size);
-    context_->present();
-    EXPECT_EQ(differingBytes(readFramebuffer(size), compiled), 0) << what;
-  };
-
-  drawWith(0, "an empty cache directory (created)");
-  const auto files = cacheFiles(dir);
-  ASSERT_EQ(files.size(), 2u);
-  EXPECT_EQ(files[0].filename().string().rfind("program-glyph-", 0), 0u) << files[0];
-  EXPECT_EQ(files[1].filename().string().rfind("program-stroke-", 0), 0u) << files[1];
-  drawWith(2, "both programs from the cache");
-
-  // A damaged driver binary (every byte after our 28-byte header flipped, or one byte deep inside), a
-  // truncated file and a file whose key is not the one its name promises are all compiled afresh, and
-  // the file rewritten.
-  auto edit = [](const std::filesystem::path& path, auto change) {
-    std::ifstream in(path, std::ios::binary);
-    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    in.close();
-    change(bytes);
-    std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
-  };
-  edit(files[0], [](std::string& b) {
-    for (std::size_t i = 28; i < b.size(); ++i) b[i] = static_cast<char>(~b[i]);
-  });
-  edit(files[1], [](std::string& b) { b.resize(b.size() / 2); });
-  drawWith(0, "damaged and truncated files");
-  drawWith(2, "the rewritten files");
-  edit(files[0], [](std::string& b) { b[b.size() * 2 / 3] = static_cast<char>(b[b.size() * 2 / 3] ^ 0x10); });
-  drawWith(1, "one flipped bit in a driver binary");
-  edit(files[1], [](std::string& b) { b[8] = static_cast<char>(b[8] + 1); });  // First byte of the key.
-  drawWith(1, "a file with another key");
-  std::filesystem::remove_all(dir);
-}
-
-TEST_F(GlTest, TheProgramCacheKeepsTheFourFilesLastUsedPerProgram) {
-  const Size size{64, 64};
-  REQUIRE_GL(size);
-  namespace fs = std::filesystem;
-  const fs::path dir = fs::path(kOutputDir) / "program-cache-prune";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  // Six files of older drivers, 1 to 6 days old, and files that are not the cache's.
-  const auto now = fs::file_time_type::clock::now();
-  std::vector<fs::path> old;
-  for (int day = 1; day <= 6; ++day) {
-    const fs::path path = dir / ("program-stroke-00000000000000a" + std::to_string(day) + ".bin");
-    std::ofstream(path) << "an older driver's binary";
-    fs::last_write_time(path, now - std::chrono::hours(24 * day));
-    old.push_back(path);
-  }
-  const fs::path others[] = {dir / "notes.txt", dir / "program-stroke-short.bin",
-                             dir / "program-strokes-0000000000000001.bin"};
-  for (const fs::path& p : others) {
-    std::ofstream(p) << "not a cache file";
-    fs::last_write_time(p, now - std::chrono::hours(24 * 30));
-  }
-
-  auto first = Renderer::create({dir.string()});
-  ASSERT_TRUE(first.ok()) << first.error().message;
-  EXPECT_EQ((*first)->programsFromCache(), 0);
-  // The new stroke file and the three youngest old ones are kept; the glyph program has one file.
-  for (int day = 1; day <= 6; ++day) EXPECT_EQ(fs::exists(old[day - 1]), day <= 3) << old[day - 1];
-  for (const fs::path& p : others) EXPECT_TRUE(fs::exists(p)) << p;
-  std::vector<fs::path> stroke, glyph;
-  for (const fs::path& p : cacheFiles(dir)) {
-    const std::string name = p.filename().string();
-    if (name.rfind("program-stroke-", 0) == 0 && name.size() == 35) stroke.push_back(p);
-    if (name.rfind("program-glyph-", 0) == 0) glyph.push_back(p);
-  }
-  EXPECT_EQ(stroke.size(), 4u);
-  ASSERT_EQ(glyph.size(), 1u);
-
-  // A file loaded from the cache counts as used now: set it back a week, load it, and it is young again.
-  fs::last_write_time(glyph[0], now - std::chrono::hours(24 * 7));
-  auto second = Renderer::create({dir.string()});
-  ASSERT_TRUE(second.ok()) << second.error().message;
-  EXPECT_EQ((*second)->programsFromCache(), 2);
-  EXPECT_GT(fs::last_write_time(glyph[0]), now - std::chrono::hours(1));
-  fs::remove_all(dir);
-}
-
-TEST_F(GlTest, WarmingUpChangesNoPixelOfTheNextFrame) {
-  const Size size{280, 80};
-  REQUIRE_GL(size);
-  const View view = makeView(size, {0.0, 0.0}, 1.0);
-  const Scene scene = everyProgramScene(view);
-  const Image before = render(scene, view);
-  for (const bool glyphs : {false, true}) {
-    renderer_->warmUp(size, glyphs);
-    EXPECT_EQ(differingBytes(render(scene, view), before), 0) << "glyphs " << glyphs;
-  }
-  // Warming up draws: it must not leave its count in the stats of the frame that follows.
-  renderer_->warmUp(size, true);
-  EXPECT_EQ(renderer_->stats().drawCalls, 0);
-}
-
 TEST_F(GlTest, AFramePreparedOnAnotherThreadDrawsTheSame) {
-  // As `continuum render` does it: another thread builds the frame while this one draws (warm-ups here);
+  // As `continuum render` does it: another thread builds the frame while this one draws (other frames here);
   // the frame must not need the scene afterwards, and a frame prepared again must keep nothing of before.
   const Size size{280, 80};
   REQUIRE_GL(size);
@@ -772,7 +646,7 @@ TEST_F(GlTest, AFramePreparedOnAnotherThreadDrawsTheSame) {
     direct = render(scene, view, 1.5);
     directStats = renderer_->stats();
     std::thread builder([&] { Renderer::prepare(scene, view, size, 1.5, frame); });
-    for (int i = 0; i < 4; ++i) renderer_->warmUp(size, true);
+    for (int i = 0; i < 4; ++i) render(scene, view);
     builder.join();
   }  // The scene is gone.
   ASSERT_GT(directStats.drawCalls, 1);
@@ -826,8 +700,8 @@ TEST_F(GlTest, TheOffscreenBufferHoldsThePresentedFrame) {
   ASSERT_TRUE(png.ok()) << png.error().message;
   EXPECT_EQ(differingBytes(*png, readBack), 0);
 
-  // A second context that prefaults Mesa's colour buffer draws the same (and starts all zero).
-  auto second = OsMesaContext::create(size, {.prefaultColourBuffer = true});
+  // A second context draws the same (and starts all zero).
+  auto second = OsMesaContext::create(size);
   ASSERT_TRUE(second.ok()) << second.error().message;
   const std::uint8_t* fresh = (*second)->pixels();
   EXPECT_TRUE(std::all_of(fresh, fresh + static_cast<std::size_t>(size.width) * size.height * 4,
@@ -841,6 +715,83 @@ TEST_F(GlTest, TheOffscreenBufferHoldsThePresentedFrame) {
   }
   second->reset();
   ASSERT_TRUE(context_->makeCurrent().ok());  // The fixture's renderer is destroyed on its own context.
+}
+
+bool allZero(const std::uint8_t* bytes, Size size) {
+  return std::all_of(bytes, bytes + static_cast<std::size_t>(size.width) * size.height * 4,
+                     [](std::uint8_t b) { return b == 0; });
+}
+
+TEST_F(GlTest, AResizedContextDrawsEverySizeAsAContextMadeAtThatSize) {
+  const Size first{97, 61};
+  REQUIRE_GL(first);
+  auto* osmesa = dynamic_cast<OsMesaContext*>(context_.get());
+  if (osmesa == nullptr) GTEST_SKIP() << "the offscreen context is not OSMesa";
+  render(everyProgramScene(makeView(first, {0.0, 0.0}, 1.0)), makeView(first, {0.0, 0.0}, 1.0));
+  // Bigger, smaller, then taller than wide, through the one context and renderer: each time a fresh buffer
+  // all zero, a 3 px diagonal from near one corner to near the other that keeps the stroke contract, the
+  // same picture in pixels(), and every pixel as a context and renderer created at that size draw it.
+  Scene lastScene;
+  View lastView;
+  Image lastImage;
+  for (const Size size : {Size{320, 200}, Size{41, 23}, Size{150, 310}}) {
+    const std::string what = std::to_string(size.width) + "x" + std::to_string(size.height);
+    ASSERT_TRUE(osmesa->resize(size).ok()) << what;
+    ASSERT_EQ(osmesa->framebufferSize(), size) << what;
+    EXPECT_TRUE(allZero(osmesa->pixels(), size)) << what;
+    const View view = makeView(size, {0.0, 0.0}, 10.0);
+    const Vec2 a{5.3, 4.7}, b{size.width - 6.1, size.height - 5.2};
+    Scene scene;
+    CurveStroke line;
+    line.bezier = toWorld(view, testing::lineBezier(a, b));
+    line.widthPx = 3.0f;
+    scene.curves.push_back(line);
+    renderer_->draw(scene, view, size);
+    context_->present();
+    const Image image = readFramebuffer(size);
+    expectContract(checkStroke(image, 3.0, toRgb(kInk), samplesOf(testing::lineBezier(a, b), 400),
+                               [&](Vec2 q, double) { return segmentDistance(q, a, b); }),
+                   "resized to " + what);
+    int differ = 0;
+    for (int y = 0; y < size.height; ++y) {
+      for (int x = 0; x < size.width; ++x) {
+        const std::uint8_t* rgba =
+            osmesa->pixels() + (static_cast<std::size_t>(size.height - 1 - y) * size.width + x) * 4;
+        for (int c = 0; c < 3; ++c) differ += rgba[c] != image.at(x, y)[c];
+      }
+    }
+    EXPECT_EQ(differ, 0) << what << ": pixels() against the read-back";
+    {
+      auto fresh = OsMesaContext::create(size);
+      ASSERT_TRUE(fresh.ok()) << fresh.error().message;
+      auto renderer = Renderer::create();
+      ASSERT_TRUE(renderer.ok()) << renderer.error().message;
+      (*renderer)->draw(scene, view, size);
+      (*fresh)->present();
+      EXPECT_EQ(differingBytes(readFramebuffer(size), image), 0) << what << ": against a context made at that size";
+    }
+    ASSERT_TRUE(context_->makeCurrent().ok());
+    lastScene = scene;
+    lastView = view;
+    lastImage = image;
+  }
+
+  // A refused size changes nothing: the size, the buffer and the picture in it stay.
+  const Size last = osmesa->framebufferSize();
+  const std::uint8_t* buffer = osmesa->pixels();
+  const std::vector<std::uint8_t> before(buffer, buffer + static_cast<std::size_t>(last.width) * last.height * 4);
+  for (const Size bad : {Size{0, 10}, Size{10, -1}, Size{16385, 10}, Size{10, 16385}}) {
+    const core::Status refused = osmesa->resize(bad);
+    ASSERT_FALSE(refused.ok()) << bad.width << "x" << bad.height;
+    EXPECT_NE(refused.error().message.find("out of range"), std::string::npos) << refused.error().message;
+    EXPECT_EQ(osmesa->framebufferSize(), last);
+    EXPECT_EQ(osmesa->pixels(), buffer);
+    EXPECT_TRUE(std::equal(before.begin(), before.end(), osmesa->pixels()));
+  }
+  // And the context still draws at that size as before.
+  renderer_->draw(lastScene, lastView, last);
+  context_->present();
+  EXPECT_EQ(differingBytes(readFramebuffer(last), lastImage), 0);
 }
 
 TEST_F(GlTest, TypicalScenesAreSaved) {

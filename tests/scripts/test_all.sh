@@ -1,8 +1,7 @@
 #!/usr/bin/env bash
 # The whole test suite, as the README's second command and CI run it: installs what is missing, checks
 # formatting and layering, builds and runs every test (GL tests included), then builds and runs the core
-# tests and the PNG deflate encoder's again under AddressSanitizer + UBSan. Exits non-zero on the first
-# failure.
+# tests again under AddressSanitizer + UBSan. Exits non-zero on the first failure.
 # Under CI=true a missing GL context, Xvfb or scipy fails the tests that need them instead of skipping.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -30,13 +29,13 @@ cmake --build build -j"$jobs"
 step "tests"
 (cd build && ctest -j"$jobs" --output-on-failure --timeout 300)
 
-step "sanitizer build of the core and deflate tests (-fsanitize=address,undefined -fno-sanitize-recover=all)"
+step "sanitizer build of the core tests (-fsanitize=address,undefined -fno-sanitize-recover=all)"
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DCONTINUUM_SANITIZE=ON -DCONTINUUM_BUILD_APP=OFF \
   -DCONTINUUM_BUILD_BENCHMARKS=OFF >/dev/null
-cmake --build build-asan -j"$jobs" --target core_tests deflate_tests
+cmake --build build-asan -j"$jobs" --target core_tests
 
-step "core and deflate tests under sanitizers"
+step "core tests under sanitizers"
 (cd build-asan && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-  ctest -j"$jobs" --output-on-failure -L 'core|render' --timeout 300)
+  ctest -j"$jobs" --output-on-failure -L core --timeout 300)
 
 step "all tests passed"
