@@ -70,8 +70,7 @@ struct PixelRows {
 
 /// The zlib stream of the rows, each with filter 2 ("Up": the difference to the row above; the top row as
 /// it is). A picture of curves is mostly background, which the filter turns into runs of zeros; zlib's
-/// Z_RLE strategy codes runs only, as small as its default strategy on such pictures and several times
-/// faster.
+/// Z_RLE strategy looks for runs only: on such rows about as small as its default strategy, and much faster.
 std::string compressRows(const PixelRows& rows) {
   z_stream z{};
   if (deflateInit2(&z, Z_DEFAULT_COMPRESSION, Z_DEFLATED, 15, 8, Z_RLE) != Z_OK) throw std::bad_alloc();
