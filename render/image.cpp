@@ -110,7 +110,7 @@ std::string compressRows(const PixelRows& rows) {
 }
 
 /// An 8-bit RGB PNG of the rows.
-std::string encodePng(const PixelRows& rows) {
+std::string encodeRows(const PixelRows& rows) {
   std::string header;
   putBigEndian(header, static_cast<std::uint32_t>(rows.width));
   putBigEndian(header, static_cast<std::uint32_t>(rows.height));
@@ -128,12 +128,16 @@ std::string encodePng(const PixelRows& rows) {
 
 core::Status writePng(const Image& image, const std::string& path) {
   assert(image.rgb.size() == static_cast<std::size_t>(image.width) * image.height * 3);
-  return core::writeFileAtomic(path, encodePng({image.rgb.data(), image.width, image.height, 3, false}));
+  return core::writeFileAtomic(path, encodeRows({image.rgb.data(), image.width, image.height, 3, false}));
+}
+
+std::string encodePng(const RgbaPixels& pixels) {
+  assert(pixels.data != nullptr || pixels.width * pixels.height == 0);
+  return encodeRows({pixels.data, pixels.width, pixels.height, 4, pixels.bottomFirst});
 }
 
 core::Status writePng(const RgbaPixels& pixels, const std::string& path) {
-  assert(pixels.data != nullptr || pixels.width * pixels.height == 0);
-  return core::writeFileAtomic(path, encodePng({pixels.data, pixels.width, pixels.height, 4, pixels.bottomFirst}));
+  return core::writeFileAtomic(path, encodePng(pixels));
 }
 
 core::Result<Image> readPng(const std::string& path) {

@@ -44,6 +44,8 @@ core::Status writePng(const Image& image, const std::string& path);
 /// The same for a borrowed RGBA picture; its rows are filtered and compressed one at a time, so writing
 /// needs no copy of the picture.
 core::Status writePng(const RgbaPixels& pixels, const std::string& path);
+/// The bytes of that PNG file, for writing elsewhere (`render -o -` writes them to stdout).
+std::string encodePng(const RgbaPixels& pixels);
 
 /// Reads any PNG (or other format stb_image knows) as 8-bit RGB. Fails with a message naming the path.
 core::Result<Image> readPng(const std::string& path);

@@ -35,7 +35,8 @@ constexpr const char* kRenderUsage =
     "Draws INPUT (a document, a fit input or a spline; '-' or no INPUT reads stdin) offscreen and writes an 8-bit RGB "
     "PNG.\n"
     "By default only the curves: dark strokes on an opaque white background.\n"
-    "  -o, --output OUT.png   the picture to write (replaced atomically); the k-th -o belongs to the k-th INPUT\n"
+    "  -o, --output OUT.png   the picture to write (replaced atomically; '-' writes it to stdout); the k-th -o\n"
+    "                         belongs to the k-th INPUT\n"
     "  --jobs LIST            one job per line of LIST ('-' = stdin): INPUT<TAB>OUT.png, optionally followed by\n"
     "                         <TAB> and that job's own options, which override the ones given here\n"
     "  --size WxH             pixels (default 1200x800)\n"
@@ -288,8 +289,12 @@ int renderJobs(const std::vector<Job>& jobs, const cli::Verb& verb) {
     (*context)->present();
     const render::RgbaPixels pixels{(*context)->pixels(), frame.framebuffer.width, frame.framebuffer.height,
                                     /*bottomFirst=*/true};
-    if (auto written = render::writePng(pixels, jobs[k].output); !written)
+    if (jobs[k].output == "-") {
+      verb.out() << render::encodePng(pixels) << std::flush;
+      if (!verb.out()) code = worse(code, failJob(k, "cannot write the picture to standard output", 1));
+    } else if (auto written = render::writePng(pixels, jobs[k].output); !written) {
       code = worse(code, failJob(k, written.error().message, 1));
+    }
   }
   return code;
 }
@@ -318,9 +323,13 @@ int renderVerb(const std::vector<std::string>& args, std::istream& in, std::ostr
   }
   if (!jobs) return verb.fail(jobs.error().message);
   if (jobs->empty()) return verb.fail("--jobs LIST holds no job");
-  int readingStdin = 0;
-  for (const Job& job : *jobs) readingStdin += job.input == "-";
+  int readingStdin = 0, writingStdout = 0;
+  for (const Job& job : *jobs) {
+    readingStdin += job.input == "-";
+    writingStdout += job.output == "-";
+  }
   if (readingStdin > 1) return verb.fail("only one job can read its input from stdin ('-')");
+  if (writingStdout > 1) return verb.fail("only one job can write its picture to stdout ('-o -')");
   return renderJobs(*jobs, verb);
 }
 

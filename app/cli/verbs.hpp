@@ -40,6 +40,8 @@ class Verb {
   int fail(std::string_view message, int code = 2) const;
 
   const char* name() const { return name_; }
+  /// Where the verb's results go (stdout).
+  std::ostream& out() const { return out_; }
 
  private:
   const char* name_;

@@ -156,6 +156,19 @@ TEST_F(FilesCliTest, WhatIsNotARegularFileIsNeverReplaced) {
   EXPECT_TRUE(fs::is_symlink(path("to-fifo")));
 }
 
+TEST_F(FilesCliTest, DashWritesThePictureToStdout) {
+  ProcessResult r = runProcess(kExe, {"render", kParabola, "-o", path("file.png"), "--size", "90x70"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  r = runProcess(kExe, {"render", kParabola, "-o", "-", "--size", "90x70"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  EXPECT_EQ(r.out, bytes(path("file.png")));
+  EXPECT_EQ(names(), std::vector<std::string>{"file.png"}) << "no file named '-'";
+  r = runProcess(kExe, {"render", kParabola, "-o", "-", kParabola, "-o", "-"});
+  EXPECT_EQ(r.exitCode, 2);
+  expectOneLine(r, "render: only one job can write its picture to stdout");
+}
+
 TEST_F(FilesCliTest, AFileSizeLimitIsAWriteErrorAndLeavesNothingBehind) {
   const std::string out = path("picture.png");
   { std::ofstream(out) << "the old picture"; }
