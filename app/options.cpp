@@ -1,6 +1,7 @@
 #include "app/options.hpp"
 
 #include "app/cli/args.hpp"
+#include "core/excerpt.hpp"
 
 #include <cmath>
 #include <vector>
@@ -31,12 +32,12 @@ std::optional<int> parseSide(const std::string& text) {
 
 core::Result<render::Size> parseSize(const std::string& text) {
   const auto x = text.find('x');
-  if (x == std::string::npos) return core::Error{"--size wants WxH, e.g. 1200x800, not '" + text + "'"};
+  if (x == std::string::npos) return core::Error{"--size wants WxH, e.g. 1200x800, not '" + core::excerpt(text) + "'"};
   const auto w = parseSide(text.substr(0, x));
   const auto h = parseSide(text.substr(x + 1));
   if (!w || !h) {
-    return core::Error{"--size wants WxH with whole numbers from 1 to " + std::to_string(kMaxSize) + ", not '" + text +
-                       "'"};
+    return core::Error{"--size wants WxH with whole numbers from 1 to " + std::to_string(kMaxSize) + ", not '" +
+                       core::excerpt(text) + "'"};
   }
   return render::Size{*w, *h};
 }
@@ -49,13 +50,14 @@ core::Result<core::WorldRect> parseView(const std::string& text) {
     const auto number =
         cli::parseNumber(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
     if (!number || std::abs(*number) > kMaxCoordinate)  // FORMAT.md "Numbers".
-      return core::Error{"--view wants four finite numbers x0,y0,x1,y1, not '" + text + "'"};
+      return core::Error{"--view wants four finite numbers x0,y0,x1,y1, not '" + core::excerpt(text) + "'"};
     v.push_back(*number);
     if (comma == std::string::npos) break;
     start = comma + 1;
   }
-  if (v.size() != 4) return core::Error{"--view wants four numbers x0,y0,x1,y1, not '" + text + "'"};
-  if (!(v[0] < v[2]) || !(v[1] < v[3])) return core::Error{"--view needs x0 < x1 and y0 < y1, not '" + text + "'"};
+  if (v.size() != 4) return core::Error{"--view wants four numbers x0,y0,x1,y1, not '" + core::excerpt(text) + "'"};
+  if (!(v[0] < v[2]) || !(v[1] < v[3]))
+    return core::Error{"--view needs x0 < x1 and y0 < y1, not '" + core::excerpt(text) + "'"};
   return core::WorldRect{v[0], v[1], v[2], v[3]};
 }
 
@@ -69,8 +71,10 @@ core::Result<EditorOptions> parseEditorOptions(std::span<const std::string> args
       continue;
     }
     if (optionsEnded || arg.size() < 2 || arg[0] != '-' || arg[1] != '-') {
-      if (!optionsEnded && arg.size() > 1 && arg[0] == '-') return usage("unknown option " + arg);
-      if (options.document) return usage("more than one document given ('" + *options.document + "', '" + arg + "')");
+      if (!optionsEnded && arg.size() > 1 && arg[0] == '-') return usage("unknown option " + core::excerpt(arg));
+      if (options.document)
+        return usage("more than one document given ('" + core::excerpt(*options.document) + "', '" +
+                     core::excerpt(arg) + "')");
       options.document = arg;  // "-" is standard input.
       continue;
     }
@@ -82,9 +86,9 @@ core::Result<EditorOptions> parseEditorOptions(std::span<const std::string> args
     }
     const bool takesValue = name == "--size" || name == "--view" || name == "--offscreen" || name == "--frames";
     const bool isFlag = name == "--presentation" || name == "--help";
-    if (!takesValue && !isFlag) return usage("unknown option " + name);
+    if (!takesValue && !isFlag) return usage("unknown option " + core::excerpt(name));
     if (isFlag) {
-      if (inlineValue) return usage(name + " takes no value");
+      if (inlineValue) return usage(core::excerpt(name) + " takes no value");
       if (name == "--help") options.help = true;
       if (name == "--presentation") options.presentation = true;
       continue;
@@ -93,7 +97,7 @@ core::Result<EditorOptions> parseEditorOptions(std::span<const std::string> args
     if (inlineValue) {
       value = *inlineValue;
     } else {
-      if (i + 1 >= args.size()) return usage(name + " needs a value");
+      if (i + 1 >= args.size()) return usage(core::excerpt(name) + " needs a value");
       value = args[++i];  // Taken as is, even when it begins with '-'.
     }
     if (name == "--size") {
@@ -109,7 +113,8 @@ core::Result<EditorOptions> parseEditorOptions(std::span<const std::string> args
       options.offscreenPng = value;
     } else if (name == "--frames") {
       const auto frames = parseSide(value);
-      if (!frames || *frames > 1000) return usage("--frames wants a whole number from 1 to 1000, not '" + value + "'");
+      if (!frames || *frames > 1000)
+        return usage("--frames wants a whole number from 1 to 1000, not '" + core::excerpt(value) + "'");
       options.offscreenFrames = *frames;
     }
   }

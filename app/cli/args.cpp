@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "core/excerpt.hpp"
+
 namespace continuum::cli {
 
 std::optional<std::string> ParsedArgs::value(const std::string& name) const {
@@ -35,7 +37,7 @@ core::Result<ParsedArgs> parseArgs(const std::vector<std::string>& args, const s
     // A one-letter option `-x` is accepted when the verb knows `x` (e.g. render's `-o OUT.png`).
     const bool shortForm = a.rfind("--", 0) != 0;
     if (shortForm && (a.size() != 2 || (!valued.count(a.substr(1)) && !switches.count(a.substr(1)))))
-      return core::Error{"unknown option " + a};
+      return core::Error{"unknown option " + core::excerpt(a)};
     std::string name = a.substr(shortForm ? 1 : 2);
     std::optional<std::string> inlineValue;
     if (auto eq = name.find('='); eq != std::string::npos) {
@@ -43,26 +45,46 @@ core::Result<ParsedArgs> parseArgs(const std::vector<std::string>& args, const s
       name = name.substr(0, eq);
     }
     if (valued.count(name)) {
-      if (!inlineValue && i + 1 == args.size()) return core::Error{"option " + a + " needs a value"};
+      if (!inlineValue && i + 1 == args.size()) return core::Error{"option " + core::excerpt(a) + " needs a value"};
       const std::string& v = inlineValue ? *inlineValue : args[++i];  // The value may begin with '-'.
       parsed.values[name] = v;
       parsed.everyValue.emplace_back(name, v);
     } else if (switches.count(name)) {
-      if (inlineValue) return core::Error{"option --" + name + " takes no value"};
+      if (inlineValue) return core::Error{"option --" + core::excerpt(name) + " takes no value"};
       parsed.flags.insert(name);
     } else {
-      return core::Error{"unknown option --" + name};
+      return core::Error{"unknown option --" + core::excerpt(name)};
     }
   }
   return parsed;
 }
 
 std::optional<double> parseNumber(const std::string& text) {
-  if (text.empty()) return std::nullopt;
+  // One grammar for every numeric option, JSON's: -?(digits[.digits]|.digits)([eE][+-]?digits)? — no
+  // spaces, no '+', no hexadecimal, no inf or nan (strtod alone takes all of those).
+  std::size_t i = 0;
+  auto digits = [&] {
+    const std::size_t from = i;
+    while (i < text.size() && text[i] >= '0' && text[i] <= '9') ++i;
+    return i > from;
+  };
+  if (i < text.size() && text[i] == '-') ++i;
+  const bool whole = digits();
+  bool fraction = false;
+  if (i < text.size() && text[i] == '.') {
+    ++i;
+    fraction = digits();
+  }
+  if (!whole && !fraction) return std::nullopt;
+  if (i < text.size() && (text[i] == 'e' || text[i] == 'E')) {
+    ++i;
+    if (i < text.size() && (text[i] == '+' || text[i] == '-')) ++i;
+    if (!digits()) return std::nullopt;
+  }
+  if (i != text.size()) return std::nullopt;
   errno = 0;
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(v)) return std::nullopt;
+  const double v = std::strtod(text.c_str(), nullptr);
+  if (errno == ERANGE || !std::isfinite(v)) return std::nullopt;
   return v;
 }
 

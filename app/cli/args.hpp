@@ -31,7 +31,9 @@ struct ParsedArgs {
 core::Result<ParsedArgs> parseArgs(const std::vector<std::string>& args, const std::set<std::string>& valued,
                                    const std::set<std::string>& switches);
 
-/// Parses a finite double (the whole string); none for anything else.
+/// Parses a finite double written as JSON writes numbers (the whole string: "-1.5", "2e-3", ".5" and "3."
+/// too); none for anything else, including spaces, "+1", hexadecimal, "inf", "nan" and underflow to 0 or
+/// overflow.
 std::optional<double> parseNumber(const std::string& text);
 
 /// Parses a size in bytes: a positive whole number, optionally followed by K, M or G (times 1024, 1024^2,

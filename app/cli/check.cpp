@@ -4,6 +4,7 @@
 
 #include "app/cli/args.hpp"
 #include "app/cli/verbs.hpp"
+#include "core/excerpt.hpp"
 #include "core/io/spline_io.hpp"
 
 namespace continuum::cli {
@@ -30,7 +31,7 @@ int runCheck(const std::vector<std::string>& args, std::istream& in, std::ostrea
   double tolerance = core::kDefaultJointTolerance;
   if (auto tol = parsed->value("tol")) {
     auto v = parseNumber(*tol);
-    if (!v || !(*v > 0.0)) return verb.fail("--tol needs a positive finite number, got '" + *tol + "'");
+    if (!v || !(*v > 0.0)) return verb.fail("--tol needs a positive finite number, got '" + core::excerpt(*tol) + "'");
     tolerance = *v;
   }
   auto text = verb.readOneInput(*parsed);

@@ -5,6 +5,7 @@
 
 #include "app/cli/args.hpp"
 #include "app/cli/verbs.hpp"
+#include "core/excerpt.hpp"
 #include "core/io/fit_io.hpp"
 
 namespace continuum::cli {
@@ -39,7 +40,7 @@ core::Result<core::FitSettings> resolveFitSettings(const ParsedArgs& args, const
   if (auto p = args.value("param")) {
     auto parsed = core::parseParameterization(*p);
     if (!parsed)
-      return core::Error{"unknown parameterization '" + *p +
+      return core::Error{"unknown parameterization '" + core::excerpt(*p) +
                          "' (known: uniform, chordal, centripetal, foley, affine, nielson)"};
     s.parameterization = *parsed;
     s.knots.reset();  // --param on the command line discards the file's knots.
@@ -50,7 +51,7 @@ core::Result<core::FitSettings> resolveFitSettings(const ParsedArgs& args, const
     for (int i = 0; i < 2; ++i) {
       auto parsed = core::parseEndCondition(names[i]);
       if (!parsed)
-        return core::Error{"unknown end condition '" + names[i] +
+        return core::Error{"unknown end condition '" + core::excerpt(names[i]) +
                            "' (known: natural, bessel, clamped, not-a-knot, quadratic)"};
       s.end[i] = *parsed;
     }

@@ -19,6 +19,7 @@
 #include "app/cli/verbs.hpp"
 #include "app/options.hpp"
 #include "app/scene_builder.hpp"
+#include "core/excerpt.hpp"
 #include "core/io/document_io.hpp"
 #include "render/context.hpp"
 #include "render/image.hpp"
@@ -87,12 +88,13 @@ core::Result<PictureSettings> pictureSettings(const cli::ParsedArgs& args) {
   if (auto w = args.value("stroke-width")) {
     auto v = cli::parseNumber(*w);
     if (!v || !(*v > 0) || *v > 1000)
-      return core::Error{"--stroke-width wants a width in pixels in (0, 1000], not '" + *w + "'"};
+      return core::Error{"--stroke-width wants a width in pixels in (0, 1000], not '" + core::excerpt(*w) + "'"};
     s.scene.strokeWidthPx = static_cast<float>(*v);
   }
   if (auto c = args.value("comb-scale")) {
     auto v = cli::parseNumber(*c);
-    if (!v || !(*v > 0)) return core::Error{"--comb-scale wants a positive number (world units^2), not '" + *c + "'"};
+    if (!v || !(*v > 0))
+      return core::Error{"--comb-scale wants a positive number (world units^2), not '" + core::excerpt(*c) + "'"};
     s.scene.combScale = *v;
   }
   if (auto sel = args.value("select")) {
@@ -100,15 +102,17 @@ core::Result<PictureSettings> pictureSettings(const cli::ParsedArgs& args) {
     for (std::string item; std::getline(items, item, ',');) {
       const auto id = parseKnotId(item);
       if (!id)
-        return core::Error{"--select wants knot ids (positive integers) separated by commas, not '" + *sel + "'"};
+        return core::Error{"--select wants knot ids (positive integers) separated by commas, not '" +
+                           core::excerpt(*sel) + "'"};
       s.scene.selected.insert(*id);
     }
     if (s.scene.selected.empty() || sel->back() == ',')
-      return core::Error{"--select wants knot ids (positive integers) separated by commas, not '" + *sel + "'"};
+      return core::Error{"--select wants knot ids (positive integers) separated by commas, not '" +
+                         core::excerpt(*sel) + "'"};
   }
   if (auto h = args.value("hover")) {
     const auto id = parseKnotId(*h);
-    if (!id) return core::Error{"--hover wants a knot id (a positive integer), not '" + *h + "'"};
+    if (!id) return core::Error{"--hover wants a knot id (a positive integer), not '" + core::excerpt(*h) + "'"};
     s.scene.hovered = *id;
   }
   if (auto text = args.value("view")) {
@@ -169,7 +173,7 @@ core::Result<std::vector<Job>> readJobList(const std::string& text, const cli::P
       job.settings = own.error();
     } else if (own->help || !own->positional.empty()) {
       job.settings = core::Error{"a job's options are render's options for one picture, not '" +
-                                 (own->help ? std::string("--help") : own->positional[0]) + "'"};
+                                 (own->help ? std::string("--help") : core::excerpt(own->positional[0])) + "'"};
     } else {
       job.settings = pictureSettings(withJobOptions(shared, *own));
     }
