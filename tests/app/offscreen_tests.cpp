@@ -6,7 +6,8 @@
 // and grid away from the curves.
 //
 // When no offscreen GL context can be made the program exits 77 (ctest: skipped) with the reason on
-// stderr, or fails when CI=true. Rendered PNGs are kept in CONTINUUM_GL_OUTPUT_DIR for a look.
+// stderr, or fails when CI=true (tests/support/skip_or_fail.hpp). Rendered PNGs are kept in CONTINUUM_APP_OUTPUT_DIR
+// for a look.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -30,6 +31,7 @@
 #include "render/image.hpp"
 #include "render/scene.hpp"
 #include "render/view.hpp"
+#include "skip_or_fail.hpp"
 
 namespace continuum {
 namespace {
@@ -38,8 +40,8 @@ using core::Vec2;
 using render::Image;
 using render::Rgb;
 
-const std::string kDataDir = CONTINUUM_GL_TEST_DATA_DIR;
-const std::string kOutputDir = CONTINUUM_GL_OUTPUT_DIR;
+const std::string kDataDir = CONTINUUM_APP_TEST_DATA_DIR;
+const std::string kOutputDir = CONTINUUM_APP_OUTPUT_DIR;
 const std::string kTwoCurves = kDataDir + "/two-curves.continuum.json";
 const std::string kExample = std::string(CONTINUUM_EXAMPLES_DIR) + "/lecture-continuity.continuum.json";
 
@@ -547,25 +549,14 @@ TEST(OffscreenEditorHighDpi, PixelRatioTwoDrawsCanvasAndPanelsAtDoubleResolution
       << describe(image.at(int(inside.x), int(inside.y)));
 }
 
-// Probes for an offscreen context before any test: none means skipped (exit 77), or failed under CI=true.
-bool offscreenContextAvailable() {
-  auto context = render::createOffscreenContext({16, 16});
-  if (context.ok()) return true;
-  const char* ci = std::getenv("CI");
-  const bool strict = ci != nullptr && std::string(ci) == "true";
-  std::cerr << (strict ? "FAILED" : "SKIPPED") << ": gl_offscreen_tests: " << context.error().message
-            << (strict ? " (CI=true: GL tests must run)" : " (set CI=true to make this a failure)") << "\n";
-  return false;
-}
-
 }  // namespace
 }  // namespace continuum
 
+// Probes for an offscreen context before any test: none means skipped (exit 77), or failed under CI=true.
 int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
-  if (!continuum::offscreenContextAvailable()) {
-    const char* ci = std::getenv("CI");
-    return ci != nullptr && std::string(ci) == "true" ? 1 : 77;
-  }
+  auto context = continuum::render::createOffscreenContext({16, 16});
+  if (!context.ok()) return continuum::test::skipOrFail("app_offscreen_tests", context.error().message);
+  context.value().reset();
   return RUN_ALL_TESTS();
 }

@@ -16,10 +16,8 @@ add_executable(image_tests
   image_tests_main.cpp
   image_support.cpp
   analytic_tests.cpp
-  golden_tests.cpp
-  ${PROJECT_SOURCE_DIR}/tests/cli/run_process.cpp)
-target_include_directories(image_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/cli)
-target_link_libraries(image_tests PRIVATE continuum_render nlohmann_json::nlohmann_json GTest::gtest
+  golden_tests.cpp)
+target_link_libraries(image_tests PRIVATE continuum_render continuum_test_support nlohmann_json::nlohmann_json
                                           PkgConfig::CONTINUUM_IMAGE_STB continuum_warnings)
 target_compile_definitions(image_tests PRIVATE
   CONTINUUM_EXE="$<TARGET_FILE:continuum>"
@@ -29,5 +27,4 @@ target_compile_definitions(image_tests PRIVATE
   CONTINUUM_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/assets/examples")
 add_dependencies(image_tests continuum)
 
-add_test(NAME image COMMAND image_tests)
-set_tests_properties(image PROPERTIES LABELS "render;gl" SKIP_RETURN_CODE 77 TIMEOUT 120)
+continuum_test(image LABELS render gl COMMAND image_tests)

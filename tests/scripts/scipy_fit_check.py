@@ -6,10 +6,10 @@ and 3D, the Bezier points of `fit` must equal those derived from scipy's spline:
 b_{3i+1} = k_i + Delta_i/3 x'(t_i), b_{3i+2} = k_{i+1} - Delta_i/3 x'(t_{i+1}), to 1e-12 x extent of the control
 polygon (or the row-equilibrated system's condition number x 1e-16 where larger). Knots are given explicitly so both use the same t.
 
-Usage: scipy_fit_check.py CONTINUUM_EXE. Exit 0 pass, 1 fail, 77 skip (scipy missing, not under CI=true).
+Usage: scipy_fit_check.py CONTINUUM_EXE. Exit 0 pass, 1 fail, 77 cannot run (scipy missing); ctest runs it
+through tests/scripts/skip_or_fail.sh, which makes 77 a failure under CI=true.
 """
 import json
-import os
 import subprocess
 import sys
 
@@ -17,10 +17,7 @@ try:
     import numpy as np
     from scipy.interpolate import CubicSpline
 except ImportError as e:  # pragma: no cover
-    if os.environ.get("CI") == "true":
-        print(f"scipy_fit_check: scipy is required under CI=true: {e}", file=sys.stderr)
-        sys.exit(1)
-    print(f"scipy_fit_check: SKIPPED, scipy not available ({e})", file=sys.stderr)
+    print(f"scipy_fit_check: scipy is not installed (Debian: python3-scipy): {e}", file=sys.stderr)
     sys.exit(77)
 
 exe = sys.argv[1]

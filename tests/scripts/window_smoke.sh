@@ -3,8 +3,8 @@
 # takes a screenshot (kept as OUT_DIR/window_smoke.png), checks that the curves' colours are on it, then
 # sends Ctrl+Q and expects the editor to exit 0 within a few seconds.
 #   window_smoke.sh CONTINUUM_EXE DOC OUT_DIR
-# Missing Xvfb, xdotool, ImageMagick or PIL, or no GL context under Xvfb: skipped (exit 77, reason on
-# stderr), or failed when CI=true.
+# Missing Xvfb, xdotool, ImageMagick or PIL, or no GL context under Xvfb: exit 77 with the reason on stderr;
+# ctest runs this through skip_or_fail.sh, which makes that a skip, or a failure under CI=true.
 set -u
 
 if [ "${1:-}" = "--inner" ]; then
@@ -89,19 +89,15 @@ doc=${2:?usage: window_smoke.sh CONTINUUM_EXE DOC OUT_DIR}
 out=${3:?usage: window_smoke.sh CONTINUUM_EXE DOC OUT_DIR}
 mkdir -p "$out"
 
-skip() {
-  if [ "${CI:-}" = "true" ]; then
-    echo "FAILED: window_smoke: $1 (CI=true: GL tests must run)" >&2
-    exit 1
-  fi
-  echo "SKIPPED: window_smoke: $1 (set CI=true to make this a failure)" >&2
+cannot_run() {
+  echo "window_smoke: $1" >&2
   exit 77
 }
 
 for tool in xvfb-run xdotool import; do
-  command -v "$tool" >/dev/null 2>&1 || skip "$tool is not installed (Debian: xvfb xauth xdotool imagemagick)"
+  command -v "$tool" >/dev/null 2>&1 || cannot_run "$tool is not installed (Debian: xvfb xauth xdotool imagemagick)"
 done
-/usr/bin/python3 -c 'import PIL' 2>/dev/null || skip "python3-pil is not installed"
+/usr/bin/python3 -c 'import PIL' 2>/dev/null || cannot_run "python3-pil is not installed"
 
 xvfb-run -a -s "-screen 0 1600x1000x24" bash "$0" --inner "$exe" "$doc" "$out"
 code=$?
@@ -109,7 +105,7 @@ code=$?
 # xvfb-run's own failure (Xvfb did not start).
 case $code in
   0) exit 0 ;;
-  3) skip "the editor could not open a window with a GL 3.3 context under Xvfb (see $out/window_smoke.log)" ;;
+  3) cannot_run "the editor could not open a window with a GL 3.3 context under Xvfb (see $out/window_smoke.log)" ;;
   4) exit 1 ;;
-  *) skip "Xvfb did not start (xvfb-run exited $code)" ;;
+  *) cannot_run "Xvfb did not start (xvfb-run exited $code)" ;;
 esac
