@@ -1,7 +1,8 @@
 // Golden images of typical scenes (tests/data/golden/*.png, described in its README.md), compared per
-// channel with Magnum-style (max, mean) thresholds. On a failure the actual picture and a diff are saved under
-// the build tree's output dir, and the message gives the bounding box of the differing pixels and the max
-// and mean per channel. CONTINUUM_UPDATE_GOLDENS=1 rewrites the goldens from the actual pictures instead.
+// channel with Magnum-style (max, mean) thresholds. On a failure the expected and actual pictures, a diff and
+// the three side by side are saved under the build tree's output dir, their paths printed, and the message
+// gives the bounding box of the differing pixels and the max and mean per channel. CONTINUUM_UPDATE_GOLDENS=1
+// rewrites the goldens from the actual pictures instead (the one switch; tests/data/golden/README.md).
 //
 // The thresholds are checked for teeth here too: a scene moved by 2 px and a knot glyph in another mode's
 // colour must fail them, and a scene moved by 1/16 px must pass.
@@ -10,6 +11,7 @@
 #include <algorithm>
 #include <array>
 #include <charconv>
+#include <cstdint>
 #include <cstdlib>
 #include <iostream>
 #include <sstream>
@@ -114,6 +116,30 @@ Image diffImage(const Image& actual, const Image& expected) {
   return diff;
 }
 
+// Expected | actual | diff in one picture, separated by 8 px grey gutters, for one look at a failure.
+Image sideBySide(const Image& expected, const Image& actual, const Image& diff) {
+  constexpr int kGutter = 8;
+  constexpr std::uint8_t kGutterGrey = 128;
+  const Image* parts[] = {&expected, &actual, &diff};
+  Image out{0, 0, {}};
+  for (const Image* part : parts) {
+    out.width += part->width;
+    out.height = std::max(out.height, part->height);
+  }
+  out.width += 2 * kGutter;
+  out.rgb.assign(static_cast<std::size_t>(out.width) * out.height * 3, kGutterGrey);
+  int x0 = 0;
+  for (const Image* part : parts) {
+    for (int y = 0; y < part->height; ++y) {
+      const std::size_t from = static_cast<std::size_t>(y) * part->width * 3;
+      const std::size_t to = (static_cast<std::size_t>(y) * out.width + x0) * 3;
+      std::copy_n(part->rgb.begin() + from, part->width * 3, out.rgb.begin() + to);
+    }
+    x0 += part->width + kGutter;
+  }
+  return out;
+}
+
 bool updatingGoldens() {
   const char* v = std::getenv("CONTINUUM_UPDATE_GOLDENS");
   return v != nullptr && std::string(v) == "1";
@@ -163,19 +189,26 @@ void expectMatchesGolden(const Scene& scene) {
   const auto expected = render::readPng(golden);
   ASSERT_TRUE(expected.ok()) << "no golden " << golden << " (" << expected.error().message
                              << "); the actual picture is " << run.path
-                             << "; to accept it: CONTINUUM_UPDATE_GOLDENS=1 ctest -R image";
+                             << "; to accept it: CONTINUUM_UPDATE_GOLDENS=1 ctest -R '^image$'";
   const Delta d = compare(*run.image, *expected);
   std::cout << "[golden] " << scene.name << ": " << d.str() << "\n";
   if (d.withinThresholds()) return;
-  const std::string actualPath = outputDir() + "/" + scene.name + ".actual.png";
-  const std::string diffPath = outputDir() + "/" + scene.name + ".diff.png";
+  // The expected picture is written too, so that the three lie next to each other in the build tree.
+  const std::string base = outputDir() + "/" + scene.name;
+  const std::string expectedPath = base + ".expected.png", actualPath = base + ".actual.png";
+  const std::string diffPath = base + ".diff.png", sideBySidePath = base + ".side-by-side.png";
+  EXPECT_TRUE(render::writePng(*expected, expectedPath).ok());
   EXPECT_TRUE(render::writePng(*run.image, actualPath).ok());
+  std::string pictures = "\n  expected: " + expectedPath + "\n  actual:   " + actualPath;
   if (!d.sizeMismatch) {
-    EXPECT_TRUE(render::writePng(diffImage(*run.image, *expected), diffPath).ok());
+    const Image diff = diffImage(*run.image, *expected);
+    EXPECT_TRUE(render::writePng(diff, diffPath).ok());
+    EXPECT_TRUE(render::writePng(sideBySide(*expected, *run.image, diff), sideBySidePath).ok());
+    pictures += "\n  diff:     " + diffPath + "\n  expected | actual | diff: " + sideBySidePath;
   }
-  ADD_FAILURE() << scene.name << " differs from " << golden << ": " << d.str() << "\n  actual: " << actualPath
-                << (d.sizeMismatch ? "" : "\n  diff:   " + diffPath) << "\n  command: " << run.command
-                << "\n  if the change is intended: CONTINUUM_UPDATE_GOLDENS=1 ctest -R image";
+  ADD_FAILURE() << scene.name << " differs from " << golden << ": " << d.str() << pictures
+                << "\n  command: " << run.command
+                << "\n  if the change is intended: CONTINUUM_UPDATE_GOLDENS=1 ctest -R '^image$'";
 }
 
 // One knot of each mode (C0 square, G1 diamond, C1 circle, G2 triangle, C2 ring), flags only: the curve
@@ -207,6 +240,12 @@ TEST(RenderGolden, SelectionAndHover) {
 TEST(RenderGolden, Grid) {
   expectMatchesGolden(
       {"grid", dataDir() + "/parabola.json", {"--grid", "--size", "480x320", "--view", "-1.5,-0.5,1.5,1.5"}});
+}
+
+// Strokes of widths 0.5 to 24 px in the document's two colours (editor style honours each curve's width):
+// anti-aliasing of hairlines, round caps and the outline of thick strokes along an S-bend.
+TEST(RenderGolden, StrokeWidths) {
+  expectMatchesGolden({"strokes", dataDir() + "/strokes.continuum.json", {"--editor-style", "--size", "480x360"}});
 }
 
 // The thresholds have teeth: the legend moved by 2 px, or with its G1 glyph in C2's colour, fails them; moved
