@@ -4,8 +4,7 @@
 // states are distinct; comb teeth, the grid and the canvas clip land where the View says; a 10^4-segment
 // spline with its comb and 10^4 glyphs takes a handful of draw calls; programs loaded from the program cache,
 // a warmed-up renderer, a frame prepared on another thread and the OSMesa buffer read directly give the same
-// pixels. Typical scenes are saved as
-// PNGs in CONTINUUM_RENDER_OUTPUT_DIR for a look.
+// pixels. (Typical scenes are goldens of `continuum render`: tests/image/golden_tests.cpp.)
 //
 // These suites are named Gl*. Without an offscreen context each skips and the program exits 77 (ctest:
 // skipped), with the reason on stderr; under CI=true they fail instead.
@@ -31,6 +30,7 @@
 #include "render/frame.hpp"
 #include "render/image.hpp"
 #include "render/renderer.hpp"
+#include "skip_or_fail.hpp"
 #include "test_scenes.hpp"
 
 namespace continuum::render {
@@ -43,11 +43,6 @@ const std::string kOutputDir = CONTINUUM_RENDER_OUTPUT_DIR;
 
 bool gContextMissing = false;
 std::string gContextError;
-
-bool underCi() {
-  const char* ci = std::getenv("CI");
-  return ci != nullptr && std::string(ci) == "true";
-}
 
 int channelDelta(Rgb a, Rgb b) {
   int d = 0;
@@ -123,13 +118,12 @@ class GlTest : public ::testing::Test {
   std::unique_ptr<Renderer> renderer_;
 };
 
-#define REQUIRE_GL(size)                                                                                 \
-  do {                                                                                                   \
-    if (!open(size)) {                                                                                   \
-      if (gContextMissing && underCi()) FAIL() << "no offscreen GL context under CI: " << gContextError; \
-      if (gContextMissing) GTEST_SKIP() << "no offscreen GL context: " << gContextError;                 \
-      FAIL();                                                                                            \
-    }                                                                                                    \
+#define REQUIRE_GL(size)                                                                        \
+  do {                                                                                          \
+    if (!open(size)) {                                                                          \
+      if (gContextMissing) CONTINUUM_SKIP_OR_FAIL("no offscreen GL context: " + gContextError); \
+      FAIL();                                                                                   \
+    }                                                                                           \
   } while (false)
 
 // ---- The stroke contract ----
@@ -843,113 +837,14 @@ TEST_F(GlTest, TheOffscreenBufferHoldsThePresentedFrame) {
   ASSERT_TRUE(context_->makeCurrent().ok());  // The fixture's renderer is destroyed on its own context.
 }
 
-TEST_F(GlTest, TypicalScenesAreSaved) {
-  const Size size{900, 560};
-  REQUIRE_GL(size);
-  const View view = makeView(size, {0.0, 0.3}, 100.0);
-  // A curve through six knots with handles; knots 1..5 in the five modes, knot 2 selected, knot 4 hovered.
-  const std::vector<Vec2> knots{{-3.6, -0.6}, {-2.2, 1.2}, {-0.8, -0.2}, {0.6, 1.4}, {2.0, 0.0}, {3.6, 1.0}};
-  const std::vector<Vec2> tangents{{1.0, 1.5}, {1.2, 0.0}, {1.0, -0.4}, {1.3, 0.2}, {0.6, -1.0}, {1.0, 0.8}};
-  std::vector<Vec2> bezier;
-  for (std::size_t i = 0; i + 1 < knots.size(); ++i) {
-    // Knot 1 is a corner (C⁰): its outgoing handle leaves at an angle.
-    bezier.push_back(knots[i]);
-    bezier.push_back(knots[i] + 0.45 * (i == 1 ? Vec2{0.6, -1.2} : tangents[i]));
-    bezier.push_back(knots[i + 1] - 0.45 * tangents[i + 1]);
-  }
-  bezier.push_back(knots.back());
-  Scene scene;
-  scene.grid.on = true;
-  for (std::size_t i = 0; i + 1 < bezier.size(); i += 3) {  // Handle lines.
-    Polyline handles;
-    handles.points = {bezier[i], bezier[i + 1]};
-    handles.colour = rgb(120, 128, 140);
-    scene.polylines.push_back(handles);
-    handles.points = {bezier[i + 2], bezier[i + 3]};
-    scene.polylines.push_back(handles);
-  }
-  CurveStroke curve;
-  curve.bezier = bezier;
-  curve.widthPx = 2.5f;
-  scene.curves.push_back(curve);
-  for (std::size_t i = 0; i + 1 < bezier.size(); i += 3) {
-    for (std::size_t h : {i + 1, i + 2}) {
-      Glyph dot;
-      dot.position = bezier[h];
-      dot.shape = GlyphShape::HandleDot;
-      dot.sizePx = 6.0f;
-      dot.outline = rgb(90, 98, 110);
-      scene.glyphs.push_back(dot);
-    }
-  }
-  const int modeOfKnot[] = {2, 0, 1, 2, 3, 4};
-  for (std::size_t i = 0; i < knots.size(); ++i) {
-    Glyph g;
-    g.position = knots[i];
-    g.shape = kModes[modeOfKnot[i]].shape;
-    g.fill = kModes[modeOfKnot[i]].fill;
-    g.sizePx = 11.0f;
-    g.selected = i == 2;
-    g.hovered = i == 4;
-    scene.glyphs.push_back(g);
-  }
-  // The legend: the five modes in a row at the bottom left, then a handle dot.
-  for (int m = 0; m < 6; ++m) {
-    Glyph g;
-    g.position = view.toWorld({30.0 + 28.0 * m, size.height - 24.0});
-    g.shape = m < 5 ? kModes[m].shape : GlyphShape::HandleDot;
-    g.fill = m < 5 ? kModes[m].fill : rgb(255, 255, 255);
-    g.sizePx = m < 5 ? 11.0f : 6.0f;
-    scene.glyphs.push_back(g);
-  }
-  const Image legend = render(scene, view);
-  save(legend, "scene_legend.png");
-  save(magnify(legend, 10, 516, 170, 40, 6), "scene_legend_glyphs_x6.png");
-  save(magnify(legend, 330, 290, 80, 60, 6), "scene_legend_selected_x6.png");
-
-  // The same curve with its comb, envelope and joint ticks.
-  core::BezierSpline2 spline;
-  for (std::size_t i = 0; i + 3 < bezier.size(); i += 3) {
-    spline.segments.push_back(core::Bezier2{{bezier[i], bezier[i + 1], bezier[i + 2], bezier[i + 3]}});
-  }
-  for (std::size_t i = 0; i <= spline.segments.size(); ++i) spline.knots.push_back(static_cast<double>(i));
-  Scene comb = testing::combScene(spline);
-  comb.grid.on = true;
-  save(render(comb, view), "scene_comb.png");
-
-  // Thin and thick strokes: widths 0.5 ... 24 as concentric circles and waves.
-  Scene strokes;
-  const double widths[] = {0.5, 1.0, 1.5, 2.0, 3.5, 5.5, 12.0, 24.0};
-  for (int i = 0; i < 8; ++i) {
-    CurveStroke c;
-    c.bezier = testing::circleBezier({-2.5, 0.3}, 0.3 + 0.22 * i);
-    c.closed = true;
-    c.widthPx = static_cast<float>(widths[i]);
-    c.colour = i % 2 == 0 ? kInk : rgb(213, 94, 0);
-    strokes.curves.push_back(c);
-    CurveStroke w;
-    w.bezier = testing::flatBezier(testing::waveSpline(6));
-    for (Vec2& p : w.bezier) p = Vec2{1.5 + 0.18 * p.x, 2.0 - 0.55 * i + 0.08 * p.y};
-    w.widthPx = static_cast<float>(widths[i]);
-    w.colour = c.colour;
-    strokes.curves.push_back(w);
-  }
-  const Image strokeImage = render(strokes, view);
-  save(strokeImage, "scene_strokes.png");
-  save(magnify(strokeImage, 460, 70, 90, 70, 6), "scene_strokes_thin_x6.png");
-}
-
 }  // namespace
 }  // namespace continuum::render
 
 int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
   const int result = RUN_ALL_TESTS();
-  if (continuum::render::gContextMissing) {
-    const bool ci = continuum::render::underCi();
-    std::cerr << "render_tests: " << (ci ? "FAILED (CI=true)" : "SKIPPED")
-              << " the pixel tests: no offscreen OpenGL context (" << continuum::render::gContextError << ")\n";
-    return ci ? 1 : 77;
-  }
+  if (continuum::render::gContextMissing)
+    return continuum::test::skipOrFail(
+        "render_tests", "the pixel tests: no offscreen OpenGL context (" + continuum::render::gContextError + ")");
   return result;
 }
