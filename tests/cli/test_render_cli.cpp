@@ -88,12 +88,12 @@ class RenderJobsTest : public ::testing::Test {
 TEST_F(RenderJobsTest, CommandLinePairsGiveWhatSeparateRendersGive) {
   const std::vector<std::string> shared{"--size", "300x200", "--knots"};
   const std::string a = alone(data("image/parabola.json"), shared, "a-alone.png");
-  const std::string b = alone(data("gl/two-curves.continuum.json"), shared, "b-alone.png");
+  const std::string b = alone(data("app/two-curves.continuum.json"), shared, "b-alone.png");
   ASSERT_EQ(pngSize(a), std::make_pair(300u, 200u));
   ASSERT_NE(a, b);  // Two different pictures: equality below is not that of two blank ones.
 
   const ProcessResult r =
-      render({data("image/parabola.json"), "-o", path("a.png"), data("gl/two-curves.continuum.json"), "--output",
+      render({data("image/parabola.json"), "-o", path("a.png"), data("app/two-curves.continuum.json"), "--output",
               path("b.png"), "--size", "300x200", "--knots"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_EQ(r.out, "");
@@ -105,7 +105,7 @@ TEST_F(RenderJobsTest, CommandLinePairsGiveWhatSeparateRendersGive) {
 TEST_F(RenderJobsTest, JobListOptionsOverrideTheSharedOnesPerJob) {
   // Job 2 has a size and a layer of its own; jobs 1 and 3 take the shared ones. Pictures of different sizes
   // go through one context, so job 3 comes after a resize and must still equal its separate render.
-  const std::string input = data("gl/two-curves.continuum.json");
+  const std::string input = data("app/two-curves.continuum.json");
   writeText("jobs.txt", input + "\t" + path("1.png") + "\n" +                               //
                             "\n" +                                                          // blank: skipped
                             input + "\t" + path("2.png") + "\t--size 160x90  --comb\r\n" +  // CRLF tolerated

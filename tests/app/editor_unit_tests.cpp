@@ -1,0 +1,163 @@
+// The editor's pure pieces, without a GL context: the command line, the layout, the canvas's palette and
+// scene. (The View is tested with the renderer, tests/render/view_tests.cpp; the executable's exits that never
+// open a display with the other verbs, tests/cli/test_editor_cli.cpp.)
+#include <cstddef>
+#include <iterator>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "app/options.hpp"
+#include "app/scene_builder.hpp"
+#include "app/ui_style.hpp"
+#include "render/view.hpp"
+
+namespace continuum {
+namespace {
+
+using core::Vec2;
+using render::ScreenRect;
+
+// ---- Command line ----
+
+core::Result<app::EditorOptions> parse(std::vector<std::string> args) {
+  return app::parseEditorOptions(args);
+}
+
+TEST(EditorOptions, Defaults) {
+  auto o = parse({});
+  ASSERT_TRUE(o.ok());
+  EXPECT_FALSE(o->document);
+  EXPECT_EQ(o->size, (render::Size{1200, 800}));
+  EXPECT_FALSE(o->view);
+  EXPECT_FALSE(o->presentation);
+  EXPECT_FALSE(o->offscreenPng);
+}
+
+TEST(EditorOptions, ValuesMayBeginWithAMinusAndUseEquals) {
+  auto o = parse({"doc.json", "--view", "-1.5,-1,1.5,1", "--size=640x480", "--presentation"});
+  ASSERT_TRUE(o.ok()) << o.error().message;
+  EXPECT_EQ(*o->document, "doc.json");
+  EXPECT_EQ(*o->view, (core::WorldRect{-1.5, -1.0, 1.5, 1.0}));
+  EXPECT_EQ(o->size, (render::Size{640, 480}));
+  EXPECT_TRUE(o->presentation);
+  auto e = parse({"--view=-2,-1e-3,2e0,1", "--offscreen", "-out.png"});
+  ASSERT_TRUE(e.ok()) << e.error().message;
+  EXPECT_EQ(*e->view, (core::WorldRect{-2.0, -1e-3, 2.0, 1.0}));
+  EXPECT_EQ(*e->offscreenPng, "-out.png");
+}
+
+TEST(EditorOptions, DashIsStandardInputAndDoubleDashEndsOptions) {
+  auto o = parse({"-"});
+  ASSERT_TRUE(o.ok());
+  EXPECT_EQ(*o->document, "-");
+  auto d = parse({"--size", "10x10", "--", "--size"});
+  ASSERT_TRUE(d.ok()) << d.error().message;
+  EXPECT_EQ(*d->document, "--size");
+  EXPECT_EQ(d->size, (render::Size{10, 10}));
+}
+
+TEST(EditorOptions, UsageErrorsNameTheProblem) {
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"--bogus"}, "unknown option --bogus"},
+      {{"-x"}, "unknown option -x"},
+      {{"--size"}, "--size needs a value"},
+      {{"--size", "800"}, "--size wants WxH"},
+      {{"--size", "0x600"}, "--size wants WxH"},
+      {{"--size", "800x-6"}, "--size wants WxH"},
+      {{"--view", "1,2,3"}, "--view wants four"},
+      {{"--view", "0,0,1,nan"}, "--view wants four finite numbers"},
+      {{"--view", "0,0,1e16,1"}, "--view wants four finite numbers"},
+      {{"--view", "1,0,0,1"}, "x0 < x1 and y0 < y1"},
+      {{"--presentation=yes"}, "--presentation takes no value"},
+      {{"a.json", "b.json"}, "more than one document"},
+  };
+  for (const auto& [args, expected] : cases) {
+    auto o = parse(args);
+    ASSERT_FALSE(o.ok()) << args.front();
+    EXPECT_EQ(o.error().message.rfind("continuum: ", 0), 0u) << o.error().message;
+    EXPECT_NE(o.error().message.find(expected), std::string::npos) << o.error().message;
+  }
+}
+
+// ---- Layout ----
+
+TEST(Layout, PanelsOnTheRightAndBottomCanvasTheRest) {
+  const app::UiMetrics m{1.0f};
+  const app::Layout l = app::computeLayout(1200, 800, false, m);
+  EXPECT_EQ(l.canvas, (ScreenRect{0, 0, 1200 - app::kBasePanelWidth, 800 - app::kBaseStatusBarHeight}));
+  EXPECT_EQ(l.panel.x, l.canvas.width);
+  EXPECT_EQ(l.panel.x + l.panel.width, 1200.0);
+  EXPECT_EQ(l.statusBar.y, l.canvas.height);
+  EXPECT_EQ(l.statusBar.y + l.statusBar.height, 800.0);
+  const app::Layout p = app::computeLayout(1200, 800, true, m);
+  EXPECT_EQ(p.canvas, (ScreenRect{0, 0, 1200, 800}));
+  EXPECT_EQ(p.panel.width, 0.0);
+  // A small window keeps at least about half of it for the canvas.
+  const app::Layout small = app::computeLayout(400, 300, false, app::UiMetrics{2.0f});
+  EXPECT_GE(small.canvas.width, 0.5 * 400);
+}
+
+// ---- The canvas's palette and scene (app/scene_builder.hpp), which the legend shares ----
+
+TEST(Palette, EveryKnotModeHasItsOwnShapeAndColour) {
+  constexpr core::KnotMode kModes[] = {core::KnotMode::C0, core::KnotMode::G1, core::KnotMode::C1, core::KnotMode::G2,
+                                       core::KnotMode::C2};
+  for (std::size_t i = 0; i < std::size(kModes); ++i) {
+    const app::ModeStyle a = app::modeStyle(kModes[i]);
+    EXPECT_NE(a.shape, render::GlyphShape::HandleDot) << a.label;
+    EXPECT_EQ(std::string(a.label).rfind(a.symbol, 0), 0u) << "the label begins with the symbol: " << a.label;
+    for (std::size_t j = i + 1; j < std::size(kModes); ++j) {
+      const app::ModeStyle b = app::modeStyle(kModes[j]);
+      EXPECT_NE(a.shape, b.shape) << a.label << " / " << b.label;
+      EXPECT_FALSE(a.fill == b.fill) << a.label << " / " << b.label;
+    }
+  }
+}
+
+TEST(EditorScene, KnotGlyphsUseThePaletteAndGrowWithTheUiScale) {
+  core::Document d;
+  core::Curve c;
+  c.id = 1;
+  c.style.color = "#1f3a93";
+  c.style.width = 3.0;
+  for (int i = 0; i < 3; ++i) {
+    core::Knot k;
+    k.id = 10 + i;
+    k.t = double(i);
+    k.p = Vec2{double(i), 0.0};
+    k.in = k.p - Vec2{0.25, 0.0};
+    k.out = k.p + Vec2{0.25, 0.0};
+    k.mode = i == 1 ? core::KnotMode::G1 : core::KnotMode::C0;
+    c.knots.push_back(k);
+  }
+  d.curves.push_back(c);
+  app::SceneOptions o;
+  o.editorStyle = true;
+  const render::Scene at1 = app::buildScene(d, o);
+  o.glyphScale = 2.0f;
+  const render::Scene at2 = app::buildScene(d, o);
+  EXPECT_TRUE(at1.grid.on);
+  ASSERT_EQ(at1.curves.size(), 1u);
+  EXPECT_EQ(at1.curves[0].colour, render::parseHexColour("#1f3a93"));
+  EXPECT_EQ(at2.curves[0].widthPx, at1.curves[0].widthPx) << "stroke widths are the document's, not scaled";
+  ASSERT_EQ(at1.glyphs.size(), at2.glyphs.size());
+  int knots = 0;
+  for (std::size_t i = 0; i < at1.glyphs.size(); ++i) {
+    const render::Glyph& g = at1.glyphs[i];
+    EXPECT_EQ(at2.glyphs[i].sizePx, 2.0f * g.sizePx);
+    if (g.shape == render::GlyphShape::HandleDot) continue;
+    ++knots;
+    const core::KnotMode mode = g.position.x == 1.0 ? core::KnotMode::G1 : core::KnotMode::C0;
+    EXPECT_EQ(g.shape, app::modeStyle(mode).shape);
+    EXPECT_EQ(g.fill, app::modeStyle(mode).fill);
+    EXPECT_EQ(g.outline, app::kKnotGlyphOutline);
+    EXPECT_EQ(g.sizePx, app::kKnotGlyphSizePx);
+  }
+  EXPECT_EQ(knots, 3);
+}
+
+}  // namespace
+}  // namespace continuum
