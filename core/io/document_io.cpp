@@ -16,7 +16,6 @@
 #include "core/io/file.hpp"
 #include "core/io/fit_io.hpp"
 #include "core/io/json_util.hpp"
-#include "core/io/plain_spline.hpp"
 #include "core/tolerances.hpp"
 
 namespace continuum::core {
@@ -671,9 +670,6 @@ OpenedInput imported(Document d, InputKind kind) {
 }  // namespace
 
 Result<OpenedInput> openInput(std::string_view text) {
-  // A spline in the plain shape `fit` writes is read without building a JSON tree.
-  if (auto plain = readPlainSpline(text))
-    return guarded([&] { return imported(splineAsDocument(std::move(*plain)), InputKind::Spline); });
   auto root = parseJson(text);
   if (!root) return root.error();
   const InputKind kind = kindOf(*root);

@@ -6,7 +6,6 @@
 #include <nlohmann/json.hpp>
 
 #include "core/io/json_util.hpp"
-#include "core/io/plain_spline.hpp"
 
 namespace continuum::core {
 
@@ -176,7 +175,6 @@ Result<AnySpline> splineFromJson(const json& root) {
 }  // namespace io_detail
 
 Result<AnySpline> parseSpline(std::string_view text) {
-  if (auto plain = readPlainSpline(text)) return std::move(*plain);
   auto root = parseJson(text);
   if (!root) return root.error();
   return splineFromJson(*root);
