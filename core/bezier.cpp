@@ -49,24 +49,30 @@ double adaptiveLength(const Bezier<D>& h, double a, double b, double whole, doub
 
 /// Splits scalar Bernstein coefficients at u = 1/2 (de Casteljau).
 void splitHalf(const std::vector<double>& c, std::vector<double>& left, std::vector<double>& right) {
-  const size_t n = c.size();
-  std::vector<double> w(c);
-  left.resize(n);
-  right.resize(n);
-  left[0] = w[0];
-  right[n - 1] = w[n - 1];
-  for (size_t r = 1; r < n; ++r) {
-    for (size_t j = 0; j + r < n; ++j) w[j] = 0.5 * (w[j] + w[j + 1]);
-    left[r] = w[0];
-    right[n - 1 - r] = w[n - 1 - r];
-  }
+  std::vector<double> w(c.size());
+  left.resize(c.size());
+  right.resize(c.size());
+  casteljauSplit(std::span<const double>(c), 0.5, std::span<double>(w), std::span<double>(left),
+                 std::span<double>(right));
 }
 
 double evaluateCoefficients(const std::vector<double>& c, double u) {
   std::vector<double> w(c);
-  for (size_t r = 1; r < w.size(); ++r)
-    for (size_t j = 0; j + r < w.size(); ++j) w[j] = (1.0 - u) * w[j] + u * w[j + 1];
-  return w[0];
+  return casteljauInPlace(std::span<double>(w), u);
+}
+
+/// The coefficients (points or scalars) raised to degree `degree` >= c.size() - 1, one elevation at a time.
+template <class T>
+std::vector<T> elevatedTo(const std::vector<T>& c, int degree) {
+  assert(degree + 1 >= static_cast<int>(c.size()));
+  std::vector<T> e = c;
+  std::vector<T> next;
+  while (static_cast<int>(e.size()) < degree + 1) {
+    next.resize(e.size() + 1);
+    elevateOnce(std::span<const T>(e), std::span<T>(next));
+    std::swap(e, next);
+  }
+  return e;
 }
 
 int signOf(double v, double zero) {
@@ -150,21 +156,19 @@ Vec<D> evaluate(const Bezier<D>& b, double u) {
   if (n <= kStackPoints) {
     StackPoints<D> w;
     std::copy(b.p.begin(), b.p.end(), w.begin());
-    return casteljauInPlace(w, n, u);
+    return casteljauInPlace(std::span<Vec<D>>(w).first(n), u);
   }
   std::vector<Vec<D>> w(b.p);
-  for (size_t r = 1; r < n; ++r)
-    for (size_t j = 0; j + r < n; ++j) w[j] = (1.0 - u) * w[j] + u * w[j + 1];
-  return w[0];
+  return casteljauInPlace(std::span<Vec<D>>(w), u);
 }
 
 template <int D>
 Bezier<D> hodograph(const Bezier<D>& b) {
   const int d = b.degree();
   if (d <= 0) return Bezier<D>{{Vec<D>(0.0)}};
-  Bezier<D> h;
-  h.p.resize(d);
-  for (int j = 0; j < d; ++j) h.p[j] = static_cast<double>(d) * (b.p[j + 1] - b.p[j]);
+  Bezier<D> h = b;
+  hodographInPlace(std::span<Vec<D>>(h.p));
+  h.p.pop_back();
   return h;
 }
 
@@ -179,11 +183,8 @@ Vec<D> derivative(const Bezier<D>& b, double u, int r) {
     StackPoints<D> w;
     std::copy(b.p.begin(), b.p.end(), w.begin());
     size_t m = n;  // Points of the current hodograph.
-    for (int i = 0; i < r; ++i, --m) {
-      const double d = static_cast<double>(m - 1);
-      for (size_t j = 0; j + 1 < m; ++j) w[j] = d * (w[j + 1] - w[j]);
-    }
-    return casteljauInPlace(w, m, u);
+    for (int i = 0; i < r; ++i, --m) hodographInPlace(std::span<Vec<D>>(w).first(m));
+    return casteljauInPlace(std::span<Vec<D>>(w).first(m), u);
   }
   Bezier<D> h = b;
   for (int i = 0; i < r; ++i) h = hodograph(h);
@@ -193,17 +194,12 @@ Vec<D> derivative(const Bezier<D>& b, double u, int r) {
 template <int D>
 std::pair<Bezier<D>, Bezier<D>> split(const Bezier<D>& b, double u) {
   const size_t n = b.p.size();
-  std::vector<Vec<D>> w(b.p);
+  std::vector<Vec<D>> w(n);
   Bezier<D> left, right;
   left.p.resize(n);
   right.p.resize(n);
-  left.p[0] = w[0];
-  right.p[n - 1] = w[n - 1];
-  for (size_t r = 1; r < n; ++r) {
-    for (size_t j = 0; j + r < n; ++j) w[j] = (1.0 - u) * w[j] + u * w[j + 1];
-    left.p[r] = w[0];
-    right.p[n - 1 - r] = w[n - 1 - r];
-  }
+  casteljauSplit(std::span<const Vec<D>>(b.p), u, std::span<Vec<D>>(w), std::span<Vec<D>>(left.p),
+                 std::span<Vec<D>>(right.p));
   return {std::move(left), std::move(right)};
 }
 
@@ -215,17 +211,8 @@ Bezier<D> portion(const Bezier<D>& b, double u0, double u1) {
 }
 
 template <int D>
-Bezier<D> elevate(const Bezier<D>& b) {
-  const int d = b.degree();
-  Bezier<D> e;
-  e.p.resize(d + 2);
-  e.p[0] = b.p[0];
-  e.p[d + 1] = b.p[d];
-  for (int i = 1; i <= d; ++i) {
-    const double a = static_cast<double>(i) / (d + 1);
-    e.p[i] = a * b.p[i - 1] + (1.0 - a) * b.p[i];
-  }
-  return e;
+Bezier<D> elevateTo(const Bezier<D>& b, int degree) {
+  return Bezier<D>{elevatedTo(b.p, degree)};
 }
 
 template <int D>
@@ -278,9 +265,9 @@ double evaluate(const Bernstein& f, double u) {
 Bernstein derivative(const Bernstein& f) {
   const int n = f.degree();
   if (n <= 0) return Bernstein{{0.0}};
-  Bernstein g;
-  g.c.resize(n);
-  for (int j = 0; j < n; ++j) g.c[j] = n * (f.c[j + 1] - f.c[j]);
+  Bernstein g = f;
+  hodographInPlace(std::span<double>(g.c));
+  g.c.pop_back();
   return g;
 }
 
@@ -297,20 +284,7 @@ Bernstein multiply(const Bernstein& f, const Bernstein& g) {
 }
 
 Bernstein elevateTo(const Bernstein& f, int degree) {
-  assert(degree >= f.degree());
-  Bernstein g = f;
-  while (g.degree() < degree) {
-    const int d = g.degree();
-    std::vector<double> e(d + 2);
-    e[0] = g.c[0];
-    e[d + 1] = g.c[d];
-    for (int i = 1; i <= d; ++i) {
-      const double a = static_cast<double>(i) / (d + 1);
-      e[i] = a * g.c[i - 1] + (1.0 - a) * g.c[i];
-    }
-    g.c = std::move(e);
-  }
-  return g;
+  return Bernstein{elevatedTo(f.c, degree)};
 }
 
 Bernstein addScaled(const Bernstein& f, double s, const Bernstein& g) {
@@ -372,7 +346,7 @@ std::vector<double> roots(const Bernstein& f, double zeroTolerance) {
   template Vec<D> derivative(const Bezier<D>&, double, int);                \
   template std::pair<Bezier<D>, Bezier<D>> split(const Bezier<D>&, double); \
   template Bezier<D> portion(const Bezier<D>&, double, double);             \
-  template Bezier<D> elevate(const Bezier<D>&);                             \
+  template Bezier<D> elevateTo(const Bezier<D>&, int);                      \
   template Box<D> bounds(const Bezier<D>&);                                 \
   template Box<D> controlBounds(const Bezier<D>&);                          \
   template double arcLength(const Bezier<D>&, double, double, double);      \

@@ -3,6 +3,7 @@
 // bezier.cpp for both. Must never include GL, GLFW, glad or ImGui headers.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <span>
@@ -31,13 +32,58 @@ inline constexpr std::size_t kStackPoints = 16;
 template <int D>
 using StackPoints = std::array<Vec<D>, kStackPoints>;
 
-/// de Casteljau's algorithm on the first m points of w (1 <= m <= kStackPoints), in place: the point at u.
-/// The one order of operations evaluate(), derivative() and the curvature code share (so the same bits).
-template <int D>
-Vec<D> casteljauInPlace(StackPoints<D>& w, std::size_t m, double u) {
-  for (std::size_t k = 1; k < m; ++k)
-    for (std::size_t j = 0; j + k < m; ++j) w[j] = (1.0 - u) * w[j] + u * w[j + 1];
+// ---- The arithmetic every evaluator of core and render shares (so the same points give the same bits) ----
+// T is a point (Vec<D>) or a scalar Bernstein coefficient (double).
+
+/// One level of de Casteljau's algorithm: w[j] = (1 - u) w[j] + u w[j + 1] for j + 1 < w.size() (the last
+/// entry is left as it was). The one place of the formula.
+template <class T>
+void casteljauStep(std::span<T> w, double u) {
+  for (std::size_t j = 0; j + 1 < w.size(); ++j) w[j] = (1.0 - u) * w[j] + u * w[j + 1];
+}
+
+/// de Casteljau's algorithm in place on the control points w (at least one): the point at u. w is used up.
+template <class T>
+T casteljauInPlace(std::span<T> w, double u) {
+  for (std::size_t m = w.size(); m > 1; --m) casteljauStep(w.first(m), u);
   return w[0];
+}
+
+/// The control points of the pieces on [0, u] and [u, 1] of the curve with control points c, each
+/// reparameterized to [0, 1] (left, right and c of one size; w is scratch of that size). The shared point
+/// left.back() == right.front() is one value.
+template <class T>
+void casteljauSplit(std::span<const T> c, double u, std::span<T> w, std::span<T> left, std::span<T> right) {
+  const std::size_t n = c.size();
+  std::copy(c.begin(), c.end(), w.begin());
+  left[0] = w[0];
+  right[n - 1] = w[n - 1];
+  for (std::size_t r = 1; r < n; ++r) {
+    casteljauStep(w.first(n - r + 1), u);
+    left[r] = w[0];
+    right[n - 1 - r] = w[n - 1 - r];
+  }
+}
+
+/// The hodograph in place: w[j] = d (w[j + 1] - w[j]) for j + 1 < w.size(), d = w.size() - 1 the degree.
+/// Then w.first(w.size() - 1) are the control points of the derivative (the last entry is left as it was).
+template <class T>
+void hodographInPlace(std::span<T> w) {
+  const double d = static_cast<double>(w.size() - 1);
+  for (std::size_t j = 0; j + 1 < w.size(); ++j) w[j] = d * (w[j + 1] - w[j]);
+}
+
+/// One degree elevation: the control points of degree d + 1 (out, c.size() + 1 entries) of the curve with
+/// control points c (degree d = c.size() - 1 >= 0). Exact up to rounding. The one place of the formula.
+template <class T>
+void elevateOnce(std::span<const T> c, std::span<T> out) {
+  const std::size_t d = c.size() - 1;
+  out[0] = c[0];
+  out[d + 1] = c[d];
+  for (std::size_t i = 1; i <= d; ++i) {
+    const double a = static_cast<double>(i) / static_cast<double>(d + 1);
+    out[i] = a * c[i - 1] + (1.0 - a) * c[i];
+  }
 }
 
 /// Point at u by de Casteljau's algorithm (numerically stable for u in [0, 1]).
@@ -61,9 +107,9 @@ std::pair<Bezier<D>, Bezier<D>> split(const Bezier<D>& b, double u);
 template <int D>
 Bezier<D> portion(const Bezier<D>& b, double u0, double u1);
 
-/// The same curve of degree d + 1 (exact up to rounding).
+/// The same curve raised to degree `degree` >= b.degree(), one elevation at a time (exact up to rounding).
 template <int D>
-Bezier<D> elevate(const Bezier<D>& b);
+Bezier<D> elevateTo(const Bezier<D>& b, int degree);
 
 /// Tight axis-aligned bounds of the curve (not of its control polygon): the end points and the interior
 /// extrema of each coordinate, found as roots of the hodograph.
@@ -87,6 +133,50 @@ struct NearestPoint {
 };
 template <int D>
 NearestPoint nearestPoint(const Bezier<D>& b, const Vec<D>& q);
+
+// ---- A cubic of fixed size ----
+
+/// A cubic Bezier curve y(u) = sum_j B_j^3(u) p[j], u in [0, 1], held by value (no allocation): the
+/// renderer's flattening works on these, in whatever space its points are (world units or pixels). Evaluated
+/// by the same de Casteljau and hodograph arithmetic as Bezier<D>, so a CubicBezier and a Bezier of the same
+/// four points give the same bits.
+template <int D>
+struct CubicBezier {
+  std::array<Vec<D>, 4> p;
+
+  bool operator==(const CubicBezier&) const = default;
+};
+
+using CubicBezier2 = CubicBezier<2>;
+using CubicBezier3 = CubicBezier<3>;
+
+/// Point at u, as evaluate(Bezier) does it.
+template <int D>
+Vec<D> evaluate(const CubicBezier<D>& c, double u) {
+  std::array<Vec<D>, 4> w = c.p;
+  return casteljauInPlace(std::span<Vec<D>>(w), u);
+}
+
+/// The r-th derivative (r >= 0) with respect to u, as derivative(Bezier) does it; zero when r > 3.
+template <int D>
+Vec<D> derivative(const CubicBezier<D>& c, double u, int r) {
+  if (r > 3) return Vec<D>(0.0);
+  std::array<Vec<D>, 4> w = c.p;
+  std::size_t m = w.size();  // Points of the current hodograph.
+  for (int i = 0; i < r; ++i, --m) hodographInPlace(std::span<Vec<D>>(w).first(m));
+  return casteljauInPlace(std::span<Vec<D>>(w).first(m), u);
+}
+
+/// The curve split at u into the pieces on [0, u] and [u, 1], each reparameterized to [0, 1], as
+/// split(Bezier) does it. The shared point is one value in both halves.
+template <int D>
+std::pair<CubicBezier<D>, CubicBezier<D>> split(const CubicBezier<D>& c, double u) {
+  std::array<Vec<D>, 4> w;
+  std::pair<CubicBezier<D>, CubicBezier<D>> halves;
+  casteljauSplit(std::span<const Vec<D>>(c.p), u, std::span<Vec<D>>(w), std::span<Vec<D>>(halves.first.p),
+                 std::span<Vec<D>>(halves.second.p));
+  return halves;
+}
 
 // ---- Scalar polynomials in Bernstein form on [0, 1], used by the geometric queries above. ----
 

@@ -48,8 +48,10 @@ class SegmentJet {
       : b_(b), n_(b.p.size()), floor_(kCoincidentRelative * controlBounds(b).extent()) {
     if (n_ > kMax) return;  // Larger degrees go through evaluate() and derivative().
     std::copy(b.p.begin(), b.p.end(), p_.begin());
-    for (std::size_t j = 0; j + 1 < n_; ++j) v_[j] = static_cast<double>(n_ - 1) * (p_[j + 1] - p_[j]);
-    for (std::size_t j = 0; j + 2 < n_; ++j) a_[j] = static_cast<double>(n_ - 2) * (v_[j + 1] - v_[j]);
+    std::copy(p_.begin(), p_.begin() + n_, v_.begin());
+    if (n_ >= 2) hodographInPlace(std::span<Vec<D>>(v_).first(n_));
+    std::copy(v_.begin(), v_.begin() + n_, a_.begin());
+    if (n_ >= 3) hodographInPlace(std::span<Vec<D>>(a_).first(n_ - 1));
   }
 
   Vec<D> point(double u) const { return n_ > kMax ? evaluate(b_, u) : casteljau(p_, n_, u); }
@@ -84,7 +86,9 @@ class SegmentJet {
   static constexpr std::size_t kMax = kStackPoints;
   using Points = StackPoints<D>;
 
-  static Vec<D> casteljau(Points points, std::size_t m, double u) { return casteljauInPlace(points, m, u); }
+  static Vec<D> casteljau(Points points, std::size_t m, double u) {
+    return casteljauInPlace(std::span<Vec<D>>(points).first(m), u);
+  }
 
   const Bezier<D>& b_;
   std::size_t n_;

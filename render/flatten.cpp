@@ -6,6 +6,8 @@
 
 #include <glm/geometric.hpp>
 
+#include "core/bezier.hpp"
+
 namespace continuum::render {
 
 using core::Vec2;
@@ -23,11 +25,6 @@ ScreenRect grow(const ScreenRect& r, double margin) {
 
 bool boxMisses(Vec2 lo, Vec2 hi, const ScreenRect& r) {
   return hi.x < r.x || lo.x > r.x + r.width || hi.y < r.y || lo.y > r.y + r.height;
-}
-
-Vec2 bezierPoint(const Vec2 q[4], double u) {
-  const double v = 1.0 - u;
-  return (v * v * v) * q[0] + (3.0 * v * v * u) * q[1] + (3.0 * v * u * u) * q[2] + (u * u * u) * q[3];
 }
 
 double cross(Vec2 a, Vec2 b) {
@@ -217,7 +214,9 @@ struct CubicFlattener {
   double subdivisionTol;  // Pixels.
   LoopState loop;
 
-  void piece(const Vec2 q[4], int depth) {
+  // A cubic in pixels.
+  void piece(const core::CubicBezier2& c, int depth) {
+    const auto& q = c.p;
     const Vec2 lo = glm::min(glm::min(q[0], q[1]), glm::min(q[2], q[3]));
     const Vec2 hi = glm::max(glm::max(q[0], q[1]), glm::max(q[2], q[3]));
     if (boxMisses(lo, hi, bounds)) {
@@ -231,12 +230,8 @@ struct CubicFlattener {
     const double m = std::max(glm::length(q[0] - 2.0 * q[1] + q[2]), glm::length(q[1] - 2.0 * q[2] + q[3]));
     const double chords = std::ceil(std::sqrt(0.75 * m / subdivisionTol));
     if ((chords > kMaxUniformChords || span > kMaxPieceSpanPx) && depth < kMaxSplitDepth) {
-      // de Casteljau at 1/2; the shared point is computed once, so the halves meet exactly.
-      const Vec2 a = 0.5 * (q[0] + q[1]), b = 0.5 * (q[1] + q[2]), c = 0.5 * (q[2] + q[3]);
-      const Vec2 ab = 0.5 * (a + b), bc = 0.5 * (b + c);
-      const Vec2 mid = 0.5 * (ab + bc);
-      const Vec2 left[4] = {q[0], a, ab, mid};
-      const Vec2 right[4] = {mid, bc, c, q[3]};
+      // The halves share their middle point (one value), so they meet exactly.
+      const auto [left, right] = core::split(c, 0.5);
       piece(left, depth + 1);
       piece(right, depth + 1);
       return;
@@ -244,7 +239,7 @@ struct CubicFlattener {
     const int n = static_cast<int>(std::clamp(chords, 1.0, 4096.0));
     loop.keep();
     if (!builder.open()) builder.add(q[0]);
-    for (int i = 1; i < n; ++i) builder.add(bezierPoint(q, static_cast<double>(i) / n));
+    for (int i = 1; i < n; ++i) builder.add(core::evaluate(c, static_cast<double>(i) / n));
     builder.add(q[3]);
   }
 };
@@ -270,12 +265,12 @@ void flattenCubics(std::span<const Vec2> bezier, bool closed, const PixelMap& ma
   const std::size_t firstRun = out.runs.size();
   RunBuilder builder(out, options.tolerancePx * (1.0 - kSubdivisionShare));
   CubicFlattener flattener{builder, grow(options.clip, options.marginPx), options.tolerancePx * kSubdivisionShare, {}};
-  Vec2 q[4];
-  q[3] = map.toPixels(bezier[0]);
+  core::CubicBezier2 c;
+  c.p[3] = map.toPixels(bezier[0]);
   for (std::size_t s = 0; s < segments; ++s) {
-    q[0] = q[3];
-    for (int j = 1; j <= 3; ++j) q[j] = map.toPixels(bezier[3 * s + j]);
-    flattener.piece(q, 0);
+    c.p[0] = c.p[3];
+    for (int j = 1; j <= 3; ++j) c.p[j] = map.toPixels(bezier[3 * s + j]);
+    flattener.piece(c, 0);
   }
   const bool endKept = builder.open();
   builder.end();

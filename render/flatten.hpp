@@ -101,8 +101,9 @@ struct FlatPath {
 /// when `closed`, b_{3n} == b_0) to `out` as runs. Each cubic is mapped to pixels, split in halves while
 /// Wang's bound asks for more than a few chords or it spans more than kMaxPieceSpanPx, and cut into the
 /// uniform chords that bound asks for; consecutive points are merged while every dropped point stays within
-/// the merge share of the tolerance of the chord that replaces it. Every point written lies on the curve
-/// (up to rounding). A closed curve that is entirely kept gives one closed run; when culling cut it, the
+/// the merge share of the tolerance of the chord that replaces it. Every point written is an end point of a
+/// piece or a point of it by core's de Casteljau (evaluate(CubicBezier)), so it lies on the curve up to
+/// rounding. A closed curve that is entirely kept gives one closed run; when culling cut it, the
 /// pieces through b_0 are joined into one open run.
 void flattenCubics(std::span<const core::Vec2> bezier, bool closed, const PixelMap& map, const FlattenOptions& options,
                    FlatPath& out);

@@ -553,7 +553,7 @@ Document splineAsDocument(AnySpline parsed) {
       fail("segment " + std::to_string(i) + " has degree " + std::to_string(b.degree()) +
            "; documents hold cubic segments (degree ≤ 3)");
     }
-    while (b.degree() < 3) b = elevate(b);  // exact up to rounding
+    if (b.degree() < 3) b = elevateTo(b, 3);  // exact up to rounding
     pieces.push_back(Piece{std::move(b), s.knots[i], s.knots[i + 1]});
   }
   // meets[i]: piece i ends where piece i + 1 (i + 1 = n: piece 0, closed only) starts.

@@ -1,7 +1,9 @@
 // Bezier curves: evaluation against the Bernstein sum, derivatives against MATH.md §2 and finite
-// differences, split / elevation / bounds / arc length / nearest point against independent computations.
+// differences, split / elevation / bounds / arc length / nearest point against independent computations;
+// the fixed-size CubicBezier against Bezier (bit for bit) and against the Bernstein form written out by hand.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -136,16 +138,143 @@ TEST(Bezier, SplitReproducesBothHalves) {
 }
 
 TEST(Bezier, ElevationPreservesTheCurve) {
+  // Raised by up to five degrees, the curve is the same at 1001 parameters, to rounding: each elevation is a
+  // convex combination of neighbouring points, so its error stays a few ulps of the coordinates (~2).
+  constexpr double kTol = 1e-13;
   std::mt19937 rng(5);
   for (int d = 1; d <= 10; ++d) {
     const auto b = randomBezier<3>(rng, d);
-    auto e = elevate(b);
-    ASSERT_EQ(e.degree(), d + 1);
-    auto e2 = elevate(e);
-    for (int i = 0; i <= 200; ++i) {
-      const double u = i / 200.0;
-      EXPECT_LT(glm::length(evaluate(e, u) - evaluate(b, u)), 1e-13);
-      EXPECT_LT(glm::length(evaluate(e2, u) - evaluate(b, u)), 1e-13);
+    EXPECT_EQ(elevateTo(b, d), b);  // Already of that degree: unchanged.
+    for (int k = 1; k <= 5; ++k) {
+      const auto e = elevateTo(b, d + k);
+      ASSERT_EQ(e.degree(), d + k);
+      EXPECT_EQ(e.p.front(), b.p.front());  // The ends are kept exactly.
+      EXPECT_EQ(e.p.back(), b.p.back());
+      double worst = 0.0;
+      for (int i = 0; i <= 1000; ++i) {
+        const double u = i / 1000.0;
+        worst = std::max(worst, glm::length(evaluate(e, u) - bernsteinSum(b, u)));
+      }
+      EXPECT_LT(worst, kTol) << "degree " << d << " raised by " << k;
+    }
+  }
+}
+
+TEST(Bezier, ElevationByHand) {
+  // A line to a cubic: the points at thirds. A quadratic q0, q1, q2 to a cubic: q0, (q0 + 2 q1) / 3,
+  // (2 q1 + q2) / 3, q2. Rounding of the thirds only.
+  constexpr double kTol = 1e-15;
+  const Bezier2 line{{{0.0, 0.0}, {3.0, 6.0}}};
+  const Bezier2 cubic = elevateTo(line, 3);
+  ASSERT_EQ(cubic.degree(), 3);
+  const Vec2 expectLine[4] = {{0.0, 0.0}, {1.0, 2.0}, {2.0, 4.0}, {3.0, 6.0}};
+  for (int j = 0; j < 4; ++j) EXPECT_LT(glm::length(cubic.p[j] - expectLine[j]), kTol) << j;
+  const Bezier2 quadratic{{{0.0, 0.0}, {1.0, 2.0}, {2.0, 0.0}}};
+  const Bezier2 raised = elevateTo(quadratic, 3);
+  const Vec2 expectQuadratic[4] = {{0.0, 0.0}, {2.0 / 3.0, 4.0 / 3.0}, {4.0 / 3.0, 4.0 / 3.0}, {2.0, 0.0}};
+  for (int j = 0; j < 4; ++j) EXPECT_LT(glm::length(raised.p[j] - expectQuadratic[j]), kTol) << j;
+  // The scalar form raises the same way: the quadratic's y coordinate 0 2 0 -> 0 4/3 4/3 0, which is
+  // 2 B_1^2(u) = 4 u (1 - u) at every u.
+  const Bernstein f = elevateTo(Bernstein{{0.0, 2.0, 0.0}}, 3);
+  ASSERT_EQ(f.degree(), 3);
+  EXPECT_NEAR(f.c[1], 4.0 / 3.0, kTol);
+  EXPECT_NEAR(f.c[2], 4.0 / 3.0, kTol);
+  for (int i = 0; i <= 100; ++i) {
+    const double u = i / 100.0;
+    EXPECT_NEAR(evaluate(f, u), 4.0 * u * (1.0 - u), kTol) << u;
+  }
+}
+
+// ---- CubicBezier ----
+
+template <int D>
+CubicBezier<D> randomCubic(std::mt19937& rng) {
+  const Bezier<D> b = randomBezier<D>(rng, 3);
+  return CubicBezier<D>{{b.p[0], b.p[1], b.p[2], b.p[3]}};
+}
+
+template <int D>
+void expectCubicIsTheGeneralBezierBitForBit(std::mt19937& rng) {
+  for (int k = 0; k < 200; ++k) {
+    const CubicBezier<D> c = randomCubic<D>(rng);
+    const Bezier<D> b{{c.p[0], c.p[1], c.p[2], c.p[3]}};
+    for (int i = 0; i <= 64; ++i) {
+      const double u = i / 64.0 + (i > 0 && i < 64 ? 1e-3 * std::sin(i) : 0.0);  // Not only dyadic u.
+      EXPECT_EQ(evaluate(c, u), evaluate(b, u)) << "u " << u;
+      for (int r = 0; r <= 4; ++r) EXPECT_EQ(derivative(c, u, r), derivative(b, u, r)) << "u " << u << " r " << r;
+    }
+    for (double s : {0.5, 0.3, 0.91}) {
+      const auto [left, right] = split(c, s);
+      const auto [bl, br] = split(b, s);
+      for (int j = 0; j < 4; ++j) {
+        EXPECT_EQ(left.p[j], bl.p[j]);
+        EXPECT_EQ(right.p[j], br.p[j]);
+      }
+      EXPECT_EQ(left.p[3], right.p[0]);  // One shared point.
+    }
+  }
+}
+
+TEST(CubicBezier, IsTheGeneralBezierBitForBit) {
+  // The same de Casteljau and hodograph arithmetic: evaluate, derivatives of every order and split agree to
+  // the bit with Bezier<D> of the same four points.
+  std::mt19937 rng(21);
+  expectCubicIsTheGeneralBezierBitForBit<2>(rng);
+  expectCubicIsTheGeneralBezierBitForBit<3>(rng);
+}
+
+TEST(CubicBezier, MatchesTheBernsteinFormByHand) {
+  // y(u) = (1-u)^3 p0 + 3u(1-u)^2 p1 + 3u^2(1-u) p2 + u^3 p3,
+  // y'(u) = 3 [(1-u)^2 (p1 - p0) + 2u(1-u) (p2 - p1) + u^2 (p3 - p2)],
+  // y''(u) = 6 [(1-u) (p2 - 2 p1 + p0) + u (p3 - 2 p2 + p1)],  y'''(u) = 6 (p3 - 3 p2 + 3 p1 - p0).
+  // Dyadic points at u = 1/2 make every operation exact: y = (2, 1.5), y' = (4.5, 0), y'' = (0, -12),
+  // y''' = (-12, 0).
+  const CubicBezier2 c{{Vec2{0.0, 0.0}, Vec2{1.0, 2.0}, Vec2{3.0, 2.0}, Vec2{4.0, 0.0}}};
+  EXPECT_EQ(evaluate(c, 0.5), Vec2(2.0, 1.5));
+  EXPECT_EQ(derivative(c, 0.5, 1), Vec2(4.5, 0.0));
+  EXPECT_EQ(derivative(c, 0.5, 2), Vec2(0.0, -12.0));
+  EXPECT_EQ(derivative(c, 0.5, 3), Vec2(-12.0, 0.0));
+  EXPECT_EQ(derivative(c, 0.5, 4), Vec2(0.0));
+  EXPECT_EQ(evaluate(c, 0.0), c.p[0]);  // The ends are interpolated exactly.
+  EXPECT_EQ(evaluate(c, 1.0), c.p[3]);
+  // Random cubics against the formulas above, coordinates in [-2, 2]: rounding of a few operations on
+  // numbers up to ~100 (the third derivative's terms reach 6 x 3 x 2).
+  constexpr double kTol = 1e-12;
+  std::mt19937 rng(22);
+  for (int k = 0; k < 100; ++k) {
+    const CubicBezier3 q = randomCubic<3>(rng);
+    const auto& p = q.p;
+    for (int i = 0; i <= 50; ++i) {
+      const double u = i / 50.0, v = 1.0 - u;
+      const Vec3 y = v * v * v * p[0] + 3.0 * u * v * v * p[1] + 3.0 * u * u * v * p[2] + u * u * u * p[3];
+      const Vec3 y1 = 3.0 * (v * v * (p[1] - p[0]) + 2.0 * u * v * (p[2] - p[1]) + u * u * (p[3] - p[2]));
+      const Vec3 y2 = 6.0 * (v * (p[2] - 2.0 * p[1] + p[0]) + u * (p[3] - 2.0 * p[2] + p[1]));
+      const Vec3 y3 = 6.0 * (p[3] - 3.0 * p[2] + 3.0 * p[1] - p[0]);
+      EXPECT_LT(glm::length(evaluate(q, u) - y), kTol) << u;
+      EXPECT_LT(glm::length(derivative(q, u, 0) - y), kTol) << u;
+      EXPECT_LT(glm::length(derivative(q, u, 1) - y1), kTol) << u;
+      EXPECT_LT(glm::length(derivative(q, u, 2) - y2), kTol) << u;
+      EXPECT_LT(glm::length(derivative(q, u, 3) - y3), kTol) << u;
+    }
+  }
+}
+
+TEST(CubicBezier, SplitHalvesAreTheCurve) {
+  // Each half reparameterized: left(u) = y(s u), right(u) = y(s + (1 - s) u), against the Bernstein sum.
+  constexpr double kTol = 1e-13;
+  std::mt19937 rng(23);
+  for (int k = 0; k < 50; ++k) {
+    const CubicBezier2 c = randomCubic<2>(rng);
+    const Bezier2 b{{c.p[0], c.p[1], c.p[2], c.p[3]}};
+    for (double s : {0.5, 0.25, 0.8}) {
+      const auto [left, right] = split(c, s);
+      EXPECT_EQ(left.p[0], c.p[0]);
+      EXPECT_EQ(right.p[3], c.p[3]);
+      for (int i = 0; i <= 20; ++i) {
+        const double u = i / 20.0;
+        EXPECT_LT(glm::length(evaluate(left, u) - bernsteinSum(b, s * u)), kTol);
+        EXPECT_LT(glm::length(evaluate(right, u) - bernsteinSum(b, s + (1 - s) * u)), kTol);
+      }
     }
   }
 }
