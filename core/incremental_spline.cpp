@@ -11,6 +11,28 @@
 #include "core/tolerances.hpp"
 
 namespace continuum::core {
+namespace {
+
+/// A cubic's handle stands Delta m / 3 from its knot (3 = the degree), so a velocity change dm moves the
+/// handles next to it by Delta |dm| / 3.
+constexpr double kDegree = 3.0;
+/// Open curves: the change is carried outwards until it moves no handle by more than this times the
+/// extent, below half a unit in the last place of coordinates of that size (2^-53 = 1.1e-16).
+constexpr double kCarryRelative = 1e-16;
+/// Open curves: within this many rows of an end the change is carried all the way to it, because an end row
+/// (Bessel, not-a-knot) may amplify what reaches it, and so few rows cost less than bounding by how much.
+constexpr int kCarriedToTheEnd = 16;
+/// Open curves: an end row reads the knots and intervals up to this many rows in (three knots and two
+/// intervals for Bessel and not-a-knot), so changed rows this close to an end change the end row too.
+constexpr int kEndRowReach = 2;
+/// Closed curves: the first window reaches this many rows beyond the changed ones on each side. Small, since
+/// each retry doubles it: any width needed is reached in log2 steps, and a move that needs little stays cheap.
+constexpr int kFirstWindowReach = 4;
+/// Closed curves: a window leaving this few rows or fewer outside it is not tried; it would nearly wrap onto
+/// itself (the rows next to its ends are held fixed), and the full solve costs about the same and is exact.
+constexpr int kRowsOutsideAWindow = 2;
+
+}  // namespace
 
 template <int D>
 Result<IncrementalSpline<D>> IncrementalSpline<D>::create(std::vector<Vec<D>> points, Parameterization p,
@@ -106,26 +128,26 @@ typename IncrementalSpline<D>::Update IncrementalSpline<D>::moveOpen(int lo, int
   for (int i = hi - 1; i >= lo; --i) m_[i] = dp_[i - lo] - cp_[i - lo] * m_[i + 1];
   up.rows += size;
   // The change travels outwards exactly as dm_i = -cF_i dm_{i+1} (below) and dm_i = -cB_i dm_{i-1} (above),
-  // shrinking by more than 2 per interior row; carried until it moves no handle by more than 1e-16 x extent
-  // (within 16 rows of an end, where an end row may amplify it, to the end).
+  // shrinking by more than 2 per interior row; carried until it moves no handle by more than kCarryRelative x
+  // extent (within kCarriedToTheEnd rows of an end, to the end).
   // A change |dm| at a row bounds every later one, and moves a handle by at most maxDelta_ |dm| / 3.
   for (int i = lo - 1; i <= hi; ++i)
     if (i >= 0 && i < n) maxDelta_ = std::max(maxDelta_, delta_[i]);
-  const double tolerance = 1e-16 * extent_ / (maxDelta_ / 3.0);
+  const double tolerance = kCarryRelative * extent_ / (maxDelta_ / kDegree);
   int first = std::max(lo - 1, 0), last = std::min(hi, n - 1);
   for (int i = lo - 1; i >= 0; --i, ++up.rows) {
     const Vec<D> v = gF_[i] - cF_[i] * m_[i + 1];
     const double change = glm::length(v - m_[i]);
     m_[i] = v;
     first = std::max(i - 1, 0);
-    if (change <= tolerance && i > 16) break;
+    if (change <= tolerance && i > kCarriedToTheEnd) break;
   }
   for (int i = hi + 1; i <= n; ++i, ++up.rows) {
     const Vec<D> v = gB_[i] - cB_[i] * m_[i - 1];
     const double change = glm::length(v - m_[i]);
     m_[i] = v;
     last = std::min(i, n - 1);
-    if (change <= tolerance && i < n - 16) break;
+    if (change <= tolerance && i < n - kCarriedToTheEnd) break;
   }
   fwdValid_ = lo - 1;  // Refreshed up to lo - 1; stale from lo on.
   bwdValid_ = hi + 1;
@@ -160,18 +182,6 @@ Result<typename IncrementalSpline<D>::Update> IncrementalSpline<D>::moveKnot(int
   for (int c = 0; c < D; ++c)
     if (!std::isfinite(p[c])) return Error{"knot " + std::to_string(j) + ": position is not finite"};
 
-  // The intervals this move changes (indices of delta_, possibly wrapping when closed).
-  int firstDelta = j, lastDelta = j - 1;  // Uniform: none.
-  if (param_ == Parameterization::Chordal || param_ == Parameterization::Centripetal) {
-    firstDelta = j - 1;
-    lastDelta = j;
-  } else if (param_ == Parameterization::Foley) {
-    firstDelta = j - 2;
-    lastDelta = j + 1;
-  }
-  auto validDelta = [&](int i) { return closed_ ? ((i % n) + n) % n : i; };
-  auto inRange = [&](int i) { return closed_ || (i >= 0 && i < n); };
-
   const double extent = std::max(extent_, glm::length(p - k_[0]));
   if (param_ != Parameterization::Uniform) {
     const double eps = kFitCoincidentRelative * extent;
@@ -188,37 +198,56 @@ Result<typename IncrementalSpline<D>::Update> IncrementalSpline<D>::moveKnot(int
 
   Update up;
   if (param_ == Parameterization::Affine) {
+    // Every interval depends on every point.
     auto t = parameterIntervals<D>(k_, param_, closed_);
     if (!t) return t.error();  // Unreachable after the checks above, kept for safety.
     delta_ = std::move(*t);
-    solveFully();
-    up.full = true;
-    up.segmentCount = n;
-    up.rows = static_cast<int>(m_.size());
-    return up;
+  } else {
+    const auto [rowsLo, rowsHi] = updateIntervals(j);
+    // Three points with not-a-knot at both ends are the parabola, not a system to factor: solved outright.
+    const bool parabola =
+        n == 2 && start_.condition == EndCondition::NotAKnot && end_.condition == EndCondition::NotAKnot;
+    if (!closed_ && !parabola) return moveOpen(std::max(rowsLo, 0), std::min(rowsHi, n));
+    if (closed_ && moveClosed(rowsLo, rowsHi, up)) return up;
   }
+  // The one full re-solve: every interval under the affine parameterization, the parabola, or a closed
+  // curve whose window would wrap onto itself.
+  solveFully();
+  up.full = true;
+  up.firstSegment = 0;
+  up.segmentCount = n;
+  up.rows += static_cast<int>(m_.size());
+  return up;
+}
+
+template <int D>
+std::pair<int, int> IncrementalSpline<D>::updateIntervals(int j) {
+  const int n = segmentCount();
+  // The intervals a move of knot j changes (indices of delta_, possibly wrapping when closed).
+  int firstDelta = j, lastDelta = j - 1;  // Uniform: none.
+  if (param_ == Parameterization::Chordal || param_ == Parameterization::Centripetal) {
+    firstDelta = j - 1;
+    lastDelta = j;
+  } else if (param_ == Parameterization::Foley) {
+    firstDelta = j - 2;
+    lastDelta = j + 1;
+  }
+  const auto validDelta = [&](int i) { return closed_ ? ((i % n) + n) % n : i; };
+  const auto inRange = [&](int i) { return closed_ || (i >= 0 && i < n); };
   for (int i = firstDelta; i <= lastDelta; ++i)
     if (inRange(i)) delta_[validDelta(i)] = parameterInterval<D>(k_, param_, closed_, validDelta(i));
 
   // Rows whose coefficients changed: j - 1 ... j + 1 for the moved knot, plus those of the changed intervals.
   int rowsLo = std::min(j - 1, firstDelta), rowsHi = std::max(j + 1, lastDelta + 1);
-  // An open curve's end rows read three knots and two intervals (Bessel, not-a-knot): rows 0 and n change
-  // whenever k_0 ... k_2 / k_{n-2} ... k_n or their intervals do.
-  if (!closed_ && rowsLo <= 2) rowsLo = 0;
-  if (!closed_ && rowsHi >= n - 2) rowsHi = n;
-  if (!closed_) {
-    // Three points with not-a-knot at both ends are the parabola, not a system to factor: solve it outright.
-    if (n == 2 && start_.condition == EndCondition::NotAKnot && end_.condition == EndCondition::NotAKnot) {
-      solveFully();
-      up.full = true;
-      up.segmentCount = n;
-      up.rows = static_cast<int>(m_.size());
-      return up;
-    }
-    return moveOpen(std::max(rowsLo, 0), std::min(rowsHi, n));
-  }
+  // An open curve's end rows read three knots and two intervals (Bessel, not-a-knot).
+  if (!closed_ && rowsLo <= kEndRowReach) rowsLo = 0;
+  if (!closed_ && rowsHi >= n - kEndRowReach) rowsHi = n;
+  return {rowsLo, rowsHi};
+}
 
-  // Closed curves: windows of rows around the knot, indices mod n, with the velocities outside held fixed.
+template <int D>
+bool IncrementalSpline<D>::moveClosed(int rowsLo, int rowsHi, Update& up) {
+  // Windows of rows around the knot, indices mod n, with the velocities outside held fixed.
   const int unknowns = static_cast<int>(m_.size());
   const double tolerance = kIncrementalEdgeRelative * extent_;
   auto index = [&](int i) { return ((i % unknowns) + unknowns) % unknowns; };
@@ -228,22 +257,17 @@ Result<typename IncrementalSpline<D>::Update> IncrementalSpline<D>::moveKnot(int
     return detail::interiorRow(k_[cp], k_[c], k_[index(i + 1)], delta_[cp], delta_[c]);
   };
   // The longer interval next to knot i: m_i moves the handles on both sides by Delta |dm| / 3.
-  auto handleScale = [&](int i) { return std::max(delta_[index(i - 1)], delta_[index(i)]) / 3.0; };
+  auto handleScale = [&](int i) { return std::max(delta_[index(i - 1)], delta_[index(i)]) / kDegree; };
 
-  // Solve windows of half-width w, 2w, 4w, ... with the velocities outside held at their old values. The
+  // Solve windows of reach w, 2w, 4w, ... with the velocities outside held at their old values. The
   // difference between two successive windows bounds the error of the smaller one (the neglected change
   // decays monotonically beyond its edges), so when it is below the tolerance the larger one is accepted.
   int prevLo = 0, prevHi = -1;
-  for (int w = 4;; w *= 2) {
+  for (int w = kFirstWindowReach;; w *= 2) {
     const int lo = rowsLo - w, hi = rowsHi + w;
-    if (hi - lo + 1 >= unknowns - 2) {  // The window would wrap onto itself: solve the whole curve.
-      for (int i = prevLo; i <= prevHi; ++i) mAt(i) = saved_[i - prevLo];
-      solveFully();
-      up.full = true;
-      up.firstSegment = 0;
-      up.segmentCount = n;
-      up.rows += unknowns;
-      return up;
+    if (unknowns - (hi - lo + 1) <= kRowsOutsideAWindow) {
+      for (int i = prevLo; i <= prevHi; ++i) mAt(i) = saved_[i - prevLo];  // The velocities as they were.
+      return false;
     }
     // Keep the previous window's solution, put back the old velocities, save them over the new window.
     previous_.assign(prevHi - prevLo + 1, Vec<D>(0.0));
@@ -271,7 +295,7 @@ Result<typename IncrementalSpline<D>::Update> IncrementalSpline<D>::moveKnot(int
         up.segmentCount = hi - lo + 2;  // Segments lo - 1 ... hi.
         writeSegments(lo - 1, up.segmentCount);
         up.firstSegment = index(lo - 1);
-        return up;
+        return true;
       }
     }
     prevLo = lo;

@@ -17,6 +17,7 @@
 #pragma once
 
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "core/interpolation.hpp"
@@ -59,8 +60,15 @@ class IncrementalSpline {
  private:
   void solveFully();
   void writeSegments(int first, int count);
-  /// Open curves: the move of rows lo..hi by the twisted factorization (see moveKnot).
+  /// Rewrites the intervals a move of knot j changed; returns the first and last rows of the velocity system
+  /// whose coefficients changed (closed: may lie outside 0 ... n - 1, meant mod n).
+  std::pair<int, int> updateIntervals(int j);
+  /// Open curves: the move of rows lo..hi by the twisted factorization (see the top of this file).
   Update moveOpen(int lo, int hi);
+  /// Closed curves: the move of rows rowsLo..rowsHi by growing windows (see the top of this file), counting
+  /// the rows solved in up.rows. False, with the velocities as they were, when the window would wrap onto
+  /// itself before two windows agreed: the caller solves fully.
+  bool moveClosed(int rowsLo, int rowsHi, Update& up);
   void forwardRow(int i);
   void backwardRow(int i);
 
