@@ -16,7 +16,6 @@
 #include "core/io/file.hpp"
 #include "core/io/fit_io.hpp"
 #include "core/io/json_util.hpp"
-#include "core/io/plain_spline.hpp"
 #include "core/tolerances.hpp"
 
 namespace continuum::core {
@@ -554,7 +553,7 @@ Document splineAsDocument(AnySpline parsed) {
       fail("segment " + std::to_string(i) + " has degree " + std::to_string(b.degree()) +
            "; documents hold cubic segments (degree ≤ 3)");
     }
-    while (b.degree() < 3) b = elevate(b);  // exact up to rounding
+    if (b.degree() < 3) b = elevateTo(b, 3);  // exact up to rounding
     pieces.push_back(Piece{std::move(b), s.knots[i], s.knots[i + 1]});
   }
   // meets[i]: piece i ends where piece i + 1 (i + 1 = n: piece 0, closed only) starts.
@@ -671,9 +670,6 @@ OpenedInput imported(Document d, InputKind kind) {
 }  // namespace
 
 Result<OpenedInput> openInput(std::string_view text) {
-  // A spline in the plain shape `fit` writes is read without building a JSON tree.
-  if (auto plain = readPlainSpline(text))
-    return guarded([&] { return imported(splineAsDocument(std::move(*plain)), InputKind::Spline); });
   auto root = parseJson(text);
   if (!root) return root.error();
   const InputKind kind = kindOf(*root);
