@@ -52,6 +52,7 @@ target_link_libraries(continuum_test_support PUBLIC GTest::gtest PRIVATE continu
 file(GLOB CONTINUUM_CORE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
 add_executable(core_tests ${CONTINUUM_CORE_TEST_SOURCES})
 target_link_libraries(core_tests PRIVATE continuum_core nlohmann_json::nlohmann_json GTest::gtest_main continuum_warnings)
+target_include_directories(core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)  # temp_dir.hpp
 target_compile_definitions(core_tests PRIVATE CONTINUUM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                               CONTINUUM_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/assets/examples")
 continuum_gtest(core_tests LABELS core)

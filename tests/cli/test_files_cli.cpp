@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "run_process.hpp"
+#include "temp_dir.hpp"
 
 namespace {
 
@@ -28,26 +29,13 @@ const std::string kParabola = std::string(CONTINUUM_TEST_DATA_DIR) + "/image/par
 
 class FilesCliTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    std::string pattern = (fs::temp_directory_path() / "continuum-files-XXXXXX").string();
-    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
-    dir_ = pattern;
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  std::string path(const std::string& name) const { return dir_.file(name); }
 
   static std::string bytes(const std::string& file) {
     std::ifstream in(file, std::ios::binary);
     std::ostringstream ss;
     ss << in.rdbuf();
     return ss.str();
-  }
-  /// The names in the folder, to see that no temporary file is left.
-  std::vector<std::string> names() const {
-    std::vector<std::string> found;
-    for (const auto& e : fs::directory_iterator(dir_)) found.push_back(e.path().filename().string());
-    std::sort(found.begin(), found.end());
-    return found;
   }
   static void expectOneLine(const ProcessResult& r, const std::string& prefix) {
     EXPECT_EQ(r.err.rfind(prefix, 0), 0u) << r.err;
@@ -56,7 +44,7 @@ class FilesCliTest : public ::testing::Test {
     EXPECT_EQ(r.out, "");
   }
 
-  fs::path dir_;
+  continuum::test::TempDir dir_;
 };
 
 TEST_F(FilesCliTest, EndlessAndHugeInputsAreRefusedQuickly) {
@@ -130,8 +118,8 @@ TEST_F(FilesCliTest, WritesGoThroughSymlinksAndKeepPermissions) {
   r = runProcess(kExe, {"render", kParabola, "-o", path("loop-a"), "--size", "50x40"});
   EXPECT_EQ(r.exitCode, 1);
   expectOneLine(r, "render: cannot save " + path("loop-a") + ": ");
-  EXPECT_EQ(names(), (std::vector<std::string>{"dangling.png", "link.png", "link2.png", "loop-a", "loop-b", "made.png",
-                                               "real.png"}));
+  EXPECT_EQ(dir_.entries(), (std::vector<std::string>{"dangling.png", "link.png", "link2.png", "loop-a", "loop-b",
+                                                      "made.png", "real.png"}));
 }
 
 TEST_F(FilesCliTest, WhatIsNotARegularFileIsNeverReplaced) {
@@ -163,7 +151,7 @@ TEST_F(FilesCliTest, DashWritesThePictureToStdout) {
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_EQ(r.err, "");
   EXPECT_EQ(r.out, bytes(path("file.png")));
-  EXPECT_EQ(names(), std::vector<std::string>{"file.png"}) << "no file named '-'";
+  EXPECT_EQ(dir_.entries(), std::vector<std::string>{"file.png"}) << "no file named '-'";
   r = runProcess(kExe, {"render", kParabola, "-o", "-", kParabola, "-o", "-"});
   EXPECT_EQ(r.exitCode, 2);
   expectOneLine(r, "render: only one job can write its picture to stdout");
@@ -177,7 +165,7 @@ TEST_F(FilesCliTest, AFileSizeLimitIsAWriteErrorAndLeavesNothingBehind) {
   EXPECT_EQ(r.exitCode, 1) << "not 128 + SIGXFSZ (153): " << r.err;
   expectOneLine(r, "render: cannot save " + out + ": write failed: File too large");
   EXPECT_EQ(bytes(out), "the old picture");
-  EXPECT_EQ(names(), std::vector<std::string>{"picture.png"}) << "no temporary file left";
+  EXPECT_EQ(dir_.entries(), std::vector<std::string>{"picture.png"}) << "no temporary file left";
 }
 
 }  // namespace

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "run_process.hpp"
+#include "temp_dir.hpp"
 
 namespace {
 
@@ -33,14 +34,7 @@ std::string data(const std::string& name) {
 /// A fresh folder under the system's temporary folder, removed at the end of the test.
 class RenderJobsTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    std::string pattern = (fs::temp_directory_path() / "continuum-render-jobs-XXXXXX").string();
-    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
-    dir_ = pattern;
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  std::string path(const std::string& name) const { return dir_.file(name); }
 
   ProcessResult render(const std::vector<std::string>& args, const std::string& input = "") const {
     std::vector<std::string> all{"render"};
@@ -82,7 +76,7 @@ class RenderJobsTest : public ::testing::Test {
     std::ofstream(path(name), std::ios::binary) << text;
   }
 
-  fs::path dir_;
+  continuum::test::TempDir dir_;
 };
 
 TEST_F(RenderJobsTest, CommandLinePairsGiveWhatSeparateRendersGive) {

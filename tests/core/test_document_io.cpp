@@ -22,6 +22,7 @@
 #include "core/continuity.hpp"
 #include "core/io/document_io.hpp"
 #include "core/io/file.hpp"
+#include "temp_dir.hpp"
 
 namespace continuum::core {
 namespace {
@@ -63,24 +64,7 @@ std::string replaced(std::string s, const std::string& from, const std::string& 
 #define EXPECT_CONTAINS(haystack, needle) \
   EXPECT_NE(std::string(haystack).find(needle), std::string::npos) << "message: " << (haystack)
 
-/// A fresh, empty folder under the test temp dir; removed by the destructor.
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    std::string pattern = (fs::path(testing::TempDir()) / "continuum-io-XXXXXX").string();
-    path = ::mkdtemp(pattern.data());
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  std::vector<std::string> entries() const {
-    std::vector<std::string> names;
-    for (const auto& e : fs::directory_iterator(path)) names.push_back(e.path().filename().string());
-    std::sort(names.begin(), names.end());
-    return names;
-  }
-};
+using continuum::test::TempDir;
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -584,7 +568,7 @@ Document bigDocument(int knots) {
 
 TEST(DocumentIoFile, SaveReplacesContentAndLeavesNoTemporary) {
   TempDir dir;
-  const fs::path path = dir.path / "a.continuum.json";
+  const fs::path path = dir.path() / "a.continuum.json";
   spit(path, "old content");
   const Document d = bigDocument(10);
   const Status s = saveDocument(d, path.string());
@@ -595,13 +579,13 @@ TEST(DocumentIoFile, SaveReplacesContentAndLeavesNoTemporary) {
   ASSERT_TRUE(back.ok()) << back.error().message;
   EXPECT_EQ(*back, d);
   // A save into a new file creates it.
-  ASSERT_TRUE(saveDocument(d, (dir.path / "b.continuum.json").string()).ok());
+  ASSERT_TRUE(saveDocument(d, (dir.path() / "b.continuum.json").string()).ok());
   EXPECT_EQ(dir.entries(), (std::vector<std::string>{"a.continuum.json", "b.continuum.json"}));
 }
 
 TEST(DocumentIoFile, FailedSaveLeavesOldFileIntact) {
   TempDir dir;
-  const fs::path path = dir.path / "keep.continuum.json";
+  const fs::path path = dir.path() / "keep.continuum.json";
   const std::string old = *serializeDocument(bigDocument(3));
   spit(path, old);
   const Document big = bigDocument(3000);  // about 300 kB of text
@@ -627,7 +611,7 @@ TEST(DocumentIoFile, FailedSaveLeavesOldFileIntact) {
 
 TEST(DocumentIoFile, SaveIntoMissingFolderNamesThePath) {
   TempDir dir;
-  const std::string path = (dir.path / "no-such-folder" / "x.continuum.json").string();
+  const std::string path = (dir.path() / "no-such-folder" / "x.continuum.json").string();
   const Status s = writeFileAtomic(path, "{}");
   ASSERT_FALSE(s.ok());
   EXPECT_CONTAINS(s.error().message, path);
@@ -636,7 +620,7 @@ TEST(DocumentIoFile, SaveIntoMissingFolderNamesThePath) {
 
 TEST(DocumentIoFile, SaveRefusesInvalidDocumentAndWritesNothing) {
   TempDir dir;
-  const fs::path path = dir.path / "x.continuum.json";
+  const fs::path path = dir.path() / "x.continuum.json";
   spit(path, "old");
   Document d = bigDocument(2);
   d.curves[0].knots[1].t = d.curves[0].knots[0].t;
@@ -656,7 +640,7 @@ TEST(DocumentIoFile, ReadsEveryByteWhateverTheSize) {
                            std::size_t{300001}}) {
     std::string bytes(size, '\0');
     for (char& c : bytes) c = static_cast<char>(rng());
-    const fs::path path = dir.path / ("bytes-" + std::to_string(size));
+    const fs::path path = dir.path() / ("bytes-" + std::to_string(size));
     spit(path, bytes);
     const auto r = readFile(path.string());
     ASSERT_TRUE(r.ok()) << r.error().message;
@@ -670,15 +654,15 @@ TEST(DocumentIoFile, ReadsEveryByteWhateverTheSize) {
 
 TEST(DocumentIoFile, ReadErrorsNameThePath) {
   TempDir dir;
-  const std::string missing = (dir.path / "missing.json").string();
+  const std::string missing = (dir.path() / "missing.json").string();
   auto r = readFile(missing);
   ASSERT_FALSE(r.ok());
   EXPECT_CONTAINS(r.error().message, missing);
   EXPECT_CONTAINS(r.error().message, std::strerror(ENOENT));
-  r = readFile(dir.path.string());
+  r = readFile(dir.path().string());
   ASSERT_FALSE(r.ok());
   EXPECT_CONTAINS(r.error().message, std::strerror(EISDIR));
-  const fs::path bad = dir.path / "bad.continuum.json";
+  const fs::path bad = dir.path() / "bad.continuum.json";
   spit(bad, R"({"format": "continuum-document", "version": 2, "curves": []})");
   const auto l = loadDocument(bad.string());
   ASSERT_FALSE(l.ok());
