@@ -166,7 +166,10 @@ void Editor::buildFrame() {
         render::View::fitting(bounds.empty() ? toBox(core::WorldRect{}) : core::withViewMargin(bounds), layout_.canvas);
     pendingFitAll_ = false;
   } else if (pendingView_) {
-    view_ = render::View::fitting(toBox(*pendingView_), layout_.canvas);
+    const core::Box<2> asked = toBox(*pendingView_);
+    view_ = render::View::fitting(asked, layout_.canvas);
+    if (!render::View::canFit(asked, layout_.canvas))
+      post("The view asked for is beyond the zoom range; showing the nearest zoom instead", Severity::Warning);
     pendingView_.reset();
   } else {
     view_.setCanvas(layout_.canvas);

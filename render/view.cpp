@@ -17,14 +17,24 @@ double clampScale(double s) {
 View::View(ScreenRect canvas, core::Vec2 centre, double scale)
     : canvas_(canvas), centre_(centre), scale_(clampScale(scale)) {}
 
-View View::fitting(const core::Box<2>& world, ScreenRect canvas) {
-  if (world.empty()) return View(canvas, {0.0, 0.0}, kPixelsPerUnitAt100);
+double View::scaleToFit(const core::Box<2>& world, ScreenRect canvas) {
+  if (world.empty()) return kPixelsPerUnitAt100;
   const core::Vec2 size = world.hi - world.lo;
   const double inf = std::numeric_limits<double>::infinity();
   const double sx = size.x > 0.0 ? canvas.width / size.x : inf;
   const double sy = size.y > 0.0 ? canvas.height / size.y : inf;
-  double scale = std::min(sx, sy);
-  if (!(scale < inf) || !(scale > 0.0)) scale = kPixelsPerUnitAt100;
+  return std::min(sx, sy);
+}
+
+bool View::canFit(const core::Box<2>& world, ScreenRect canvas) {
+  const double scale = scaleToFit(world, canvas);
+  return scale >= kMinScale && scale <= kMaxScale;
+}
+
+View View::fitting(const core::Box<2>& world, ScreenRect canvas) {
+  if (world.empty()) return View(canvas, {0.0, 0.0}, kPixelsPerUnitAt100);
+  double scale = scaleToFit(world, canvas);
+  if (!(scale < std::numeric_limits<double>::infinity()) || !(scale > 0.0)) scale = kPixelsPerUnitAt100;
   return View(canvas, 0.5 * (world.lo + world.hi), scale);
 }
 

@@ -31,9 +31,12 @@ class View {
  public:
   /// Pixels per world unit at zoom 100 %.
   static constexpr double kPixelsPerUnitAt100 = 100.0;
-  /// Scale limits (pixels per world unit) so that zooming can never reach 0, infinity or lose all precision.
-  static constexpr double kMinScale = 1e-6;
-  static constexpr double kMaxScale = 1e9;
+  /// Scale limits (pixels per world unit) so that zooming can never reach 0 or infinity. The lower one lets a
+  /// single pixel show everything a document may hold (coordinates within ±1e15, so extents up to ~2.9e15);
+  /// the upper one keeps a pixel at least ~1e-12 world units wide, well above double rounding near the
+  /// origin.
+  static constexpr double kMinScale = 1e-16;
+  static constexpr double kMaxScale = 1e12;
 
   /// 100 % zoom centred on the world origin, on an empty canvas.
   View() = default;
@@ -44,6 +47,11 @@ class View {
   /// its centre along one axis if the aspect ratios differ. A box of zero width or height is fitted by the
   /// other axis alone; a single point or an empty box keeps 100 % zoom.
   static View fitting(const core::Box<2>& world, ScreenRect canvas);
+  /// The scale fitting() would use before clamping: pixels per world unit, infinite for a single point and
+  /// 100 % for an empty box. A caller that must show exactly `world` compares it with the limits.
+  static double scaleToFit(const core::Box<2>& world, ScreenRect canvas);
+  /// Whether fitting(world, canvas) shows all of `world` at the scale it needs (no clamping).
+  static bool canFit(const core::Box<2>& world, ScreenRect canvas);
 
   /// World point (world units) -> screen point (pixels).
   core::Vec2 toScreen(core::Vec2 world) const;

@@ -118,15 +118,6 @@ core::Result<PictureSettings> pictureSettings(const cli::ParsedArgs& args) {
   if (auto text = args.value("view")) {
     auto r = parseView(*text);
     if (!r) return r.error();
-    // The View clamps its scale so zooming can never lose all precision; a --view beyond that range would
-    // silently show another rectangle than asked for.
-    const double scale = std::min(s.size.width / (r->x1 - r->x0), s.size.height / (r->y1 - r->y0));
-    if (scale < render::View::kMinScale || scale > render::View::kMaxScale) {
-      char message[200];
-      std::snprintf(message, sizeof message, "--view maps %g pixels to a world unit; the renderer supports %g to %g",
-                    scale, render::View::kMinScale, render::View::kMaxScale);
-      return core::Error{message};
-    }
     s.view = core::Box<2>{};
     s.view->add(core::Vec2(r->x0, r->y0));
     s.view->add(core::Vec2(r->x1, r->y1));
@@ -225,15 +216,28 @@ core::Result<Picture> preparePicture(const Job& job, const cli::Verb& verb) {
     return box;
   }();
   core::Box<2> world;
+  const char* whose = "--view";
   if (s.view) {
     world = *s.view;
   } else if (s.scene.editorStyle && opened->kind == core::InputKind::Document) {
     world = stored;
+    whose = "the document's view";
   } else {
     world = core::withViewMargin(sceneBounds(scene));
+    whose = "the drawing's extent";
     if (world.empty()) world = stored;
   }
   const render::ScreenRect canvas{0.0, 0.0, static_cast<double>(s.size.width), static_cast<double>(s.size.height)};
+  // The View clamps its scale so zooming can never reach 0 or infinity; a rectangle beyond that range would
+  // silently show another one than asked for (a blank or dot-sized picture).
+  if (!render::View::canFit(world, canvas)) {
+    char message[240];
+    std::snprintf(message, sizeof message,
+                  "%s needs %g pixels per world unit at %dx%d; the renderer supports %g to %g (give --view)", whose,
+                  render::View::scaleToFit(world, canvas), s.size.width, s.size.height, render::View::kMinScale,
+                  render::View::kMaxScale);
+    return core::Error{message};
+  }
   Picture picture;
   render::Renderer::prepare(scene, render::View::fitting(world, canvas), s.size, 1.0, picture.frame);
   return picture;
