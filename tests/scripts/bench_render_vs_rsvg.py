@@ -533,7 +533,7 @@ def main():
     if args.comb_rounds:
         k = len(subset)
         print(f"With combs ({args.comb_rounds} interleaved rounds after one warm-up each; load average {load2}). "
-              f"rsvg-convert draws {k} of the {n} pictures (every {args.comb_every}-th in order of size, "
+              f"rsvg-convert draws {k} of the {n} pictures (one in {args.comb_every} in order of size, "
               f"{subset[0].segments}–{subset[-1].segments} segments), ours the same {k} in one process and all "
               f"{n} in another; no goal:")
         print()
