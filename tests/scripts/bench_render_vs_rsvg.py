@@ -23,7 +23,7 @@ Timed, whole processes, after one untimed warm-up of each:
      run once per picture, one after the other (how it is used). ROUNDS interleaved rounds, the order
      alternating; pictures per second of each and the ratio. Goal: ours >= 5x rsvg's pictures per second.
   2. The same with combs (`--comb`; the comb SVGs) for COMB_ROUNDS rounds. rsvg takes seconds per comb
-     picture, so its side draws a subset, every COMB_EVERY-th picture in order of size (the spread of sizes
+     picture, so its side draws a subset, one in COMB_EVERY pictures in order of size (the spread of sizes
      kept); ours draws the same subset in a process of its own (the like-for-like ratio) and all pictures
      in another (for information). No goal.
   3. One picture: one `render` process of the largest spline (10^4 segments) against one rsvg-convert,
