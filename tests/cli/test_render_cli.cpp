@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -172,6 +173,35 @@ TEST_F(RenderJobsTest, OneJobReadsStdin) {
   r = render({"--jobs", "-", "--size", "100x100"}, data("image/parabola.json") + "\t" + path("c.png") + "\n");
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_EQ(bytes(path("c.png")), expected);
+}
+
+/// A quadratic spline in check's form with its control points scaled by `scale`.
+std::string scaledParabola(double scale) {
+  std::ostringstream text;
+  text.precision(17);
+  text << R"({"degree": 2, "knots": [0, 1], "control_points": [[)" << -scale << ", " << scale << "], [0, " << -scale
+       << "], [" << scale << ", " << scale << "]]}";
+  return text.str();
+}
+
+TEST_F(RenderJobsTest, TheDefaultViewFitsEveryExtentOrSaysWhy) {
+  // Scaling the input by a power of two scales every step of the default view and of drawing exactly, so
+  // each picture must be the one of the unit-sized curve: nothing clamped to a blank or a dot.
+  for (const double scale : {std::ldexp(1.0, 49), std::ldexp(1.0, 30), std::ldexp(1.0, -27), std::ldexp(1.0, -30)}) {
+    writeText("scaled.json", scaledParabola(scale));
+    writeText("unit.json", scaledParabola(1.0));
+    const ProcessResult r = render({path("scaled.json"), "-o", path("scaled.png"), path("unit.json"), "-o",
+                                    path("unit.png"), "--size", "160x120", "--knots"});
+    ASSERT_EQ(r.exitCode, 0) << scale << ": " << r.err;
+    EXPECT_EQ(bytes(path("scaled.png")), bytes(path("unit.png"))) << "scale " << scale;
+  }
+  // Narrower than the renderer's finest scale: refused with the reason, not drawn as a dot.
+  writeText("narrow.json", R"({"degree": 1, "knots": [0, 1], "control_points": [[1, 1], [1.0000000000001, 1]]})");
+  const ProcessResult r = render({path("narrow.json"), "-o", path("narrow.png"), "--size", "160x120"});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_EQ(r.err.rfind("render: the drawing's extent needs ", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find("the renderer supports 1e-16 to 1e+12 (give --view)"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(path("narrow.png")));
 }
 
 TEST_F(RenderJobsTest, UsageErrorsRenderNothing) {
