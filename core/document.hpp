@@ -13,6 +13,9 @@
 
 namespace continuum::core {
 
+/// The largest id: 2^53, the largest integer below which a JSON number (a double) holds every integer exactly.
+inline constexpr std::int64_t kMaxId = std::int64_t{1} << 53;
+
 /// Per-knot handle mode (MATH.md §4). Break and join are actions, not modes.
 enum class KnotMode { C0, G1, C1, G2, C2 };
 enum class CurveKind { Handles, Interpolate };

@@ -66,10 +66,10 @@ struct PictureSettings {
   std::optional<core::Box<2>> view;
 };
 
-/// A knot id as --select and --hover take it: a positive integer within the numbers a document may hold.
+/// A knot id as --select and --hover take it: a positive integer up to core::kMaxId.
 std::optional<std::int64_t> parseKnotId(const std::string& text) {
   const auto id = cli::parseNumber(text);
-  if (!id || *id < 1 || *id != std::floor(*id) || *id > 1e15) return std::nullopt;
+  if (!id || *id < 1 || *id != std::floor(*id) || *id > static_cast<double>(core::kMaxId)) return std::nullopt;
   return static_cast<std::int64_t>(*id);
 }
 

@@ -26,8 +26,6 @@ using namespace io_detail;
 namespace {
 
 constexpr const char* kFormatName = "continuum-document";
-/// Ids are positive integers no larger than any input number may be (FORMAT.md "Numbers").
-constexpr std::int64_t kMaxId = 1'000'000'000'000'000;
 /// Comb teeth intervals per segment: at least one; the cap keeps a typo from asking for millions of teeth.
 constexpr std::int64_t kMaxCombDensity = 4096;
 

@@ -20,7 +20,7 @@ inline constexpr int kDocumentVersion = 1;
 /// style; an `interpolate` curve's knots may omit in/out (then set to p) and mode (then c2).
 Result<Document> parseDocument(std::string_view json);
 
-/// The rules parseDocument enforces beyond JSON structure, on a Document value: ids positive, at most 1e15
+/// The rules parseDocument enforces beyond JSON structure, on a Document value: ids positive, at most 2^53 (kMaxId)
 /// and unique (curves and knots share one space), at least 2 knots (3 when closed), t strictly increasing,
 /// t_close > last t when closed, every number finite with |x| <= 1e15, view x0 < x1 and y0 < y1, comb scale
 /// positive and density in [1, 4096], style width positive and color "#rrggbb".

@@ -1037,4 +1037,17 @@ TEST(DocumentIoExamples, LectureExampleShowsEachModeExactly) {
 }
 
 }  // namespace
+TEST(DocumentIoIds, IdsUpTo2To53AreValidAndRoundTrip) {
+  // 2^53 = 9007199254740992: every integer up to it is exactly a double, so a JSON reader anywhere keeps it.
+  const std::string big = "9007199254740992";
+  const auto d = parseDocument(docWith(replaced(kKnot0, R"("id": 5)", R"("id": )" + big) + ", " + kKnot1));
+  ASSERT_TRUE(d.ok()) << d.error().message;
+  EXPECT_EQ(d->curves[0].knots[0].id, std::int64_t{1} << 53);
+  const auto text = serializeDocument(*d);
+  ASSERT_TRUE(text.ok()) << text.error().message;
+  EXPECT_NE(text->find(big), std::string::npos);
+  EXPECT_EQ(parseDocument(*text).value(), *d);
+  EXPECT_CONTAINS(refusal(docWith(replaced(kKnot0, R"("id": 5)", R"("id": 9007199254740993)") + ", " + kKnot1)), "id");
+}
+
 }  // namespace continuum::core
