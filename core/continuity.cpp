@@ -71,16 +71,24 @@ JointReport classifyJoint(const Bezier<D>& left, double dtLeft, const Bezier<D>&
   Box<D> box = controlBounds(l);
   box.add(controlBounds(r));
   const double extent = box.extent();
-  const double ratio = std::sqrt(dtRight / dtLeft);  // (Delta+ / Delta-)^(1/2)
+  // (Delta+ / Delta-)^(1/2) as a quotient of square roots, finite for any two positive doubles (1e-300 and
+  // 1e15 would overflow the quotient itself).
+  const double ratio = std::sqrt(dtRight) / std::sqrt(dtLeft);
 
-  Vec<D> minus[3], plus[3];  // A_k and B_k.
+  Vec<D> minus[3], plus[3];  // y-^(k) and y+^(k): A_k = minus[k] ratio^k, B_k = plus[k] / ratio^k.
   for (int k = 0; k < 3; ++k) {
-    minus[k] = derivative(l, 1.0, k) * std::pow(ratio, k);
-    plus[k] = derivative(r, 0.0, k) / std::pow(ratio, k);
+    minus[k] = derivative(l, 1.0, k);
+    plus[k] = derivative(r, 0.0, k);
   }
+  // The C^k test with both sides divided by max(ratio, 1/ratio)^k, so that with very uneven intervals the
+  // larger side stays finite and the smaller one underflows harmlessly instead of overflowing to infinity
+  // (inf <= T inf would pass).
   auto orderHolds = [&](int k) {
-    const double jump = glm::length(plus[k] - minus[k]);
-    return jump <= tolerance * std::max({glm::length(minus[k]), glm::length(plus[k]), extent});
+    const double up = std::pow(std::min(ratio, 1.0 / ratio), k);  // <= 1
+    const Vec<D> a = ratio >= 1.0 ? minus[k] : minus[k] * (up * up);
+    const Vec<D> b = ratio >= 1.0 ? plus[k] * (up * up) : plus[k];
+    const double jump = glm::length(b - a);
+    return std::isfinite(jump) && jump <= tolerance * std::max({glm::length(a), glm::length(b), extent * up});
   };
 
   JointReport report;
@@ -95,9 +103,12 @@ JointReport classifyJoint(const Bezier<D>& left, double dtLeft, const Bezier<D>&
   if (tangentLeft && tangentRight)
     angle = std::atan2(crossNorm(*tangentLeft, *tangentRight), glm::dot(*tangentLeft, *tangentRight));
   report.tangentAngle = angle;
-  // |x'+| / |x'-| = (|y'+| / Delta+) / (|y'-| / Delta-) = |B_1| / |A_1|.
+  // |x'+| / |x'-| = (|y'+| / Delta+) / (|y'-| / Delta-); none where it is not a finite number.
   const double speedLeft = glm::length(minus[1]);
-  if (!retractedLeft && speedLeft > 0.0) report.speedRatio = glm::length(plus[1]) / speedLeft;
+  if (!retractedLeft && speedLeft > 0.0) {
+    const double speedRatio = glm::length(plus[1]) / speedLeft / (ratio * ratio);
+    if (std::isfinite(speedRatio)) report.speedRatio = speedRatio;
+  }
   // Curvature vectors from the u-derivatives (curvature does not depend on the parameterization); unbounded
   // at a retracted handle, so none there.
   double curvatureFloor = 0.0;
@@ -123,6 +134,11 @@ JointReport classifyJoint(const Bezier<D>& left, double dtLeft, const Bezier<D>&
       if (jump <= tolerance * curvatureFloor || (report.C >= 2 && jump <= loose * curvatureFloor)) report.G = 2;
     }
   }
+  // The floors of the C test may accept tiny velocities at a corner (the orders are tested separately, and a
+  // corner with 1e-10 handles at a right angle is C^1 by them), but never velocities that point away from
+  // each other: a curve that turns back on itself (tangent angle beyond pi/2, up to the reversal at pi) is
+  // not C^1 however short its handles.
+  if (report.C >= 1 && angle && *angle > 0.5 * std::acos(-1.0)) report.C = 0;
   if (report.curvatureJump) *report.curvatureJump /= scale;
   return report;
 }

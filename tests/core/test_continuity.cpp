@@ -557,6 +557,39 @@ TEST(ContinuityShortHandles, C2ByTheFloorWithACurvatureJumpIsNotG2) {
 }
 
 // ---------------------------------------------------------------------------------------------------------
+// Extreme knot intervals. The scale-free form of the C test divides by powers of sqrt(Delta+ / Delta-); with
+// Delta- = 1e-300 and Delta+ = 1e15 that quotient overflowed, inf <= T inf passed, and `check` reported C = 2
+// at a joint that reverses. Whatever the intervals, a joint that turns back is C = 0, a kinked one is not C^1,
+// and the speed ratio is a finite number or none.
+
+TEST(ContinuityExtremeIntervals, NoIntervalsInventContinuity) {
+  const auto L = bez<2>({{0, 0}, {0.3, 0.3}, {0.7, 0.7}, {1, 1}});
+  const auto back = bez<2>({{1, 1}, {0.7, 0.7}, {0.3, 0.3}, {0, 0}});    // reverses: angle pi
+  const auto kinked = bez<2>({{1, 1}, {1.3, 1.2}, {1.5, 1.7}, {2, 2}});  // angle 0.197
+  const std::pair<double, double> intervals[] = {{1e-300, 1e15},   {1e15, 1e-300},  {1e-300, 1.0},  {1.0, 1e-300},
+                                                 {1e-300, 3e-300}, {1e-150, 1e150}, {5e-324, 1e15}, {1.0, 1.0}};
+  for (const auto& [dl, dr] : intervals) {
+    const std::string where = "intervals " + std::to_string(dl) + ", " + std::to_string(dr);
+    const JointReport reversing = classifyJoint(L, dl, back, dr);
+    EXPECT_EQ(reversing.C, 0) << where;
+    EXPECT_EQ(reversing.G, 0) << where;
+    EXPECT_NEAR(*reversing.tangentAngle, kPi, 1e-12) << where;
+    const JointReport kink = classifyJoint(L, dl, kinked, dr);
+    EXPECT_EQ(kink.C, 0) << where;
+    EXPECT_EQ(kink.G, 0) << where;
+    for (const JointReport& r : {reversing, kink}) {
+      if (r.speedRatio) {
+        EXPECT_TRUE(std::isfinite(*r.speedRatio)) << where;
+      }
+    }
+    // |x'+| / |x'-| = (|y'+| / Delta+) / (|y'-| / Delta-), with |y'+| = |y'-| here: Delta- / Delta+.
+    if (reversing.speedRatio && std::isnormal(dl / dr)) {
+      EXPECT_NEAR(*reversing.speedRatio, dl / dr, 1e-12 * dl / dr) << where;
+    }
+  }
+}
+
+// ---------------------------------------------------------------------------------------------------------
 // Scale invariance. Scaling every knot interval by λ scales x⁽ᵏ⁾ and the floor S/hᵏ alike by λ⁻ᵏ, and the
 // G tests do not see the parameterization; scaling every point by μ scales x⁽ᵏ⁾ and S by μ, K and 1/S by
 // 1/μ. So FORMAT.md's classification — and the speed ratio and μ·(curvature jump) — do not change. Both
