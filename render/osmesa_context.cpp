@@ -4,6 +4,11 @@
 // never render should not pay for at start-up.
 #include <GL/osmesa.h>
 #include <dlfcn.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <system_error>
 
 #include <string>
 #include <utility>
@@ -30,9 +35,31 @@ void resolve(void* library, const char* name, F& out, std::string& error) {
   if (out == nullptr && error.empty()) error = std::string("libOSMesa lacks ") + name;
 }
 
+/// Mesa keeps a shader cache in $MESA_SHADER_CACHE_DIR, else $XDG_CACHE_HOME/mesa_shader_cache, else
+/// $HOME/.cache/mesa_shader_cache, and says on stderr when it cannot make that folder: a warning on every
+/// successful run of a program whose stderr is for its own messages. The folder is made here, as Mesa would
+/// make it; where that fails, the cache is turned off instead (unless the user chose either way).
+void quietShaderCache() {
+  if (std::getenv("MESA_SHADER_CACHE_DISABLE") != nullptr) return;
+  std::string dir;
+  if (const char* own = std::getenv("MESA_SHADER_CACHE_DIR"); own != nullptr && *own != '\0') {
+    dir = own;
+  } else if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg != nullptr && *xdg != '\0') {
+    dir = std::string(xdg) + "/mesa_shader_cache";
+  } else if (const char* home = std::getenv("HOME"); home != nullptr && *home != '\0') {
+    dir = std::string(home) + "/.cache/mesa_shader_cache";
+  } else {
+    return;  // Mesa then finds no folder and stays quiet.
+  }
+  std::error_code failed;
+  std::filesystem::create_directories(dir, failed);
+  if (failed || ::access(dir.c_str(), W_OK | X_OK) != 0) ::setenv("MESA_SHADER_CACHE_DISABLE", "true", 0);
+}
+
 const OsMesaApi& osmesa() {
   static const OsMesaApi api = [] {
     OsMesaApi a;
+    quietShaderCache();
     void* library = nullptr;
     for (const char* name : {"libOSMesa.so.8", "libOSMesa.so"}) {
       library = dlopen(name, RTLD_NOW | RTLD_LOCAL);

@@ -157,6 +157,18 @@ TEST_F(FilesCliTest, DashWritesThePictureToStdout) {
   expectOneLine(r, "render: only one job can write its picture to stdout");
 }
 
+TEST_F(FilesCliTest, AnUnusableShaderCacheFolderIsNoWarning) {
+  // Mesa warns on stderr when it cannot make its cache folder; here the cache "folder" is a regular file.
+  const std::string notAFolder = path("cache-is-a-file");
+  { std::ofstream(notAFolder) << "x"; }
+  const ProcessResult r = runProcess(
+      "/usr/bin/env", {"-u", "MESA_SHADER_CACHE_DIR", "-u", "MESA_SHADER_CACHE_DISABLE", "XDG_CACHE_HOME=" + notAFolder,
+                       kExe, "render", kParabola, "-o", path("out.png"), "--size", "40x30"});
+  EXPECT_EQ(r.exitCode, 0);
+  EXPECT_EQ(r.err, "");
+  EXPECT_EQ(bytes(path("out.png")).substr(1, 3), "PNG");
+}
+
 TEST_F(FilesCliTest, AFileSizeLimitIsAWriteErrorAndLeavesNothingBehind) {
   const std::string out = path("picture.png");
   { std::ofstream(out) << "the old picture"; }
