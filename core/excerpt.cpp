@@ -4,31 +4,43 @@
 
 namespace continuum::core {
 
+namespace {
+
+/// Byte `c` as it appears in a message: itself, or an escape of 2 or 4 characters for a control character.
+std::string shown(char c) {
+  const auto u = static_cast<unsigned char>(c);
+  if (c == '\n') return "\\n";
+  if (c == '\t') return "\\t";
+  if (c == '\r') return "\\r";
+  if (u < 0x20 || u == 0x7F) {
+    char hex[5];
+    std::snprintf(hex, sizeof hex, "\\x%02X", u);
+    return hex;
+  }
+  return std::string(1, c);
+}
+
+bool continuationByte(char c) {
+  return (static_cast<unsigned char>(c) & 0xC0) == 0x80;
+}
+
+}  // namespace
+
 std::string excerpt(std::string_view text) {
-  std::size_t keep = text.size();
-  if (keep > kMaxQuotedChars) {
-    keep = kMaxQuotedChars;
-    while (keep > 0 && (static_cast<unsigned char>(text[keep]) & 0xC0) == 0x80) --keep;  // a UTF-8 continuation
-  }
+  // The budget is on what is shown, escapes included, so that 60 control characters (240 bytes escaped)
+  // cannot make a message long. `cutOut` is the length of `out` at the last byte that ends a UTF-8 sequence.
   std::string out;
-  for (const char c : text.substr(0, keep)) {
-    const auto u = static_cast<unsigned char>(c);
-    if (c == '\n') {
-      out += "\\n";
-    } else if (c == '\t') {
-      out += "\\t";
-    } else if (c == '\r') {
-      out += "\\r";
-    } else if (u < 0x20 || u == 0x7F) {
-      char hex[5];
-      std::snprintf(hex, sizeof hex, "\\x%02X", u);
-      out += hex;
-    } else {
-      out += c;
-    }
+  std::size_t cutOut = 0;
+  std::size_t i = 0;
+  for (; i < text.size(); ++i) {
+    const std::string piece = shown(text[i]);
+    if (out.size() + piece.size() > kMaxQuotedChars) break;
+    out += piece;
+    if (i + 1 == text.size() || !continuationByte(text[i + 1])) cutOut = out.size();
   }
-  if (keep < text.size()) out += "...(" + std::to_string(text.size()) + " bytes)";
-  return out;
+  if (i == text.size()) return out;
+  out.resize(cutOut);  // Never inside a UTF-8 sequence.
+  return out + "...(" + std::to_string(text.size()) + " bytes)";
 }
 
 }  // namespace continuum::core

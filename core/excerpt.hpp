@@ -12,8 +12,9 @@ namespace continuum::core {
 inline constexpr std::size_t kMaxQuotedChars = 60;
 
 /// `text` fit for a one-line message: control characters (newlines, tabs, NUL) written as \n, \t, \xHH, and
-/// cut to kMaxQuotedChars bytes (never inside a UTF-8 sequence) with "..." and the full length appended when
-/// longer ("1111...(200000000 bytes)"). Not quoted itself: callers add the quotes they want.
+/// cut to at most kMaxQuotedChars bytes as shown, escapes included (never inside a UTF-8 sequence), with "..."
+/// and the full length appended when longer ("1111...(200000000 bytes)"). Not quoted itself: callers add the
+/// quotes they want.
 std::string excerpt(std::string_view text);
 
 }  // namespace continuum::core
