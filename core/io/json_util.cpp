@@ -37,7 +37,12 @@ std::string stripExceptionPrefix(const char* what) {
 
 /// nlohmann's messages quote the token where parsing stopped ("last read: '...'"), which may be a whole
 /// 200 MB number: every quoted part is cut to a short excerpt, so that the message stays one short line.
-std::string shortened(std::string message) {
+/// `token` is that token as the parser reported it: it may itself hold quotes, so it is found whole first.
+std::string shortened(std::string message, const std::string& token) {
+  if (!token.empty()) {
+    if (const auto at = message.find("'" + token + "'"); at != std::string::npos)
+      return message.substr(0, at + 1) + core::excerpt(token) + message.substr(at + 1 + token.size());
+  }
   std::string out;
   for (std::size_t at = 0;;) {
     const auto open = message.find('\'', at);
@@ -95,11 +100,14 @@ class CheckedDomParser {
   }
   template <class Exception>
   bool parse_error(std::size_t position, const std::string& token, const Exception& e) {
+    token_ = token;
     return dom_.parse_error(position, token, e);  // Throws e, as json::parse does.
   }
 
   /// Why parsing stopped early; empty when it did not.
   const std::string& error() const { return error_; }
+  /// The token where a parse error was reported (what nlohmann's message quotes after "last read:").
+  const std::string& token() const { return token_; }
 
  private:
   bool deeper() {
@@ -111,6 +119,7 @@ class CheckedDomParser {
   Dom dom_;
   std::vector<std::set<std::string>> keys_;  // The keys seen so far in each object being read.
   int depth_ = 0;
+  std::string token_;
   std::string error_;
 };
 
@@ -120,14 +129,14 @@ Result<json> parseJson(std::string_view text) {
   // nlohmann would read a NUL byte as the end of the text and ignore what follows.
   if (const auto nul = text.find('\0'); nul != std::string_view::npos)
     return Error{"not valid JSON: a NUL byte at " + whereIn(text, nul)};
+  json root;
+  CheckedDomParser parser(root);
   try {
-    json root;
-    CheckedDomParser parser(root);
     if (!json::sax_parse(text.begin(), text.end(), &parser)) return Error{"not valid JSON: " + parser.error()};
     return root;
   } catch (const json::parse_error& e) {
     // The message already names line and column ("parse error at line 3, column 7: ...").
-    return Error{"not valid JSON: " + shortened(stripExceptionPrefix(e.what()))};
+    return Error{"not valid JSON: " + shortened(stripExceptionPrefix(e.what()), parser.token())};
   } catch (const json::out_of_range& e) {
     // id 406: a number literal beyond the range of a double, e.g. 1e400 ("number overflow parsing '1e400'").
     // The exception carries no position, so find the literal in the text.
@@ -139,10 +148,10 @@ Result<json> parseJson(std::string_view text) {
       const auto at = text.find(std::string_view(message).substr(open + 1, close - open - 1));
       if (at != std::string_view::npos) where = " at " + whereIn(text, at);
     }
-    return Error{"not valid input: " + shortened(message) + where +
+    return Error{"not valid input: " + shortened(message, parser.token()) + where +
                  " (numbers must be finite and at most 1e15 in magnitude)"};
   } catch (const json::exception& e) {
-    return Error{"not valid JSON: " + shortened(stripExceptionPrefix(e.what()))};
+    return Error{"not valid JSON: " + shortened(stripExceptionPrefix(e.what()), parser.token())};
   }
 }
 
