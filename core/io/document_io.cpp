@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/continuity.hpp"
+#include "core/excerpt.hpp"
 #include "core/io/file.hpp"
 #include "core/io/fit_io.hpp"
 #include "core/io/json_util.hpp"
@@ -136,7 +137,8 @@ void checkCurve(const Curve& c, std::unordered_map<std::int64_t, IdPlace>& seen)
   }
   checkNumber(c.style.width, where + ": style width");
   if (!(c.style.width > 0.0)) fail(where + ": style width must be positive (got " + formatNumber(c.style.width) + ")");
-  if (!isColor(c.style.color)) fail(where + ": style color must be \"#rrggbb\" (got " + quote(c.style.color) + ")");
+  if (!isColor(c.style.color))
+    fail(where + ": style color must be \"#rrggbb\" (got \"" + excerpt(c.style.color) + "\")");
 }
 
 void checkDocument(const Document& d) {
@@ -188,21 +190,22 @@ constexpr const char* kExpectedEnds = "natural, bessel, clamped, not-a-knot or q
 KnotMode readMode(const json& value, const std::string& where) {
   const std::string s = readString(value, where + ": mode");
   const auto m = parseKnotMode(s);
-  if (!m) fail(where + ": unknown mode " + quote(s) + " (expected " + kExpectedModes + ")");
+  if (!m) fail(where + ": unknown mode \"" + excerpt(s) + "\" (expected " + kExpectedModes + ")");
   return *m;
 }
 
 Parameterization readParameterization(const json& value, const std::string& what) {
   const std::string s = readString(value, what);
   const auto p = parseParameterization(s);
-  if (!p) fail(what + ": unknown parameterization " + quote(s) + " (expected " + kExpectedParameterizations + ")");
+  if (!p)
+    fail(what + ": unknown parameterization \"" + excerpt(s) + "\" (expected " + kExpectedParameterizations + ")");
   return *p;
 }
 
 EndCondition readEndCondition(const json& value, const std::string& what) {
   const std::string s = readString(value, what);
   const auto e = parseEndCondition(s);
-  if (!e) fail(what + ": unknown end condition " + quote(s) + " (expected " + kExpectedEnds + ")");
+  if (!e) fail(what + ": unknown end condition \"" + excerpt(s) + "\" (expected " + kExpectedEnds + ")");
   return *e;
 }
 
@@ -290,7 +293,7 @@ Curve readCurve(const json& value, std::size_t index) {
   const std::string where = curveWhere(c.id);
   const std::string kind = readString(required(value, "kind", where), where + ": kind");
   const auto parsedKind = parseCurveKind(kind);
-  if (!parsedKind) fail(where + ": unknown kind " + quote(kind) + " (expected " + kExpectedKinds + ")");
+  if (!parsedKind) fail(where + ": unknown kind \"" + excerpt(kind) + "\" (expected " + kExpectedKinds + ")");
   c.kind = *parsedKind;
   if (const json* closed = member(value, "closed")) c.closed = readBool(*closed, where + ": closed");
   const json& knots = requireArray(required(value, "knots", where), where + ": knots");

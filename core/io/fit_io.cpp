@@ -6,6 +6,7 @@
 #include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
 
+#include "core/excerpt.hpp"
 #include "core/io/json_util.hpp"
 #include "core/parameterization.hpp"
 #include "core/tolerances.hpp"
@@ -55,7 +56,8 @@ std::vector<double> readNumbers(const json& value, const std::string& what) {
 EndCondition readEnd(const json& value, const std::string& what) {
   const std::string s = readString(value, what);
   if (auto e = parseEndCondition(s)) return *e;
-  fail("unknown end condition '" + s + "' in " + what + " (known: natural, bessel, clamped, not-a-knot, quadratic)");
+  fail("unknown end condition '" + excerpt(s) + "' in " + what +
+       " (known: natural, bessel, clamped, not-a-knot, quadratic)");
 }
 
 }  // namespace
@@ -155,7 +157,8 @@ Result<FitInput> parseFitInput(std::string_view text) {
       const std::string s = readString(*p, "parameterization");
       in.parameterization = parseParameterization(s);
       if (!in.parameterization)
-        fail("unknown parameterization '" + s + "' (known: uniform, chordal, centripetal, foley, affine, nielson)");
+        fail("unknown parameterization '" + excerpt(s) +
+             "' (known: uniform, chordal, centripetal, foley, affine, nielson)");
     }
     if (const json* e = member(root, "end"); e && !e->is_null()) {
       if (e->is_array()) {
