@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   cmake g++ make pkg-config git
-  libgtest-dev libgmock-dev libbenchmark-dev clang-format
+  libgtest-dev libgmock-dev libbenchmark-dev clang-format clang-14 libclang-rt-14-dev
   libimgui-dev libglfw3-dev libosmesa6-dev libglm-dev nlohmann-json3-dev python3-glad libstb-dev zlib1g-dev
   xvfb xauth xdotool imagemagick librsvg2-bin
   python3 python3-numpy python3-scipy python3-pil

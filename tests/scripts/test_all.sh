@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The whole test suite, as the README's second command and CI run it: installs what is missing, checks
 # formatting and layering, builds and runs every test (GL tests included), then builds and runs the core
-# tests again under AddressSanitizer + UBSan. Exits non-zero on the first failure.
+# tests again under AddressSanitizer + UBSan, and the fuzz targets briefly (clang's libFuzzer, ASan + UBSan).
+# Exits non-zero on the first failure.
 # Under CI=true a missing GL context, Xvfb or scipy fails the tests that need them instead of skipping.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -37,5 +38,14 @@ cmake --build build-asan -j"$jobs" --target core_tests
 step "core tests under sanitizers"
 (cd build-asan && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest -j"$jobs" --output-on-failure -L core --timeout 300)
+
+step "fuzzing (libFuzzer, ASan + UBSan): each target 7 s from a copy of tests/fuzz/corpus"
+# The grown corpus is thrown away; after a crash the folder with the crashing input is kept and named.
+fuzz_work=$(mktemp -d "${TMPDIR:-/tmp}/continuum-fuzz.XXXXXX")
+if ! FUZZ_WORK=$fuzz_work CONTINUUM_JOBS=$jobs bash tests/fuzz/run.sh all 7; then
+  echo "fuzzing found a crash; the inputs are in $fuzz_work" >&2
+  exit 1
+fi
+rm -rf "$fuzz_work"
 
 step "all tests passed"
