@@ -4,8 +4,9 @@
 //   continuum render IN1 -o OUT1.png IN2 -o OUT2.png ... [options]
 //   continuum render --jobs LIST [options]        LIST: INPUT<TAB>OUT.png[<TAB>options] per line
 // Each picture is exactly what a separate `render` of that job gives. While this thread draws a picture (and
-// first, while it sets up GL), the next job's input is read and its geometry built by std::async; whatever
-// that throws reaches this thread through the future. Never touches GLFW or the display.
+// first, while it sets up GL), the next job's input is read and its geometry built by std::async, and the
+// previous picture is compressed and written by another; whatever they throw reaches this thread through
+// their futures. Never touches GLFW or the display.
 #include "app/cli/render.hpp"
 
 #include <cmath>
@@ -248,6 +249,20 @@ int worse(int code, int failure) {
   return code == 2 || failure == 2 ? 2 : 1;
 }
 
+/// Compresses a drawn picture (RGBA rows, bottom-first, as the context holds them) and writes it to `output`,
+/// or to `out` for "-". The message of a failure; none on success.
+std::optional<std::string> writePicture(std::vector<std::uint8_t> rgba, render::Size size, const std::string& output,
+                                        std::ostream& out) {
+  const render::RgbaPixels pixels{rgba.data(), size.width, size.height, /*bottomFirst=*/true};
+  if (output == "-") {
+    out << render::encodePng(pixels) << std::flush;
+    if (!out) return "cannot write the picture to standard output";
+    return std::nullopt;
+  }
+  if (auto written = render::writePng(pixels, output); !written) return written.error().message;
+  return std::nullopt;
+}
+
 int renderJobs(const std::vector<Job>& jobs, const cli::Verb& verb) {
   const bool many = jobs.size() > 1;
   auto failJob = [&](std::size_t k, const std::string& message, int code) {
@@ -272,38 +287,55 @@ int renderJobs(const std::vector<Job>& jobs, const cli::Verb& verb) {
   auto renderer = render::Renderer::create();
   if (!renderer) return verb.fail("cannot set up the renderer: " + renderer.error().message, 1);
 
+  // Three stages overlap: while this thread draws job k, one task builds job k+1's geometry and another
+  // compresses and writes job k-1's picture (a copy of the buffer, which the next draw overwrites).
   int code = 0;
+  std::future<std::optional<std::string>> writing;
+  std::size_t writingJob = 0;
+  auto finishWriting = [&] {
+    if (!writing.valid()) return;
+    try {
+      if (const auto failed = writing.get()) code = worse(code, failJob(writingJob, *failed, 1));
+    } catch (const std::exception& e) {  // Out of memory while compressing.
+      code = worse(code, failJob(writingJob, std::string("internal error: ") + e.what(), 1));
+    }
+  };
   for (std::size_t k = 0; k < jobs.size(); ++k) {
     std::optional<core::Result<Picture>> picture;
+    std::optional<std::pair<std::string, int>> failure;  // This job's message and exit code.
     try {
       picture = next.get();
     } catch (const std::exception& e) {  // Out of memory and the like, on the preparing thread.
-      code = worse(code, failJob(k, std::string("internal error: ") + e.what(), 1));
+      failure = {std::string("internal error: ") + e.what(), 1};
     }
     if (k + 1 < jobs.size()) next = prepare(k + 1);
-    if (!picture) continue;
-    if (!*picture) {
-      code = worse(code, failJob(k, picture->error().message, 2));
-      continue;
-    }
-    const render::PreparedFrame& frame = (*picture)->frame;
-    if (frame.framebuffer != (*context)->framebufferSize()) {
-      if (auto resized = (*context)->resize(frame.framebuffer); !resized) {
-        code = worse(code, failJob(k, resized.error().message, 1));
-        continue;
+    std::vector<std::uint8_t> drawn;
+    render::Size drawnSize;
+    if (picture && !*picture) failure = {picture->error().message, 2};
+    if (picture && *picture) {
+      const render::PreparedFrame& frame = (*picture)->frame;
+      core::Status resized = core::Ok{};
+      if (frame.framebuffer != (*context)->framebufferSize()) resized = (*context)->resize(frame.framebuffer);
+      if (!resized) {
+        failure = {resized.error().message, 1};
+      } else {
+        (*renderer)->draw(frame);
+        (*context)->present();
+        drawnSize = frame.framebuffer;
+        const std::uint8_t* rgba = (*context)->pixels();
+        drawn.assign(rgba, rgba + static_cast<std::size_t>(drawnSize.width) * drawnSize.height * 4);
       }
     }
-    (*renderer)->draw(frame);
-    (*context)->present();
-    const render::RgbaPixels pixels{(*context)->pixels(), frame.framebuffer.width, frame.framebuffer.height,
-                                    /*bottomFirst=*/true};
-    if (jobs[k].output == "-") {
-      verb.out() << render::encodePng(pixels) << std::flush;
-      if (!verb.out()) code = worse(code, failJob(k, "cannot write the picture to standard output", 1));
-    } else if (auto written = render::writePng(pixels, jobs[k].output); !written) {
-      code = worse(code, failJob(k, written.error().message, 1));
+    finishWriting();  // Job k-1's, so that messages come in job order.
+    if (failure) {
+      code = worse(code, failJob(k, failure->first, failure->second));
+      continue;
     }
+    writingJob = k;
+    writing = std::async(std::launch::async, writePicture, std::move(drawn), drawnSize, std::cref(jobs[k].output),
+                         std::ref(verb.out()));
   }
+  finishWriting();
   return code;
 }
 
