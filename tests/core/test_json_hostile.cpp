@@ -109,6 +109,10 @@ TEST(JsonHostile, ExcerptCutsAndEscapes) {
   // Never cut inside a UTF-8 sequence: 59 ASCII bytes, then a two-byte κ straddling byte 60.
   const std::string kappa = std::string(59, 'k') + "\xCE\xBA" + std::string(10, 'k');
   EXPECT_EQ(excerpt(kappa), std::string(59, 'k') + "...(71 bytes)");
+  // The budget counts what is shown: 70 control bytes are 15 escapes of 4 characters (60), then the cut.
+  std::string escapes;
+  for (int i = 0; i < 15; ++i) escapes += "\\x01";
+  EXPECT_EQ(excerpt(std::string(70, '\x01')), escapes + "...(70 bytes)");
 }
 
 }  // namespace
