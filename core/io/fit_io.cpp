@@ -1,5 +1,6 @@
 #include "core/io/fit_io.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -88,10 +89,50 @@ template Result<std::array<EndSpec<3>, 2>> fitEnds<3>(const FitInput&, const Fit
 
 namespace {
 
+/// Below this magnitude of every coordinate, squared distances (and the solver's products) underflow: points
+/// 1e-200 apart would "coincide". Such inputs are fitted scaled up by a power of two, exactly.
+constexpr double kTinyInput = 1e-100;
+
+template <int D>
+Result<CubicSpline<D>> fitPoints(const std::vector<Vec<D>>& pts, const FitInput& input, const FitSettings& s);
+
+/// The fit of points whose coordinates are all below kTinyInput: the same fit of the points times 2^e (e even,
+/// bringing them near 1), scaled back. Powers of two scale every step exactly, as long as nothing underflows,
+/// which is the point. Knots scale as the parameterization does with the points (chordal and Foley by 2^e,
+/// centripetal by 2^(e/2), uniform, affine and given knots not at all), and clamped tangents dx/dt by what the
+/// points scale by over what the knots scale by.
+template <int D>
+Result<CubicSpline<D>> fitScaledUp(const std::vector<Vec<D>>& pts, int e, const FitInput& input, const FitSettings& s) {
+  int knotExponent = 0;
+  if (!s.knots) {
+    if (s.parameterization == Parameterization::Chordal || s.parameterization == Parameterization::Foley)
+      knotExponent = e;
+    if (s.parameterization == Parameterization::Centripetal) knotExponent = e / 2;
+  }
+  std::vector<Vec<D>> scaled(pts.size());
+  for (std::size_t i = 0; i < pts.size(); ++i) scaled[i] = pts[i] * std::ldexp(1.0, e);
+  FitInput scaledInput = input;
+  for (auto* tangent : {&scaledInput.startTangent, &scaledInput.endTangent})
+    if (*tangent)
+      for (double& x : **tangent) x = std::ldexp(x, e - knotExponent);
+  auto result = fitPoints<D>(scaled, scaledInput, s);
+  if (!result) return result;
+  for (auto& p : result->points) p *= std::ldexp(1.0, -e);
+  for (double& t : result->knots) t = std::ldexp(t, -knotExponent);
+  return result;
+}
+
 template <int D>
 Result<CubicSpline<D>> fitPoints(const std::vector<Vec<D>>& pts, const FitInput& input, const FitSettings& s) {
   const int m = static_cast<int>(pts.size());
   if (m < 2) return Error{"at least 2 points are needed, got " + std::to_string(m)};
+  double magnitude = 0.0;
+  for (const auto& p : pts)
+    for (int k = 0; k < D; ++k) magnitude = std::max(magnitude, std::abs(p[k]));
+  if (magnitude > 0.0 && magnitude < kTinyInput) {
+    const int e = -2 * (std::ilogb(magnitude) / 2);  // Even, so that centripetal knots scale exactly too.
+    return fitScaledUp<D>(pts, e, input, s);
+  }
   Box<D> box;
   for (const auto& p : pts) box.add(p);
   const double extent = box.extent();
