@@ -9,11 +9,17 @@
 // their futures. Never touches GLFW or the display.
 #include "app/cli/render.hpp"
 
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <fstream>
 #include <future>
 #include <iostream>
+#include <limits>
 #include <optional>
 #include <sstream>
 
@@ -249,6 +255,44 @@ int worse(int code, int failure) {
   return code == 2 || failure == 2 ? 2 : 1;
 }
 
+/// The memory a picture of `size` takes while it is drawn and written: the context's buffer, Mesa's colour
+/// buffer, the copy being compressed and the PNG, about 4 bytes a pixel each.
+std::uint64_t pictureBytes(render::Size size) {
+  return std::uint64_t{16} * static_cast<std::uint64_t>(size.width) * static_cast<std::uint64_t>(size.height);
+}
+
+/// How many bytes this process may still allocate: what its address-space limit (ulimit -v) leaves beside
+/// what it has mapped, and no more than the memory the system has available.
+std::uint64_t allocatableBytes() {
+  std::uint64_t available = std::numeric_limits<std::uint64_t>::max();
+  if (std::ifstream meminfo("/proc/meminfo"); meminfo) {
+    for (std::string key; meminfo >> key;) {
+      std::uint64_t kb = 0;
+      meminfo >> kb;
+      if (key == "MemAvailable:") available = kb * 1024;
+      meminfo.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
+    }
+  }
+  rlimit limit{};
+  if (::getrlimit(RLIMIT_AS, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY) {
+    std::uint64_t mapped = 0;  // Pages of address space in use (/proc/self/statm's first field).
+    if (std::ifstream statm("/proc/self/statm"); statm) statm >> mapped;
+    mapped *= static_cast<std::uint64_t>(::sysconf(_SC_PAGESIZE));
+    available = std::min<std::uint64_t>(available, limit.rlim_cur > mapped ? limit.rlim_cur - mapped : 0);
+  }
+  return available;
+}
+
+/// None when a picture of `size` can be drawn with the memory there is; else why not, in so many words.
+std::optional<std::string> tooLarge(render::Size size) {
+  const std::uint64_t needed = pictureBytes(size), available = allocatableBytes();
+  if (needed <= available) return std::nullopt;
+  char message[200];
+  std::snprintf(message, sizeof message, "picture too large: %dx%d needs about %.2g GB, and %.2g GB can be allocated",
+                size.width, size.height, static_cast<double>(needed) / 1e9, static_cast<double>(available) / 1e9);
+  return message;
+}
+
 /// Compresses a drawn picture (RGBA rows, bottom-first, as the context holds them) and writes it to `output`,
 /// or to `out` for "-". The message of a failure; none on success.
 std::optional<std::string> writePicture(std::vector<std::uint8_t> rgba, render::Size size, const std::string& output,
@@ -274,10 +318,11 @@ int renderJobs(const std::vector<Job>& jobs, const cli::Verb& verb) {
   };
 
   std::future<core::Result<Picture>> next = prepare(0);
-  // GL is set up here while the first input is read. Its size is the first valid job's; others resize it.
-  render::Size size{1200, 800};
+  // GL is set up here while the first input is read. Its size is the first valid job's that fits in memory;
+  // others resize it.
+  render::Size size{1, 1};
   for (const Job& job : jobs) {
-    if (job.settings) {
+    if (job.settings && !tooLarge(job.settings->size)) {
       size = job.settings->size;
       break;
     }
@@ -315,7 +360,14 @@ int renderJobs(const std::vector<Job>& jobs, const cli::Verb& verb) {
     if (picture && *picture) {
       const render::PreparedFrame& frame = (*picture)->frame;
       core::Status resized = core::Ok{};
-      if (frame.framebuffer != (*context)->framebufferSize()) resized = (*context)->resize(frame.framebuffer);
+      if (frame.framebuffer != (*context)->framebufferSize()) {
+        // Mesa cannot be asked to fail gracefully when memory runs out: it would die of a signal.
+        if (const auto why = tooLarge(frame.framebuffer)) {
+          resized = core::Error{*why};
+        } else {
+          resized = (*context)->resize(frame.framebuffer);
+        }
+      }
       if (!resized) {
         failure = {resized.error().message, 1};
       } else {

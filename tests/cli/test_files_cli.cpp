@@ -169,6 +169,22 @@ TEST_F(FilesCliTest, AnUnusableShaderCacheFolderIsNoWarning) {
   EXPECT_EQ(bytes(path("out.png")).substr(1, 3), "PNG");
 }
 
+TEST_F(FilesCliTest, APictureBeyondTheMemoryThereIsIsRefusedNotASignal) {
+  // Under a 2 GB address-space limit a 16384x16384 picture (1 GiB per RGBA buffer) used to kill the process
+  // inside Mesa (SIGSEGV). Now it is refused by its size, and the job beside it is still drawn.
+  const std::string list = path("jobs.txt");
+  {
+    std::ofstream(list) << kParabola << "\t" << path("huge.png") << "\t--size 16384x16384\n"
+                        << kParabola << "\t" << path("small.png") << "\n";
+  }
+  const ProcessResult r = runProcess(
+      "/usr/bin/prlimit", {"--as=2147483648", kExe, "render", "--jobs", list, "--size", "64x48"}, "", "", 60.0);
+  EXPECT_EQ(r.exitCode, 1) << r.err;
+  expectOneLine(r, "render: job 1 (" + kParabola + "): picture too large: 16384x16384 needs about 4.3 GB, and ");
+  EXPECT_FALSE(fs::exists(path("huge.png")));
+  EXPECT_EQ(bytes(path("small.png")).substr(1, 3), "PNG");
+}
+
 TEST_F(FilesCliTest, AFileSizeLimitIsAWriteErrorAndLeavesNothingBehind) {
   const std::string out = path("picture.png");
   { std::ofstream(out) << "the old picture"; }
