@@ -30,6 +30,11 @@ int main(int argc, char** argv) {
     std::cout << cli::topLevelUsage() << "\n" << app::editorUsage();
     return 0;
   }
-  if (options->offscreenPng) return app::runOffscreen(*options, std::cin, std::cerr);
-  return app::runWindow(*options, std::cin, std::cerr);
+  try {
+    if (options->offscreenPng) return app::runOffscreen(*options, std::cin, std::cerr);
+    return app::runWindow(*options, std::cin, std::cerr);
+  } catch (const std::exception& e) {  // Out of memory and the like: a message and exit 1, not an abort.
+    std::cerr << "continuum: internal error: " << e.what() << "\n";
+    return 1;
+  }
 }
