@@ -135,10 +135,10 @@ JointReport classifyJoint(const Bezier<D>& left, double dtLeft, const Bezier<D>&
     }
   }
   // The floors of the C test may accept tiny velocities at a corner (the orders are tested separately, and a
-  // corner with 1e-10 handles at a right angle is C^1 by them), but never velocities that point away from
-  // each other: a curve that turns back on itself (tangent angle beyond pi/2, up to the reversal at pi) is
-  // not C^1 however short its handles.
-  if (report.C >= 1 && angle && *angle > 0.5 * std::acos(-1.0)) report.C = 0;
+  // corner with 1e-10 handles at a right angle is C^1 by them), but never non-zero velocities that point away
+  // from each other: a curve that turns back on itself (tangent angle beyond pi/2, up to the reversal at pi)
+  // is not C^1 however short its handles. (Zero velocities, retracted handles, are equal: C^1 holds there.)
+  if (report.C >= 1 && !report.retracted && angle && *angle > 0.5 * std::acos(-1.0)) report.C = 0;
   if (report.curvatureJump) *report.curvatureJump /= scale;
   return report;
 }

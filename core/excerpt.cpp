@@ -26,7 +26,7 @@ bool continuationByte(char c) {
 
 }  // namespace
 
-std::string excerpt(std::string_view text) {
+std::string excerpt(std::string_view text, std::size_t maxChars) {
   // The budget is on what is shown, escapes included, so that 60 control characters (240 bytes escaped)
   // cannot make a message long. `cutOut` is the length of `out` at the last byte that ends a UTF-8 sequence.
   std::string out;
@@ -34,7 +34,7 @@ std::string excerpt(std::string_view text) {
   std::size_t i = 0;
   for (; i < text.size(); ++i) {
     const std::string piece = shown(text[i]);
-    if (out.size() + piece.size() > kMaxQuotedChars) break;
+    if (out.size() + piece.size() > maxChars) break;
     out += piece;
     if (i + 1 == text.size() || !continuationByte(text[i + 1])) cutOut = out.size();
   }

@@ -255,10 +255,12 @@ int worse(int code, int failure) {
   return code == 2 || failure == 2 ? 2 : 1;
 }
 
-/// The memory a picture of `size` takes while it is drawn and written: the context's buffer, Mesa's colour
-/// buffer, the copy being compressed and the PNG, about 4 bytes a pixel each.
-std::uint64_t pictureBytes(render::Size size) {
-  return std::uint64_t{16} * static_cast<std::uint64_t>(size.width) * static_cast<std::uint64_t>(size.height);
+/// The memory a picture of `size` still needs to be drawn and written, 4 bytes a pixel for each of: the
+/// context's buffer and Mesa's colour buffer (unless the context already has that size), and the copy being
+/// compressed (the PNG itself is a small fraction of that).
+std::uint64_t pictureBytes(render::Size size, bool contextHasIt) {
+  const std::uint64_t pixels = static_cast<std::uint64_t>(size.width) * static_cast<std::uint64_t>(size.height);
+  return (contextHasIt ? 4 : 12) * pixels;
 }
 
 /// How many bytes this process may still allocate: what its address-space limit (ulimit -v) leaves beside
@@ -283,13 +285,15 @@ std::uint64_t allocatableBytes() {
   return available;
 }
 
-/// None when a picture of `size` can be drawn with the memory there is; else why not, in so many words.
-std::optional<std::string> tooLarge(render::Size size) {
-  const std::uint64_t needed = pictureBytes(size), available = allocatableBytes();
+/// None when a picture of `size` can be drawn with the memory there is now (what is held already, such as a
+/// picture still being written, counts as used); else why not, in so many words.
+std::optional<std::string> tooLarge(render::Size size, bool contextHasIt) {
+  const std::uint64_t needed = pictureBytes(size, contextHasIt), available = allocatableBytes();
   if (needed <= available) return std::nullopt;
   char message[200];
   std::snprintf(message, sizeof message, "picture too large: %dx%d needs about %.2g GB, and %.2g GB can be allocated",
-                size.width, size.height, static_cast<double>(needed) / 1e9, static_cast<double>(available) / 1e9);
+                size.width, size.height, static_cast<double>(pictureBytes(size, false)) / 1e9,
+                static_cast<double>(available) / 1e9);
   return message;
 }
 
@@ -310,7 +314,9 @@ std::optional<std::string> writePicture(std::vector<std::uint8_t> rgba, render::
 int renderJobs(const std::vector<Job>& jobs, const cli::Verb& verb) {
   const bool many = jobs.size() > 1;
   auto failJob = [&](std::size_t k, const std::string& message, int code) {
-    return many ? verb.fail("job " + std::to_string(k + 1) + " (" + jobs[k].input + "): " + message, code)
+    return many ? verb.fail("job " + std::to_string(k + 1) + " (" + core::excerpt(jobs[k].input, core::kMaxPathChars) +
+                                "): " + message,
+                            code)
                 : verb.fail(message, code);
   };
   auto prepare = [&](std::size_t k) {
@@ -322,7 +328,7 @@ int renderJobs(const std::vector<Job>& jobs, const cli::Verb& verb) {
   // others resize it.
   render::Size size{1, 1};
   for (const Job& job : jobs) {
-    if (job.settings && !tooLarge(job.settings->size)) {
+    if (job.settings && !tooLarge(job.settings->size, false)) {
       size = job.settings->size;
       break;
     }
@@ -353,39 +359,52 @@ int renderJobs(const std::vector<Job>& jobs, const cli::Verb& verb) {
     } catch (const std::exception& e) {  // Out of memory and the like, on the preparing thread.
       failure = {std::string("internal error: ") + e.what(), 1};
     }
-    if (k + 1 < jobs.size()) next = prepare(k + 1);
     std::vector<std::uint8_t> drawn;
     render::Size drawnSize;
-    if (picture && !*picture) failure = {picture->error().message, 2};
-    if (picture && *picture) {
-      const render::PreparedFrame& frame = (*picture)->frame;
-      core::Status resized = core::Ok{};
-      if (frame.framebuffer != (*context)->framebufferSize()) {
-        // Mesa cannot be asked to fail gracefully when memory runs out: it would die of a signal.
-        if (const auto why = tooLarge(frame.framebuffer)) {
-          resized = core::Error{*why};
+    try {  // Out of memory and the like on this thread fail this job alone.
+      if (k + 1 < jobs.size()) next = prepare(k + 1);
+      if (picture && !*picture) failure = {picture->error().message, 2};
+      if (picture && *picture) {
+        const render::PreparedFrame& frame = (*picture)->frame;
+        // Mesa cannot be asked to fail gracefully when memory runs out: it would die of a signal. So the memory
+        // is looked at first, once more after the previous picture's write has let go of its memory.
+        const bool sameSize = frame.framebuffer == (*context)->framebufferSize();
+        std::optional<std::string> why = tooLarge(frame.framebuffer, sameSize);
+        if (why && writing.valid()) {
+          finishWriting();
+          why = tooLarge(frame.framebuffer, sameSize);
+        }
+        core::Status ready = core::Ok{};
+        if (why) {
+          ready = core::Error{*why};
+        } else if (!sameSize) {
+          ready = (*context)->resize(frame.framebuffer);
+        }
+        if (!ready) {
+          failure = {ready.error().message, 1};
         } else {
-          resized = (*context)->resize(frame.framebuffer);
+          (*renderer)->draw(frame);
+          (*context)->present();
+          drawnSize = frame.framebuffer;
+          const std::uint8_t* rgba = (*context)->pixels();
+          drawn.assign(rgba, rgba + static_cast<std::size_t>(drawnSize.width) * drawnSize.height * 4);
         }
       }
-      if (!resized) {
-        failure = {resized.error().message, 1};
-      } else {
-        (*renderer)->draw(frame);
-        (*context)->present();
-        drawnSize = frame.framebuffer;
-        const std::uint8_t* rgba = (*context)->pixels();
-        drawn.assign(rgba, rgba + static_cast<std::size_t>(drawnSize.width) * drawnSize.height * 4);
-      }
+    } catch (const std::exception& e) {
+      failure = {std::string("internal error: ") + e.what(), 1};
     }
     finishWriting();  // Job k-1's, so that messages come in job order.
     if (failure) {
       code = worse(code, failJob(k, failure->first, failure->second));
       continue;
     }
-    writingJob = k;
-    writing = std::async(std::launch::async, writePicture, std::move(drawn), drawnSize, std::cref(jobs[k].output),
-                         std::ref(verb.out()));
+    try {
+      writing = std::async(std::launch::async, writePicture, std::move(drawn), drawnSize, std::cref(jobs[k].output),
+                           std::ref(verb.out()));
+      writingJob = k;
+    } catch (const std::exception& e) {  // No thread to be had.
+      code = worse(code, failJob(k, std::string("internal error: ") + e.what(), 1));
+    }
   }
   finishWriting();
   return code;

@@ -9,8 +9,15 @@
 #include <cstring>
 #include <istream>
 
+#include "core/excerpt.hpp"
+
 namespace continuum::core {
 namespace {
+
+/// A path as messages show it: one line, at most kMaxPathChars characters.
+std::string shownPath(const std::string& path) {
+  return excerpt(path, kMaxPathChars);
+}
 
 /// What is wrong with an input that passes the limit.
 std::string tooLarge(const std::string& name, std::size_t maxBytes) {
@@ -66,16 +73,16 @@ Result<std::string> writeTarget(const std::string& path) {
 Result<std::string> readFile(const std::string& path, std::size_t maxBytes) {
   if (path.empty()) return Error{"cannot read a file with an empty name"};
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) return Error{"cannot read " + path + ": " + std::strerror(errno)};
+  if (fd < 0) return Error{"cannot read " + shownPath(path) + ": " + std::strerror(errno)};
   struct stat st {};
   if (::fstat(fd, &st) == 0 && S_ISDIR(st.st_mode)) {
     ::close(fd);
-    return Error{"cannot read " + path + ": " + std::strerror(EISDIR)};
+    return Error{"cannot read " + shownPath(path) + ": " + std::strerror(EISDIR)};
   }
   const bool regular = S_ISREG(st.st_mode);
   if (regular && static_cast<std::uintmax_t>(st.st_size) > maxBytes) {
     ::close(fd);
-    return Error{tooLarge(path, maxBytes)};
+    return Error{tooLarge(shownPath(path), maxBytes)};
   }
   // Read straight into the string, sized from fstat (plus one byte to see the end); a file that grows
   // meanwhile, or a pipe without a size, makes it grow by doubling, never past the limit (plus one byte).
@@ -85,7 +92,7 @@ Result<std::string> readFile(const std::string& path, std::size_t maxBytes) {
     if (used == text.size()) {
       if (used > maxBytes) {
         ::close(fd);
-        return Error{tooLarge(path, maxBytes)};
+        return Error{tooLarge(shownPath(path), maxBytes)};
       }
       text.resize(std::min(2 * text.size(), maxBytes + 1));
     }
@@ -94,13 +101,13 @@ Result<std::string> readFile(const std::string& path, std::size_t maxBytes) {
       if (errno == EINTR) continue;
       const int e = errno;
       ::close(fd);
-      return Error{"cannot read " + path + ": " + std::strerror(e)};
+      return Error{"cannot read " + shownPath(path) + ": " + std::strerror(e)};
     }
     if (r == 0) break;
     used += static_cast<std::size_t>(r);
   }
   ::close(fd);  // read-only: nothing can be lost when close fails
-  if (used > maxBytes) return Error{tooLarge(path, maxBytes)};
+  if (used > maxBytes) return Error{tooLarge(shownPath(path), maxBytes)};
   text.resize(used);
   return text;
 }
@@ -118,18 +125,20 @@ Result<std::string> readStream(std::istream& in, const std::string& name, std::s
 
 Status writeFileAtomic(const std::string& path, std::string_view text) {
   auto target = writeTarget(path);
-  if (!target) return Error{"cannot save " + path + ": " + target.error().message};
+  if (!target) return Error{"cannot save " + shownPath(path) + ": " + target.error().message};
   static std::atomic<unsigned> counter{0};
   const std::string temp = *target + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
   int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-  if (fd < 0) return Error{"cannot save " + path + ": cannot create " + temp + ": " + std::strerror(errno)};
+  if (fd < 0)
+    return Error{"cannot save " + shownPath(path) +
+                 ": cannot create a temporary file beside it: " + std::strerror(errno)};
 
   // Every failure below closes and removes the temporary and leaves the old file as it was.
   auto failure = [&](const char* step) -> Status {
     const int e = errno;
     if (fd >= 0) ::close(fd);
     ::unlink(temp.c_str());
-    return Error{"cannot save " + path + ": " + step + ": " + std::strerror(e)};
+    return Error{"cannot save " + shownPath(path) + ": " + step + ": " + std::strerror(e)};
   };
 
   // A replaced file keeps its permission bits.

@@ -94,7 +94,7 @@ namespace {
 constexpr double kTinyInput = 1e-100;
 
 template <int D>
-Result<CubicSpline<D>> fitPoints(const std::vector<Vec<D>>& pts, const FitInput& input, const FitSettings& s);
+Result<CubicSpline<D>> solvePoints(const std::vector<Vec<D>>& pts, const FitInput& input, const FitSettings& s);
 
 /// The fit of points whose coordinates are all below kTinyInput: the same fit of the points times 2^e (e even,
 /// bringing them near 1), scaled back. Powers of two scale every step exactly, as long as nothing underflows,
@@ -109,30 +109,26 @@ Result<CubicSpline<D>> fitScaledUp(const std::vector<Vec<D>>& pts, int e, const 
       knotExponent = e;
     if (s.parameterization == Parameterization::Centripetal) knotExponent = e / 2;
   }
-  std::vector<Vec<D>> scaled(pts.size());
-  for (std::size_t i = 0; i < pts.size(); ++i) scaled[i] = pts[i] * std::ldexp(1.0, e);
+  std::vector<Vec<D>> scaled(pts.size());  // Each coordinate by ldexp: 2^e itself may be beyond a double.
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    for (int k = 0; k < D; ++k) scaled[i][k] = std::ldexp(pts[i][k], e);
   FitInput scaledInput = input;
   for (auto* tangent : {&scaledInput.startTangent, &scaledInput.endTangent})
     if (*tangent)
       for (double& x : **tangent) x = std::ldexp(x, e - knotExponent);
-  auto result = fitPoints<D>(scaled, scaledInput, s);
+  auto result = solvePoints<D>(scaled, scaledInput, s);
   if (!result) return result;
-  for (auto& p : result->points) p *= std::ldexp(1.0, -e);
+  for (auto& p : result->points)
+    for (int k = 0; k < D; ++k) p[k] = std::ldexp(p[k], -e);
   for (double& t : result->knots) t = std::ldexp(t, -knotExponent);
   return result;
 }
 
+/// The fit without the check of its output's range.
 template <int D>
-Result<CubicSpline<D>> fitPoints(const std::vector<Vec<D>>& pts, const FitInput& input, const FitSettings& s) {
+Result<CubicSpline<D>> solvePoints(const std::vector<Vec<D>>& pts, const FitInput& input, const FitSettings& s) {
   const int m = static_cast<int>(pts.size());
   if (m < 2) return Error{"at least 2 points are needed, got " + std::to_string(m)};
-  double magnitude = 0.0;
-  for (const auto& p : pts)
-    for (int k = 0; k < D; ++k) magnitude = std::max(magnitude, std::abs(p[k]));
-  if (magnitude > 0.0 && magnitude < kTinyInput) {
-    const int e = -2 * (std::ilogb(magnitude) / 2);  // Even, so that centripetal knots scale exactly too.
-    return fitScaledUp<D>(pts, e, input, s);
-  }
   Box<D> box;
   for (const auto& p : pts) box.add(p);
   const double extent = box.extent();
@@ -162,6 +158,17 @@ Result<CubicSpline<D>> fitPoints(const std::vector<Vec<D>>& pts, const FitInput&
     if (!delta) return delta.error();
     return interpolateCubicIntervals<D>(pts, *delta, (*ends)[0], (*ends)[1], s.closed);
   }();
+  return result;
+}
+
+template <int D>
+Result<CubicSpline<D>> fitPoints(const std::vector<Vec<D>>& pts, const FitInput& input, const FitSettings& s) {
+  double magnitude = 0.0;
+  for (const auto& p : pts)
+    for (int k = 0; k < D; ++k) magnitude = std::max(magnitude, std::abs(p[k]));
+  const bool tiny = magnitude > 0.0 && magnitude < kTinyInput;
+  const int e = tiny ? -2 * (std::ilogb(magnitude) / 2) : 0;  // Even, so that centripetal knots scale exactly.
+  auto result = tiny ? fitScaledUp<D>(pts, e, input, s) : solvePoints<D>(pts, input, s);
   if (!result) return result;
   // The output must be readable by `check` (FORMAT.md "Numbers"): chord sums and handle overshoot of input
   // near +-1e15 can leave the accepted range.

@@ -180,7 +180,7 @@ TEST_F(FilesCliTest, APictureBeyondTheMemoryThereIsIsRefusedNotASignal) {
   const ProcessResult r = runProcess(
       "/usr/bin/prlimit", {"--as=2147483648", kExe, "render", "--jobs", list, "--size", "64x48"}, "", "", 60.0);
   EXPECT_EQ(r.exitCode, 1) << r.err;
-  expectOneLine(r, "render: job 1 (" + kParabola + "): picture too large: 16384x16384 needs about 4.3 GB, and ");
+  expectOneLine(r, "render: job 1 (" + kParabola + "): picture too large: 16384x16384 needs about 3.2 GB, and ");
   EXPECT_FALSE(fs::exists(path("huge.png")));
   EXPECT_EQ(bytes(path("small.png")).substr(1, 3), "PNG");
 }

@@ -49,10 +49,14 @@ TEST(OptionNumbers, MessagesAreOneShortLine) {
       {"fit", std::string(CONTINUUM_TEST_DATA_DIR) + "/fit/pts_2d.json", "--param", "chordal\nsecond line"},
       {"fit", "--" + longValue},
       {"--size", "3x\n4"},
+      {"check", "no\nsuch.json"},                             // a path is shown on one line too
+      {"check", "/tmp/" + std::string(3000, 'p') + ".json"},  // and briefly
+      {"render", kSpline, "-o", "/tmp/no\nsuch-folder/" + std::string(3000, 'q') + ".png"},
   };
   for (const auto& args : cases) {
     const ProcessResult r = runProcess(kExe, args);
-    EXPECT_EQ(r.exitCode, 2) << args[0];
+    // An unwritable output is an environment failure (1); the rest are usage or input errors (2).
+    EXPECT_EQ(r.exitCode, args.back().ends_with(".png") && args[2] == "-o" ? 1 : 2) << args[0];
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_LT(r.err.size(), 300u) << r.err.substr(0, 300);
     EXPECT_EQ(r.out, "");

@@ -562,6 +562,17 @@ TEST(ContinuityShortHandles, C2ByTheFloorWithACurvatureJumpIsNotG2) {
 // at a joint that reverses. Whatever the intervals, a joint that turns back is C = 0, a kinked one is not C^1,
 // and the speed ratio is a finite number or none.
 
+TEST(ContinuityExtremeIntervals, ZeroVelocitiesAreEqualWhateverTheAngle) {
+  // Both handles retracted: x'- = x'+ = 0, so C^1 holds by definition (MATH.md §1: C^1 with zero speed does not
+  // imply G^1), at a right angle and beyond it alike.
+  const auto L = bez<2>({{0, 0}, {1, 0}, {2, 0}, {2, 0}});
+  for (const auto& R : {bez<2>({{2, 0}, {2, 0}, {2, 1}, {1, 2}}), bez<2>({{2, 0}, {2, 0}, {1, 1}, {0, 2}})}) {
+    const JointReport r = classifyJoint(L, 1.0, R, 1.0);
+    EXPECT_EQ(r.C, 1);
+    EXPECT_EQ(r.G, 0);
+  }
+}
+
 TEST(ContinuityExtremeIntervals, NoIntervalsInventContinuity) {
   const auto L = bez<2>({{0, 0}, {0.3, 0.3}, {0.7, 0.7}, {1, 1}});
   const auto back = bez<2>({{1, 1}, {0.7, 0.7}, {0.3, 0.3}, {0, 0}});    // reverses: angle pi

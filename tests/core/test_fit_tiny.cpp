@@ -67,6 +67,29 @@ TEST(FitTiny, TinyInputsFitAsTheirScaledCopies) {
   }
 }
 
+TEST(FitTiny, SubnormalInputsAndLargeTangentsFitToo) {
+  // Below 1e-308 the scale 2^e is itself beyond a double: each coordinate is scaled on its own.
+  FitInput in;
+  in.points = std::vector<Vec2>{{0, 0}, {1e-310, 1e-310}, {2e-310, 0}};
+  auto r = fit(in, FitSettings{});
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  const auto& c = std::get<CubicSpline<2>>(*r);
+  EXPECT_EQ(c.points.back().x, 2e-310);
+  EXPECT_GT(c.knots[1], 0.0);
+  EXPECT_GT(c.knots[2], c.knots[1]);
+  // A clamped tangent large against tiny points: the range check sees the result scaled back, not the scaled
+  // solve. Uniform knots (Delta = 1): b1 = k0 + Delta / 3 * tangent = (1/3, 0) (MATH.md §5).
+  FitInput clamped;
+  clamped.points = std::vector<Vec2>{{0, 0}, {1e-200, 1e-200}, {2e-200, 0}};
+  clamped.startTangent = clamped.endTangent = std::vector<double>{1, 0};
+  FitSettings s;
+  s.parameterization = Parameterization::Uniform;
+  s.end[0] = s.end[1] = EndCondition::Clamped;
+  r = fit(clamped, s);
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  EXPECT_EQ(std::get<CubicSpline<2>>(*r).points[1], Vec2(1.0 / 3.0, 0.0));
+}
+
 TEST(FitTiny, TinyPointsThatDoCoincideAreStillRefused) {
   FitInput in;
   in.points = std::vector<Vec2>{{0, 0}, {1e-200, 1e-200}, {1e-200, 1e-200}};

@@ -543,15 +543,14 @@ TEST(RenderErrors, UnwritableOutputExits1) {
 }
 
 TEST(RenderErrors, OutOfMemoryIsAnInternalErrorNotACrash) {
-  // A 16384 x 16384 picture needs a 1 GiB buffer, allocated on the GL thread; with the address space
-  // limited to 768 MB that allocation fails. The process must say so and exit 1, not abort or hang
-  // (the main thread hands the GL thread its frame and then waits for it).
+  // A 16384 x 16384 picture needs 1 GiB buffers; with the address space limited to 768 MB they cannot be
+  // had. The process must say so and exit 1, not abort, hang or die inside Mesa.
   const std::string path = outputDir() + "/out_of_memory.png";
   const test::ProcessResult run = test::runProcess(
       "/usr/bin/prlimit",
       {"--as=805306368", "--", exePath(), "render", dataDir() + "/parabola.json", "-o", path, "--size", "16384x16384"});
   EXPECT_EQ(run.exitCode, 1) << run.err;
-  EXPECT_EQ(run.err.rfind("render: internal error: ", 0), 0u) << run.err;
+  EXPECT_EQ(run.err.rfind("render: picture too large: 16384x16384 needs about 3.2 GB", 0), 0u) << run.err;
   EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
   EXPECT_TRUE(readBytes(path).empty());
 }
