@@ -587,17 +587,6 @@ Rgba rgb(int r, int g, int b, float a = 1.0f) {
   return {r / 255.0f, g / 255.0f, b / 255.0f, a};
 }
 
-// The Okabe-Ito colours the tests use for the five modes (the editor's palette is the scene builder's).
-struct Mode {
-  GlyphShape shape;
-  Rgba fill;
-};
-const Mode kModes[] = {{GlyphShape::Square, rgb(213, 94, 0)},
-                       {GlyphShape::Diamond, rgb(86, 180, 233)},
-                       {GlyphShape::Circle, rgb(0, 114, 178)},
-                       {GlyphShape::Triangle, rgb(204, 121, 167)},
-                       {GlyphShape::Ring, rgb(0, 158, 115)}};
-
 // ---- Set-up paths: another thread's frame, the in-memory buffer, resizing ----
 
 /// Strokes and glyphs of every shape: both programs at work.
