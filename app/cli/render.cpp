@@ -200,13 +200,9 @@ core::Result<std::vector<Job>> commandLineJobs(const cli::ParsedArgs& args) {
   return jobs;
 }
 
-/// A picture ready to draw: its geometry, built without GL.
-struct Picture {
-  render::PreparedFrame frame;
-};
-
-/// Reads the job's input and builds its frame: all of a picture's work but GL's. Errors are input errors.
-core::Result<Picture> preparePicture(const Job& job, const cli::Verb& verb) {
+/// Reads the job's input and builds its frame, the picture's geometry: all of its work but GL's. Errors are
+/// input errors.
+core::Result<render::PreparedFrame> preparePicture(const Job& job, const cli::Verb& verb) {
   if (!job.settings) return job.settings.error();
   const PictureSettings& s = *job.settings;
   auto text = verb.read(job.input);
@@ -245,9 +241,9 @@ core::Result<Picture> preparePicture(const Job& job, const cli::Verb& verb) {
                   render::View::kMaxScale);
     return core::Error{message};
   }
-  Picture picture;
-  render::Renderer::prepare(scene, render::View::fitting(world, canvas), s.size, 1.0, picture.frame);
-  return picture;
+  render::PreparedFrame frame;
+  render::Renderer::prepare(scene, render::View::fitting(world, canvas), s.size, 1.0, frame);
+  return frame;
 }
 
 /// What a failed job gives: an input error (2) outweighs an environment error (1).
@@ -323,7 +319,7 @@ int renderJobs(const std::vector<Job>& jobs, const cli::Verb& verb) {
     return std::async(std::launch::async, preparePicture, std::cref(jobs[k]), std::cref(verb));
   };
 
-  std::future<core::Result<Picture>> next = prepare(0);
+  std::future<core::Result<render::PreparedFrame>> next = prepare(0);
   // GL is set up here while the first input is read. Its size is the first valid job's that fits in memory;
   // others resize it.
   render::Size size{1, 1};
@@ -352,7 +348,7 @@ int renderJobs(const std::vector<Job>& jobs, const cli::Verb& verb) {
     }
   };
   for (std::size_t k = 0; k < jobs.size(); ++k) {
-    std::optional<core::Result<Picture>> picture;
+    std::optional<core::Result<render::PreparedFrame>> picture;
     std::optional<std::pair<std::string, int>> failure;  // This job's message and exit code.
     try {
       picture = next.get();
@@ -365,7 +361,7 @@ int renderJobs(const std::vector<Job>& jobs, const cli::Verb& verb) {
       if (k + 1 < jobs.size()) next = prepare(k + 1);
       if (picture && !*picture) failure = {picture->error().message, 2};
       if (picture && *picture) {
-        const render::PreparedFrame& frame = (*picture)->frame;
+        const render::PreparedFrame& frame = **picture;
         // Mesa cannot be asked to fail gracefully when memory runs out: it would die of a signal. So the memory
         // is looked at first, once more after the previous picture's write has let go of its memory.
         const bool sameSize = frame.framebuffer == (*context)->framebufferSize();
