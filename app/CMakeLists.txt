@@ -22,6 +22,8 @@ target_link_libraries(continuum_imgui_opengl3 PRIVATE PkgConfig::IMGUI continuum
 
 add_library(continuum_editor STATIC
   cli/render.cpp
+  cli/replay.cpp
+  controller.cpp
   editor.cpp
   editor_frame.cpp
   imgui_session.cpp

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <iostream>
 #include <iterator>
+#include <set>
 
 #include <imgui.h>
 
@@ -29,6 +30,10 @@ ImU32 toImU32(render::Rgba c) {
 
 ImVec4 toImVec4(render::Rgb c) {
   return ImVec4(c[0] / 255.0f, c[1] / 255.0f, c[2] / 255.0f, 1.0f);
+}
+
+core::WorldRect toWorldRect(const core::Box<2>& b) {
+  return {b.lo.x, b.lo.y, b.hi.x, b.hi.y};
 }
 
 core::Box<2> toBox(const core::WorldRect& r) {
@@ -115,13 +120,14 @@ void modeIcon(core::KnotMode mode, float size) {
 
 }  // namespace
 
-Editor::Editor(UiMetrics metrics, KeyCodes keys) : metrics_(metrics), keys_(keys) {
+Editor::Editor(UiMetrics metrics, KeyCodes keys) : metrics_(metrics), keys_(keys), controller_(metrics.scale) {
   message_ = {"Ready. Press ? for the keys.", Severity::Info, 0.0};
-  pendingView_ = document_.view;
+  pendingView_ = controller_.document().view;
 }
 
 void Editor::setDocument(core::Document document, std::string path, bool imported) {
-  document_ = std::move(document);
+  controller_.setDocument(std::move(document));
+  pointerCaptured_ = false;
   path_ = std::move(path);
   imported_ = imported;
 }
@@ -141,12 +147,23 @@ void Editor::setPresentation(bool on) {
 }
 
 void Editor::post(std::string text, Severity severity) {
+  statusLog_.push_back({text, severity});
   message_ = {std::move(text), severity, time_};
+}
+
+std::vector<StatusLine> Editor::takeStatusLog() {
+  std::vector<StatusLine> out;
+  out.swap(statusLog_);
+  return out;
+}
+
+void Editor::takeControllerStatus() {
+  for (StatusLine& line : controller_.takeStatus()) post(std::move(line.text), line.severity);
 }
 
 std::string Editor::title() const {
   return std::string("Continuum \u2014 ") + (path_.empty() ? std::string("untitled") : fileName(path_)) +
-         (imported_ ? " (imported)" : "");
+         (controller_.dirty() ? "*" : "") + (imported_ ? " (imported)" : "");
 }
 
 void Editor::buildFrame() {
@@ -155,7 +172,7 @@ void Editor::buildFrame() {
   layout_ = computeLayout(io.DisplaySize.x, io.DisplaySize.y, presentation_, metrics_);
   if (pendingFitAll_) {
     core::Box<2> bounds;
-    for (const core::Curve& curve : document_.curves) {
+    for (const core::Curve& curve : controller_.document().curves) {
       if (curve.knots.size() < 2) {
         for (const core::Knot& k : curve.knots) bounds.add(k.p);
         continue;
@@ -181,10 +198,18 @@ void Editor::buildFrame() {
   layout_ = computeLayout(io.DisplaySize.x, io.DisplaySize.y, presentation_, metrics_);
   if (!pendingFitAll_) view_.setCanvas(layout_.canvas);
 
+  takeControllerStatus();
+  controller_.setDocumentView(toWorldRect(view_.visibleWorld()));
+
   SceneOptions sceneOptions;
   sceneOptions.editorStyle = true;
+  sceneOptions.grid = controller_.gridOn();
+  sceneOptions.editorGrid = controller_.gridOn();
   sceneOptions.glyphScale = metrics_.scale;
-  scene_ = buildScene(document_, sceneOptions);
+  sceneOptions.selected = controller_.selection();
+  sceneOptions.hovered = controller_.hoveredKnot();
+  scene_ = buildScene(controller_.document(), sceneOptions);
+  drawEditingOverlay();
   drawCanvasOverlay();
   if (!presentation_) {
     drawSidePanel();
@@ -215,6 +240,23 @@ void Editor::handleCanvasInput() {
       view_.panBy({io.MouseDelta.x, io.MouseDelta.y});
     }
   }
+  // Editing: a left press on the canvas (not a Space pan) goes to the controller, and so does every move and
+  // the release that follow, wherever the pointer goes.
+  const KeyMods mods{io.KeyShift, io.KeyCtrl, io.KeyAlt, io.KeySuper};
+  const bool freeHandle = !io.WantCaptureKeyboard && ImGui::IsKeyDown(keys_.grave);
+  if (!panning_ && !pointerCaptured_ && overCanvas && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+    pointerCaptured_ = true;
+    controller_.pointerDown(view_, mouse, Button::Left, mods, time_);
+  } else if (pointerCaptured_ && ImGui::IsMousePosValid() && (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f)) {
+    controller_.pointerMove(view_, mouse, mods, freeHandle);
+  } else if (!pointerCaptured_ && !panning_ && overCanvas && (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f)) {
+    controller_.pointerMove(view_, mouse, mods, freeHandle);  // Hover.
+  }
+  if (pointerCaptured_ && !ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+    pointerCaptured_ = false;
+    controller_.pointerUp(view_, mouse, Button::Left, mods);
+  }
+
   // Wheel and Ctrl+wheel both zoom: a curve editor has no page to scroll.
   if (overCanvas && io.MouseWheel != 0.0f) view_.zoomAt(mouse, std::pow(kWheelZoomStep, io.MouseWheel));
 
@@ -252,8 +294,11 @@ void Editor::handleKeys() {
     } else if (noCommand && m.shift && press.key == keys_.digit0) {
       view_.setScaleAt(zoomAnchor(), render::View::kPixelsPerUnitAt100);
       digitShortcut = true;
-    } else if (press.key == keys_.escape && noCommand) {
+    } else if (press.key == keys_.escape && noCommand && showHelp_) {
       showHelp_ = false;
+    } else if (const std::string_view name = keys_.name(press.key); !name.empty()) {
+      // Space is the pan modifier, never a tool key.
+      if (press.key != keys_.space) controller_.keyPressed(view_, name, m);
     }
   }
   if (io.WantCaptureKeyboard || io.WantTextInput) return;
@@ -267,8 +312,43 @@ void Editor::handleKeys() {
       view_.zoomAt(zoomAnchor(), 1.0 / kKeyZoomStep);
     } else if (c == '?') {
       showHelp_ = !showHelp_;
+    } else {
+      controller_.typed(c);
     }
   }
+}
+
+void Editor::drawEditingOverlay() {
+  // What the controller is in the middle of, over the canvas and under every panel: the selection box and
+  // the pen's pending knot and handle.
+  ImDrawList& list = *ImGui::GetBackgroundDrawList();
+  const render::ScreenRect& c = layout_.canvas;
+  list.PushClipRect(ImVec2(static_cast<float>(c.x), static_cast<float>(c.y)),
+                    ImVec2(static_cast<float>(c.x + c.width), static_cast<float>(c.y + c.height)), true);
+  const ImU32 ink = IM_COL32(30, 60, 160, 255);
+  if (const auto box = controller_.box()) {
+    const ImVec2 a(static_cast<float>(box->first.x), static_cast<float>(box->first.y));
+    const ImVec2 b(static_cast<float>(box->second.x), static_cast<float>(box->second.y));
+    list.AddRectFilled(ImVec2(std::min(a.x, b.x), std::min(a.y, b.y)), ImVec2(std::max(a.x, b.x), std::max(a.y, b.y)),
+                       IM_COL32(30, 60, 160, 40));
+    list.AddRect(ImVec2(std::min(a.x, b.x), std::min(a.y, b.y)), ImVec2(std::max(a.x, b.x), std::max(a.y, b.y)), ink);
+  }
+  auto screen = [&](core::Vec2 w) {
+    const core::Vec2 s = view_.toScreen(w);
+    return ImVec2(static_cast<float>(s.x), static_cast<float>(s.y));
+  };
+  const float r = 4.0f * metrics_.scale;
+  if (const auto first = controller_.penPending()) {
+    list.AddRectFilled(ImVec2(screen(*first).x - r, screen(*first).y - r),
+                       ImVec2(screen(*first).x + r, screen(*first).y + r), ink);
+  }
+  if (const auto handle = controller_.penHandle()) {
+    const core::Vec2 mirror = 2.0 * handle->first - handle->second;
+    list.AddLine(screen(mirror), screen(handle->second), ink, 1.5f * metrics_.scale);
+    list.AddCircleFilled(screen(handle->second), r, ink);
+    list.AddCircleFilled(screen(mirror), r, ink);
+  }
+  list.PopClipRect();
 }
 
 void Editor::drawCanvasOverlay() {
@@ -311,14 +391,16 @@ void Editor::drawSidePanel() {
       ImGui::TextDisabled("(imported)");
     }
     std::size_t knotCount = 0;
-    for (const core::Curve& curve : document_.curves) knotCount += curve.knots.size();
+    for (const core::Curve& curve : controller_.document().curves) knotCount += curve.knots.size();
     if (message_.severity == Severity::Error) {
       ImGui::PushStyleColor(ImGuiCol_Text, toImVec4(colours::kError));
       ImGui::TextWrapped("%s", message_.text.c_str());
       ImGui::PopStyleColor();
     }
-    ImGui::TextDisabled("%zu curve%s, %zu knot%s", document_.curves.size(), document_.curves.size() == 1 ? "" : "s",
-                        knotCount, knotCount == 1 ? "" : "s");
+    ImGui::TextDisabled("%zu curve%s, %zu knot%s", controller_.document().curves.size(),
+                        controller_.document().curves.size() == 1 ? "" : "s", knotCount, knotCount == 1 ? "" : "s");
+    ImGui::TextDisabled("Tool: %s", controller_.tool() == Tool::Pen ? "pen (P)" : "select (S)");
+    drawSelection();
     ImGui::Separator();
 
     if (ImGui::CollapsingHeader("Knot modes", ImGuiTreeNodeFlags_DefaultOpen)) {
@@ -350,8 +432,8 @@ void Editor::drawSidePanel() {
     }
 
     if (ImGui::CollapsingHeader("Curves", ImGuiTreeNodeFlags_DefaultOpen)) {
-      if (document_.curves.empty()) ImGui::TextDisabled("No curves");
-      for (const core::Curve& curve : document_.curves) {
+      if (controller_.document().curves.empty()) ImGui::TextDisabled("No curves");
+      for (const core::Curve& curve : controller_.document().curves) {
         ImGui::PushID(static_cast<int>(curve.id));
         // The colour the canvas draws the curve in (render::parseHexColour, as buildScene reads it).
         const render::Rgba rgba = render::parseHexColour(curve.style.color.c_str());
@@ -359,7 +441,7 @@ void Editor::drawSidePanel() {
                            ImGuiColorEditFlags_NoTooltip | ImGuiColorEditFlags_NoPicker,
                            ImVec2(ImGui::GetFrameHeight() * 0.6f, ImGui::GetFrameHeight() * 0.6f));
         ImGui::SameLine();
-        if (document_.curves.size() <= 3) ImGui::SetNextItemOpen(true, ImGuiCond_Once);
+        if (controller_.document().curves.size() <= 3) ImGui::SetNextItemOpen(true, ImGuiCond_Once);
         const bool open = ImGui::TreeNode("curve", "Curve %" PRId64 " \u00b7 %s \u00b7 %zu knots", curve.id,
                                           curve.closed ? "closed" : "open", curve.knots.size());
         if (open) {
@@ -401,6 +483,38 @@ void Editor::drawSidePanel() {
     }
   }
   ImGui::End();
+}
+
+void Editor::drawSelection() {
+  const std::set<std::int64_t>& selected = controller_.selection();
+  if (selected.empty()) {
+    ImGui::TextDisabled("Nothing selected");
+    return;
+  }
+  const core::Document& doc = controller_.document();
+  if (selected.size() == 1) {
+    const auto at = core::findKnot(doc, *selected.begin());
+    if (!at) return;
+    const core::Curve& curve = doc.curves[at->curve];
+    const core::Knot& k = curve.knots[at->knot];
+    modeIcon(k.mode, kKnotGlyphSizePx * metrics_.scale);
+    ImGui::SameLine();
+    ImGui::Text("Knot %" PRId64 " of curve %" PRId64 ": %s", k.id, curve.id, modeStyle(k.mode).label);
+    ImGui::Text("x %s  y %s  t %s", formatNumber(k.p.x, 6).c_str(), formatNumber(k.p.y, 6).c_str(),
+                formatNumber(k.t, 6).c_str());
+    return;
+  }
+  // Several knots: how many, and the mode they share if any.
+  std::optional<core::KnotMode> shared;
+  bool mixed = false;
+  for (std::int64_t id : selected) {
+    const auto at = core::findKnot(doc, id);
+    if (!at) continue;
+    const core::KnotMode m = doc.curves[at->curve].knots[at->knot].mode;
+    if (shared && *shared != m) mixed = true;
+    shared = m;
+  }
+  ImGui::Text("%zu knots selected, %s", selected.size(), mixed || !shared ? "mixed modes" : modeStyle(*shared).label);
 }
 
 void Editor::drawStatusBar() {
@@ -448,6 +562,23 @@ void Editor::drawHelp() {
       ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings;
   if (ImGui::Begin("Keys (? or Esc closes)", &showHelp_, kFlags)) {
     static const char* const kBindings[][2] = {
+        {"Select / toggle / box select", "click / Shift+click / drag on empty canvas"},
+        {"Select all / cancel (drag, box, path, selection)", "Ctrl+A / Escape"},
+        {"Next / previous knot", "Tab / Shift+Tab"},
+        {"Move knots and handles", "drag (Shift: 15\u00b0 steps)"},
+        {"Free a handle (knot becomes C\u2070)", "Alt+drag or ` held + drag"},
+        {"Insert a knot on the curve", "double-click on the curve"},
+        {"Pen / select tool", "P / S"},
+        {"Pen: C\u2070 knot / C\u00b9 knot", "click / click-drag; Enter ends, click the first knot closes"},
+        {"Append to the selected end knot", "Ctrl+click on empty canvas"},
+        {"Delete knots", "Delete, Backspace"},
+        {"Mode C\u2070 / G\u00b9 / C\u00b9 / G\u00b2 / C\u00b2", "Shift+C / Shift+S / Shift+Y / Shift+G / Shift+A"},
+        {"Break / join", "Shift+B / Shift+J"},
+        {"Close or open the curve", "Alt+C"},
+        {"Nudge (grid step, 10 steps, 1 pixel)", "arrows, Shift+arrows, Alt+arrows"},
+        {"Curvature comb", "Ctrl+K"},
+        {"Grid / snapping", "# / %"},
+        {"Undo / redo", "Ctrl+Z / Ctrl+Shift+Z, Ctrl+Y"},
         {"Zoom at the cursor", "wheel, Ctrl+wheel, = / -"},
         {"Pan", "middle-drag, Space+left-drag"},
         {"Fit all", "Home, Shift+1"},

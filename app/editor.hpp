@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "app/controller.hpp"
 #include "app/keys.hpp"
 #include "app/options.hpp"
 #include "app/ui_style.hpp"
@@ -24,8 +25,6 @@
 struct ImDrawList;
 
 namespace continuum::app {
-
-enum class Severity { Info, Warning, Error };
 
 struct Message {
   std::string text;
@@ -61,7 +60,13 @@ class Editor {
   /// io.DisplaySize and io.DeltaTime must be set.
   void buildFrame();
 
-  const core::Document& document() const { return document_; }
+  const core::Document& document() const { return controller_.document(); }
+  /// The editing controller (selection, tools, history) that owns the document.
+  Controller& controller() { return controller_; }
+  const Controller& controller() const { return controller_; }
+  /// Every status line posted since the last call (what each gesture did), oldest first; `continuum replay`
+  /// prints them.
+  std::vector<StatusLine> takeStatusLog();
   const std::string& path() const { return path_; }
   bool imported() const { return imported_; }
   const render::View& view() const { return view_; }
@@ -75,24 +80,29 @@ class Editor {
   bool presentation() const { return presentation_; }
   bool quitRequested() const { return quit_; }
   const Message& message() const { return message_; }
-  /// "Continuum — <file name>" for the window title.
+  /// "Continuum — <file name>" for the window title, with "*" after the name when there are unsaved changes.
   std::string title() const;
   /// A drag is in progress (the window loop keeps rendering frames).
-  bool interacting() const { return panning_; }
+  bool interacting() const { return panning_ || controller_.dragging(); }
 
  private:
   void handleCanvasInput();
+  void drawEditingOverlay();
+  void takeControllerStatus();
   void handleKeys();
   core::Vec2 zoomAnchor() const;
   void drawCanvasOverlay();
   void drawPresentationMessage(ImDrawList& list) const;
   void drawSidePanel();
+  void drawSelection();
   void drawStatusBar();
   void drawHelp();
 
   UiMetrics metrics_;
   KeyCodes keys_;
-  core::Document document_;
+  Controller controller_;
+  std::vector<StatusLine> statusLog_;
+  bool pointerCaptured_ = false;  ///< The controller got a press and waits for its release.
   std::string path_;
   bool imported_ = false;
 

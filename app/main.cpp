@@ -7,6 +7,7 @@
 
 #include "app/cli/cli.hpp"
 #include "app/cli/render.hpp"
+#include "app/cli/replay.hpp"
 #include "app/offscreen.hpp"
 #include "app/options.hpp"
 #include "app/window.hpp"
@@ -19,6 +20,8 @@ int main(int argc, char** argv) {
   const std::vector<std::string> args(argv + 1, argv + argc);
   if (!args.empty() && args.front() == "render")  // The one verb that needs GL (offscreen, never a window).
     return app::runRenderVerb({args.begin() + 1, args.end()}, std::cin, std::cout, std::cerr);
+  if (!args.empty() && args.front() == "replay")  // Offscreen too: the editor without a window.
+    return app::runReplayVerb({args.begin() + 1, args.end()}, std::cin, std::cout, std::cerr);
   if (!args.empty() && cli::isVerb(args.front())) return cli::runVerb(args, std::cin, std::cout, std::cerr);
 
   auto options = app::parseEditorOptions(args);

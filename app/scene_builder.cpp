@@ -33,7 +33,7 @@ ModeStyle modeStyle(core::KnotMode mode) {
 render::Scene buildScene(const core::Document& doc, const SceneOptions& o) {
   render::Scene scene;
   scene.background = rgb(255, 255, 255);
-  scene.grid.on = o.grid || o.editorStyle;
+  scene.grid.on = o.grid || (o.editorStyle && o.editorGrid);
   const bool knots = o.knots || o.editorStyle, polygon = o.polygon || o.editorStyle;
   for (const core::Curve& curve : doc.curves) {
     const core::BezierSpline2 spline = core::toSpline(curve);

@@ -36,6 +36,7 @@ struct SceneOptions {
   /// Draw as the editor's canvas does: the document's colours, widths and comb settings, knots, handles
   /// and grid. Without it only the flags above decide, with dark strokes on white (FORMAT.md `render`).
   bool editorStyle = false;
+  bool editorGrid = true;  ///< In editor style, the grid (the editor's `#` turns it off).
   /// Knot and handle glyph sizes are multiplied by this: the editor's UI scale, so that glyphs grow with its
   /// text on a high-dpi screen or in a lecture hall. Stroke widths stay as the document says.
   float glyphScale = 1.0f;
