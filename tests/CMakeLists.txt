@@ -65,7 +65,7 @@ if(CONTINUUM_BUILD_APP)
   # CLI tests run the real executable as a subprocess: every tests/cli/*.cpp.
   file(GLOB CONTINUUM_CLI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
   add_executable(cli_tests ${CONTINUUM_CLI_TEST_SOURCES})
-  target_link_libraries(cli_tests PRIVATE continuum_test_support continuum_core nlohmann_json::nlohmann_json
+  target_link_libraries(cli_tests PRIVATE continuum_test_support continuum_render continuum_core nlohmann_json::nlohmann_json
                                           GTest::gtest_main continuum_warnings)
   target_compile_definitions(cli_tests PRIVATE CONTINUUM_EXE="$<TARGET_FILE:continuum>"
                                                CONTINUUM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"

@@ -10,7 +10,7 @@ set(CONTINUUM_APP_TEST_DEFINITIONS
     CONTINUUM_APP_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data/app"
     CONTINUUM_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/assets/examples")
 
-add_executable(app_unit_tests editor_unit_tests.cpp)
+add_executable(app_unit_tests editor_unit_tests.cpp controller_tests.cpp)
 target_link_libraries(app_unit_tests PRIVATE continuum_editor GTest::gtest_main continuum_warnings)
 continuum_gtest(app_unit_tests LABELS app)
 

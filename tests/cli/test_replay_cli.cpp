@@ -1,0 +1,215 @@
+// `continuum replay DOC EVENTS -o OUT [--shots DIR]` (FORMAT.md) through the real executable: scripted
+// gestures run through the editor offscreen, checked on the written document (positions computed here from
+// the pixel convention of `render`: with presentation and a view, pixel centre (c + 0.5, r + 0.5) is world
+// x0 + (c + 0.5)·w/W, y1 − (r + 0.5)·h/H) and on the shots (a knot's glyph is where the pointer let go).
+// Needs an offscreen GL context (OSMesa), as `render` does.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "render/image.hpp"
+#include "run_process.hpp"
+#include "temp_dir.hpp"
+
+namespace {
+
+using continuum::test::ProcessResult;
+using continuum::test::runProcess;
+using nlohmann::json;
+
+const std::string kExe = CONTINUUM_EXE;
+
+/// Two curves: curve 1 with knots 10 (-2, 0) C1, 11 (1, 0.5) C1, 12 (2, -1) C1 over t 0, 1, 2 with mirrored
+/// handles; curve 2 a short segment far away.
+constexpr const char* kDocument = R"({"format": "continuum-document", "version": 1,
+ "view": {"x0": -4, "y0": -3, "x1": 4, "y1": 3},
+ "curves": [
+  {"id": 1, "closed": false, "kind": "handles", "knots": [
+    {"id": 10, "p": [-2, 0], "in": [-2.3, 0], "out": [-1.7, 0], "t": 0, "mode": "c1"},
+    {"id": 11, "p": [1, 0.5], "in": [0.7, 0.5], "out": [1.3, 0.5], "t": 1, "mode": "c1"},
+    {"id": 12, "p": [2, -1], "in": [1.7, -1], "out": [2.3, -1], "t": 2, "mode": "c1"}]},
+  {"id": 2, "closed": false, "kind": "handles", "knots": [
+    {"id": 20, "p": [-3, 2.5], "in": [-3, 2.5], "out": [-2.8, 2.5], "t": 0, "mode": "c0"},
+    {"id": 21, "p": [-2, 2.5], "in": [-2.2, 2.5], "out": [-2, 2.5], "t": 1, "mode": "c0"}]}]})";
+
+/// 800x600 window, presentation, view [-4, 4] x [-3, 3]: 100 px per unit, world origin at pixel (400, 300).
+std::string script(const std::string& events) {
+  return R"({"format": "continuum-events", "version": 1, "size": [800, 600], "view": [-4, -3, 4, 3],
+ "presentation": true, "events": [)" +
+         events + "]}";
+}
+
+double worldX(double screenX) {
+  return -4.0 + screenX * 8.0 / 800.0;
+}
+double worldY(double screenY) {
+  return 3.0 - screenY * 6.0 / 600.0;
+}
+
+class ReplayTest : public ::testing::Test {
+ protected:
+  void SetUp() override { write("doc.continuum.json", kDocument); }
+  std::string path(const std::string& name) const { return dir_.file(name); }
+  void write(const std::string& name, const std::string& text) const {
+    std::ofstream(path(name), std::ios::binary) << text;
+  }
+  ProcessResult replay(const std::string& events, std::vector<std::string> extra = {}) const {
+    write("events.json", events);
+    std::vector<std::string> args{"replay", path("doc.continuum.json"), path("events.json"), "-o", path("out.json")};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return runProcess(kExe, args);
+  }
+  json written() const {
+    std::ifstream in(path("out.json"));
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return json::parse(ss.str());
+  }
+  static const json& knotOf(const json& doc, int id) {
+    for (const json& c : doc["curves"])
+      for (const json& k : c["knots"])
+        if (k["id"] == id) return k;
+    static const json none;
+    ADD_FAILURE() << "no knot " << id;
+    return none;
+  }
+
+  continuum::test::TempDir dir_;
+};
+
+TEST_F(ReplayTest, ADragMovesTheKnotToWherethePointerLetGo) {
+  // Knot 11 is at world (1, 0.5): pixel (500, 250).
+  const ProcessResult r = replay(script(R"({"down": [500.5, 250.5]}, {"move": [520.5, 240.5]},
+      {"move": [540.5, 230.5]}, {"up": [540.5, 230.5]})"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  const json doc = written();
+  const json& k = knotOf(doc, 11);
+  EXPECT_NEAR(k["p"][0].get<double>(), worldX(540.5), 1e-12);
+  EXPECT_NEAR(k["p"][1].get<double>(), worldY(230.5), 1e-12);
+  // The handles came along (C¹ knot moved: same offset).
+  EXPECT_NEAR(k["out"][0].get<double>(), 1.3 + worldX(540.5) - 1.0, 1e-12);
+  EXPECT_NEAR(k["in"][1].get<double>(), 0.5 + worldY(230.5) - 0.5, 1e-12);
+  EXPECT_NE(r.err.find("Move knot 11"), std::string::npos) << r.err;
+}
+
+TEST_F(ReplayTest, UndoKeyRestoresTheKnotAndModeKeysChangeModes) {
+  const ProcessResult r = replay(script(R"({"down": [500.5, 250.5]}, {"move": [540.5, 230.5]},
+      {"up": [540.5, 230.5]}, {"key": "Ctrl+Z"}, {"key": "Shift+C"})"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const json doc = written();
+  const json& k = knotOf(doc, 11);
+  EXPECT_EQ(k["p"][0].get<double>(), 1.0);
+  EXPECT_EQ(k["p"][1].get<double>(), 0.5);
+  EXPECT_EQ(k["mode"], "c0");  // The knot stayed selected after the undo.
+  EXPECT_EQ(knotOf(doc, 10)["mode"], "c1");
+}
+
+TEST_F(ReplayTest, EscapeDuringADragLeavesTheDocumentAsItWas) {
+  const ProcessResult r = replay(script(R"({"down": [500.5, 250.5]}, {"move": [600.5, 100.5]},
+      {"key": "Escape"}, {"up": [600.5, 100.5]})"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const json& k = knotOf(written(), 11);
+  EXPECT_EQ(k["p"][0].get<double>(), 1.0);
+  EXPECT_EQ(k["out"][0].get<double>(), 1.3);
+}
+
+TEST_F(ReplayTest, TheShotShowsTheKnotGlyphWhereThePointerLetGo) {
+  const ProcessResult r = replay(script(R"({"shot": "before.png"}, {"down": [500.5, 250.5]}, {"move": [600.5, 150.5]},
+      {"up": [600.5, 150.5]}, {"move": [700.5, 550.5]}, {"shot": "after.png"})"),
+                                 {"--shots", path("shots")});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  auto before = continuum::render::readPng(path("shots/before.png"));
+  auto after = continuum::render::readPng(path("shots/after.png"));
+  ASSERT_TRUE(before.ok() && after.ok());
+  ASSERT_EQ(after->width, 800);
+  ASSERT_EQ(after->height, 600);
+  // The C¹ glyph is a blue disc (28, 110, 214); its centre pixel is where the knot is.
+  auto isGlyphBlue = [](continuum::render::Rgb c) {
+    return std::abs(c[0] - 28) < 30 && std::abs(c[1] - 110) < 30 && std::abs(c[2] - 214) < 30;
+  };
+  // Before: blue at (500, 250), not at (600, 150). After: the other way round.
+  EXPECT_TRUE(isGlyphBlue(before->at(500, 250)));
+  EXPECT_FALSE(isGlyphBlue(before->at(600, 150)));
+  EXPECT_TRUE(isGlyphBlue(after->at(600, 150)));
+  EXPECT_FALSE(isGlyphBlue(after->at(500, 250)));
+}
+
+TEST_F(ReplayTest, APenCurveIsWrittenWithChordParameters) {
+  // P, then clicks at world (0, -1), (1, -1), (1, -2) (pixels (400, 400), (500, 400), (500, 500)), Enter.
+  const ProcessResult r = replay(script(R"({"key": "P"}, {"down": [400.5, 400.5]}, {"up": [400.5, 400.5]},
+      {"down": [500.5, 400.5]}, {"up": [500.5, 400.5]}, {"down": [500.5, 500.5]}, {"up": [500.5, 500.5]},
+      {"key": "Enter"})"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const json doc = written();
+  ASSERT_EQ(doc["curves"].size(), 3u);
+  const json& knots = doc["curves"][2]["knots"];
+  ASSERT_EQ(knots.size(), 3u);
+  EXPECT_NEAR(knots[1]["t"].get<double>() - knots[0]["t"].get<double>(), 1.0, 1e-12);
+  EXPECT_NEAR(knots[2]["t"].get<double>() - knots[1]["t"].get<double>(), 1.0, 1e-12);
+  EXPECT_NEAR(knots[2]["p"][1].get<double>(), worldY(500.5), 1e-12);
+}
+
+TEST_F(ReplayTest, ADoubleClickNeedsTwoClicksWithinTheDoubleClickTime) {
+  // The curve passes through (−0.5, y) somewhere; click on it at the point of segment 0 at u = 0.5:
+  // B(0.5) of (-2,0), (-1.7,0), (0.7,0.5), (1,0.5) = (-0.5, 0.25) -> pixel (350, 275).
+  const std::string clicks = R"({"down": [350.5, 275.5]}, {"up": [350.5, 275.5]})";
+  const ProcessResult slow = replay(script(clicks + R"(, {"wait": 0.5}, )" + clicks));
+  ASSERT_EQ(slow.exitCode, 0) << slow.err;
+  EXPECT_EQ(written()["curves"][0]["knots"].size(), 3u);
+  const ProcessResult fast = replay(script(clicks + ", " + clicks));
+  ASSERT_EQ(fast.exitCode, 0) << fast.err;
+  EXPECT_EQ(written()["curves"][0]["knots"].size(), 4u);
+}
+
+TEST_F(ReplayTest, ErrorsNameTheEventAndWriteNothing) {
+  struct Case {
+    std::string events, expected;
+  };
+  const Case cases[] = {
+      {R"({"down": [900, 10]})", "event 0: position"},
+      {R"({"move": [1, 1]}, {"key": "Shift+Nope"})", "event 1: unknown key 'Nope'"},
+      {R"({"jump": [1, 1]})", "event 0: unknown event"},
+      {R"({"down": [1, 1], "button": "fourth"})", "event 0: unknown button"},
+      {R"({"move": [1, 1], "mods": "hyper"})", "event 0: unknown modifier"},
+      {R"({"shot": "x.png"})", "event 0: a shot needs --shots DIR"},
+      {R"({"wait": -1})", "event 0: wait"},
+  };
+  for (const Case& c : cases) {
+    std::filesystem::remove(path("out.json"));
+    const ProcessResult r = replay(script(c.events));
+    EXPECT_EQ(r.exitCode, 2) << c.events << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.expected), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(path("out.json"))) << c.events;
+  }
+  // Another format, a newer version, an unreadable document.
+  std::filesystem::remove(path("out.json"));
+  ProcessResult r = replay(R"({"format": "x", "version": 1, "events": []})");
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("continuum-events"), std::string::npos) << r.err;
+  r = replay(R"({"format": "continuum-events", "version": 7, "events": []})");
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("version 7"), std::string::npos) << r.err;
+  write("doc.continuum.json", "{");
+  r = replay(script(""));
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_FALSE(std::filesystem::exists(path("out.json")));
+}
+
+TEST_F(ReplayTest, ARefusedGestureIsNotAnError) {
+  // Shift+B at an end knot: nothing to break; the document is written as it was and the reason is on stderr.
+  const ProcessResult r = replay(script(R"({"down": [200.5, 300.5]}, {"up": [200.5, 300.5]}, {"key": "Shift+B"})"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(written()["curves"].size(), 2u);
+  EXPECT_FALSE(r.err.empty());
+}
+
+}  // namespace
