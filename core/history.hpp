@@ -45,10 +45,17 @@ class History {
   /// Whether the document differs from the saved file (true when the saved state was dropped or never set
   /// and any change has been recorded; false for a new history never marked).
   bool dirty() const;
+  /// Forgets every entry. dirty() keeps its value: after opening or creating a document call markSaved() too
+  /// (or make a new History).
   void clear();
 
   std::size_t size() const { return entries_.size(); }
+  /// The approximate memory the entries hold: per entry its label, its curve orders and, per stored curve,
+  /// its knots (count × sizeof(Knot)) and strings, plus the fixed sizes of the structures.
   std::size_t bytes() const { return bytes_; }
+  /// The labels of every entry, oldest first (for an undo menu); entries [0, position()) are done.
+  std::vector<std::string> labels() const;
+  std::size_t position() const { return position_; }
 
  private:
   struct Entry {
@@ -57,8 +64,11 @@ class History {
     std::vector<Curve> before, after;                   ///< The touched curves (present on that side).
     std::size_t bytes = 0;
   };
-  void apply(Document& d, const std::vector<std::int64_t>& order, const std::vector<Curve>& curves) const;
+  /// Sets d's curves to `order`, taking each from `curves` when it is there and from d otherwise. False (d
+  /// unchanged) when an id is in neither: d is not the document this history left.
+  static bool apply(Document& d, const std::vector<std::int64_t>& order, const std::vector<Curve>& curves);
   void trim();
+  std::ptrdiff_t done() const { return dropped_ + static_cast<std::ptrdiff_t>(position_); }
 
   std::deque<Entry> entries_;
   std::size_t position_ = 0;  ///< Entries [0, position_) are done; the rest can be redone.
