@@ -139,6 +139,7 @@ void Controller::setDocument(core::Document document) {
   drag_.reset();
   doc_ = std::move(document);
   history_.clear();
+  history_.markSaved();  // What was opened is the saved state.
   selection_.clear();
   hover_ = {};
   tool_ = Tool::Select;
