@@ -146,11 +146,17 @@ void Controller::setDocument(core::Document document) {
   penFirst_.reset();
   penCurve_.reset();
   penPress_.reset();
-  ++revision_;
+  changedAll();
 }
 
 void Controller::post(std::string text, Severity severity) {
   status_.push_back({std::move(text), severity});
+}
+
+SceneChanges Controller::takeSceneChanges() {
+  SceneChanges out;
+  std::swap(out, changes_);
+  return out;
 }
 
 std::vector<StatusLine> Controller::takeStatus() {
@@ -178,7 +184,7 @@ bool Controller::apply(const std::string& label, Op&& op) {
     return false;
   }
   history_.record(label, before, doc_, r->curvesTouched);
-  ++revision_;
+  changedAll();
   report(*r);
   // Knots that no longer exist leave the selection.
   for (auto it = selection_.begin(); it != selection_.end();)
@@ -451,6 +457,7 @@ void Controller::dragTo(const render::View& view, Vec2 screen, KeyMods mods) {
           c.knots[j].in = b[3 * i + 2];
         }
         ++revision_;
+        changes_.ranges.push_back({d.incrementalCurve, first, count});
         return;
       }
     }
@@ -468,7 +475,7 @@ void Controller::dragTo(const render::View& view, Vec2 screen, KeyMods mods) {
   d.degradations = r->degradations;
   for (std::int64_t id : r->modesChanged) d.modesChanged.push_back(id);
   for (std::int64_t id : r->curvesTouched) d.touched.insert(id);
-  ++revision_;
+  changedAll();
 }
 
 void Controller::updateBox(const render::View& view, Vec2 screen) {
@@ -518,7 +525,7 @@ void Controller::endDrag() {
   }
   std::vector<std::int64_t> touched(d.touched.begin(), d.touched.end());
   history_.record(d.label, d.before, doc_, touched);
-  ++revision_;
+  changedAll();
   for (const core::Degradation& g : d.degradations) {
     std::string text = "Knot " + std::to_string(g.knot) + ": ";
     text += modeSymbol(g.asked);
@@ -544,7 +551,7 @@ bool Controller::cancel() {
     if (drag_->kind == Drag::Kind::Points) {
       if (drag_->moved) {
         doc_ = std::move(drag_->before);
-        ++revision_;
+        changedAll();
       }
       post("Drag cancelled");
     } else {
@@ -757,7 +764,7 @@ void Controller::undo() {
     post("Nothing to undo");
     return;
   }
-  ++revision_;
+  changedAll();
   for (auto it = selection_.begin(); it != selection_.end();)
     it = core::findKnot(doc_, *it) ? std::next(it) : selection_.erase(it);
   post("Undo: " + label);
@@ -770,7 +777,7 @@ void Controller::redo() {
     post("Nothing to redo");
     return;
   }
-  ++revision_;
+  changedAll();
   for (auto it = selection_.begin(); it != selection_.end();)
     it = core::findKnot(doc_, *it) ? std::next(it) : selection_.erase(it);
   post("Redo: " + label);

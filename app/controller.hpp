@@ -40,6 +40,19 @@ struct Hit {
   bool operator==(const Hit&) const = default;
 };
 
+/// Segments of one curve (by its index in Document::curves) whose Bezier points changed.
+struct SegmentRange {
+  int curve = 0;
+  int first = 0;  ///< May wrap past the end on a closed curve.
+  int count = 0;
+};
+
+/// What changed in the document since the canvas's scene was last brought up to date.
+struct SceneChanges {
+  bool all = false;  ///< Anything may have changed (an edit, undo, a new document): rebuild everything.
+  std::vector<SegmentRange> ranges;
+};
+
 /// A status line: what a gesture did or why it could not.
 struct StatusLine {
   std::string text;
@@ -122,6 +135,8 @@ class Controller {
   /// Bumped on every change of the document (edits, undo, redo, drag moves): the scene is rebuilt when it
   /// differs from the last build.
   std::uint64_t revision() const { return revision_; }
+  /// The changes since the last call (all, after construction).
+  SceneChanges takeSceneChanges();
 
   /// What is under `screen` (knots, then handles, then curves; topmost curve first).
   Hit hitTest(const render::View& view, core::Vec2 screen) const;
@@ -151,7 +166,14 @@ class Controller {
   void stepSelection(int direction);
   core::Vec2 snapped(const render::View& view, core::Vec2 world) const;
 
+  /// The document changed in ways a scene cannot follow piecemeal.
+  void changedAll() {
+    ++revision_;
+    changes_.all = true;
+  }
+
   double uiScale_ = 1.0;
+  SceneChanges changes_{true, {}};
   core::Document doc_;
   core::History history_;
   std::set<std::int64_t> selection_;

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "app/cli/bench_edit.hpp"
 #include "app/cli/cli.hpp"
 #include "app/cli/render.hpp"
 #include "app/cli/replay.hpp"
@@ -20,6 +21,8 @@ int main(int argc, char** argv) {
   const std::vector<std::string> args(argv + 1, argv + argc);
   if (!args.empty() && args.front() == "render")  // The one verb that needs GL (offscreen, never a window).
     return app::runRenderVerb({args.begin() + 1, args.end()}, std::cin, std::cout, std::cerr);
+  if (args.size() >= 2 && args[0] == "bench" && args[1] == "edit")  // The editor's controller and scene.
+    return app::runBenchEdit({args.begin() + 2, args.end()}, std::cin, std::cout, std::cerr);
   if (!args.empty() && args.front() == "replay")  // Offscreen too: the editor without a window.
     return app::runReplayVerb({args.begin() + 1, args.end()}, std::cin, std::cout, std::cerr);
   if (!args.empty() && cli::isVerb(args.front())) return cli::runVerb(args, std::cin, std::cout, std::cerr);

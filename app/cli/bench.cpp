@@ -10,6 +10,7 @@
 #include <glm/geometric.hpp>
 
 #include "app/cli/args.hpp"
+#include "app/cli/timing.hpp"
 #include "app/cli/verbs.hpp"
 #include "core/incremental_spline.hpp"
 #include "core/io/fit_io.hpp"
@@ -29,37 +30,10 @@ constexpr const char* kBenchUsage =
     "  drag   moves knot floor(n/2) by +-1e-3 x extent alternately and brings the spline up to date\n"
     "         incrementally; checks the result against a full re-solve (1e-12 x extent) and times that full\n"
     "         re-solve too. Prints: drag n=<points> median_s=<seconds per move> full_s=<seconds>\n"
+    "  edit   (continuum bench edit --help) one pointer move of a drag in the editor, model and scene\n"
     "Exit codes: 0 success, 2 usage or input error, 1 internal failure (including a failed check).\n";
 
-using Clock = std::chrono::steady_clock;
 using core::Vec;
-
-double seconds(Clock::duration d) {
-  return std::chrono::duration<double>(d).count();
-}
-
-/// The median seconds per operation of `once` (which performs `perCall` operations), timed in samples of
-/// enough calls to last about a millisecond each (one call of a small input takes well under a microsecond,
-/// below what a clock reading resolves), until there are >= 5 samples and >= 0.5 s in all (FORMAT.md).
-template <class F>
-double medianSeconds(F&& once, int perCall = 1) {
-  constexpr double kSampleSeconds = 1e-3;
-  constexpr double kTotalSeconds = 0.5;
-  constexpr std::size_t kMinSamples = 5;
-  const auto first = Clock::now();
-  once();
-  const double single = std::max(seconds(Clock::now() - first), 1e-9);
-  const int calls = static_cast<int>(std::clamp(kSampleSeconds / single, 1.0, 1e6));
-  std::vector<double> times;
-  const auto begin = Clock::now();
-  while (times.size() < kMinSamples || seconds(Clock::now() - begin) < kTotalSeconds) {
-    const auto t0 = Clock::now();
-    for (int i = 0; i < calls; ++i) once();
-    times.push_back(seconds(Clock::now() - t0) / (static_cast<double>(calls) * perCall));
-  }
-  std::nth_element(times.begin(), times.begin() + times.size() / 2, times.end());
-  return times[times.size() / 2];
-}
 
 template <int D>
 struct FullSolver {
