@@ -84,7 +84,8 @@ std::optional<double> parseNumber(const std::string& text) {
   if (i != text.size()) return std::nullopt;
   errno = 0;
   const double v = std::strtod(text.c_str(), nullptr);
-  if (errno == ERANGE || !std::isfinite(v)) return std::nullopt;
+  // Overflow is refused; underflow (1e-310: a subnormal or zero result) is a finite number and kept.
+  if (!std::isfinite(v) || (errno == ERANGE && std::fabs(v) >= 1.0)) return std::nullopt;
   return v;
 }
 

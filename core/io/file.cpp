@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <cstring>
@@ -127,7 +128,16 @@ Status writeFileAtomic(const std::string& path, std::string_view text) {
   auto target = writeTarget(path);
   if (!target) return Error{"cannot save " + shownPath(path) + ": " + target.error().message};
   static std::atomic<unsigned> counter{0};
-  const std::string temp = *target + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
+  // The temporary sits beside the target. Its name is the target's cut to kTempStemBytes, so that a target
+  // whose name is near the system's 255-byte limit still has room for the suffix.
+  constexpr std::size_t kTempStemBytes = 200;
+  const std::size_t slash = target->rfind('/');
+  const std::size_t nameStart = slash == std::string::npos ? 0 : slash + 1;
+  std::string temp = target->substr(0, nameStart + std::min(kTempStemBytes, target->size() - nameStart));
+  temp += ".tmp-";
+  temp += std::to_string(::getpid());
+  temp += "-";
+  temp += std::to_string(counter++);
   int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
   if (fd < 0)
     return Error{"cannot save " + shownPath(path) +

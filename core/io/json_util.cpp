@@ -145,8 +145,19 @@ Result<json> parseJson(std::string_view text) {
     const auto close = message.rfind('\'');
     std::string where;
     if (open != std::string::npos && close > open + 1) {
-      const auto at = text.find(std::string_view(message).substr(open + 1, close - open - 1));
-      if (at != std::string_view::npos) where = " at " + whereIn(text, at);
+      // The first occurrence that stands as a number token (not inside a string or a longer literal).
+      const std::string_view literal = std::string_view(message).substr(open + 1, close - open - 1);
+      auto separates = [](char c) {
+        return c == '[' || c == ']' || c == '{' || c == '}' || c == ',' || c == ':' || c == ' ' || c == '\t' ||
+               c == '\n' || c == '\r';
+      };
+      for (auto at = text.find(literal); at != std::string_view::npos; at = text.find(literal, at + 1)) {
+        const auto end = at + literal.size();
+        if ((at == 0 || separates(text[at - 1])) && (end == text.size() || separates(text[end]))) {
+          where = " at " + whereIn(text, at);
+          break;
+        }
+      }
     }
     return Error{"not valid input: " + shortened(message, parser.token()) + where +
                  " (numbers must be finite and at most 1e15 in magnitude)"};

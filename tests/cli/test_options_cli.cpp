@@ -21,7 +21,8 @@ ProcessResult check(const std::string& tol) {
 }
 
 TEST(OptionNumbers, JsonNumbersAreAcceptedAndNothingElse) {
-  for (const std::string good : {"1e-8", "0.001", ".5", "3.", "2E-3", "1e+2", "7"}) {
+  // 1e-310 underflows to a subnormal double: still a positive finite number, so accepted.
+  for (const std::string good : {"1e-8", "0.001", ".5", "3.", "2E-3", "1e+2", "7", "1e-310"}) {
     const ProcessResult r = check(good);
     EXPECT_EQ(r.exitCode, 0) << "'" << good << "': " << r.err;
   }

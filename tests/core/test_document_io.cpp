@@ -1051,3 +1051,14 @@ TEST(DocumentIoIds, IdsUpTo2To53AreValidAndRoundTrip) {
 }
 
 }  // namespace continuum::core
+
+TEST(DocumentIoFile, SaveWorksForANameNearTheSystemLimit) {
+  // A 250-byte name: the temporary beside it must not exceed the 255-byte limit of a name (ENAMETOOLONG).
+  TempDir dir;
+  const fs::path path = dir.path() / (std::string(235, 'n') + ".continuum.json");
+  ASSERT_EQ(path.filename().string().size(), 250u);
+  const Status s = writeFileAtomic(path.string(), "{}");
+  ASSERT_TRUE(s.ok()) << s.error().message;
+  EXPECT_EQ(slurp(path), "{}");
+  EXPECT_EQ(dir.entries(), std::vector<std::string>{path.filename().string()});
+}
