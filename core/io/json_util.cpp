@@ -35,6 +35,9 @@ std::string stripExceptionPrefix(const char* what) {
   return s;
 }
 
+/// The longest unquoted end of a parser's message kept whole (its own words are far shorter).
+constexpr std::size_t kMaxUnquotedTail = 200;
+
 /// nlohmann's messages quote the token where parsing stopped ("last read: '...'"), which may be a whole
 /// 200 MB number: every quoted part is cut to a short excerpt, so that the message stays one short line.
 /// `token` is that token as the parser reported it: it may itself hold quotes, so it is found whole first.
@@ -47,7 +50,11 @@ std::string shortened(std::string message, const std::string& token) {
   for (std::size_t at = 0;;) {
     const auto open = message.find('\'', at);
     const auto close = open == std::string::npos ? std::string::npos : message.find('\'', open + 1);
-    if (close == std::string::npos) return out + core::excerpt(std::string_view(message).substr(at));
+    if (close == std::string::npos) {
+      // nlohmann's own words after the last quoted part: kept as they are unless something made them long.
+      const std::string_view tail = std::string_view(message).substr(at);
+      return out + (tail.size() <= kMaxUnquotedTail ? std::string(tail) : core::excerpt(tail, kMaxUnquotedTail));
+    }
     out += message.substr(at, open + 1 - at) +
            core::excerpt(std::string_view(message).substr(open + 1, close - open - 1)) + "'";
     at = close + 1;
