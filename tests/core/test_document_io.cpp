@@ -1036,7 +1036,19 @@ TEST(DocumentIoExamples, LectureExampleShowsEachModeExactly) {
   EXPECT_EQ(shown, (std::set<KnotMode>{KnotMode::C0, KnotMode::G1, KnotMode::C1, KnotMode::G2, KnotMode::C2}));
 }
 
+TEST(DocumentIoFile, SaveWorksForANameNearTheSystemLimit) {
+  // A 250-byte name: the temporary beside it must not exceed the 255-byte limit of a name (ENAMETOOLONG).
+  TempDir dir;
+  const fs::path path = dir.path() / (std::string(235, 'n') + ".continuum.json");
+  ASSERT_EQ(path.filename().string().size(), 250u);
+  const Status s = writeFileAtomic(path.string(), "{}");
+  ASSERT_TRUE(s.ok()) << s.error().message;
+  EXPECT_EQ(slurp(path), "{}");
+  EXPECT_EQ(dir.entries(), std::vector<std::string>{path.filename().string()});
+}
+
 }  // namespace
+
 TEST(DocumentIoIds, IdsUpTo2To53AreValidAndRoundTrip) {
   // 2^53 = 9007199254740992: every integer up to it is exactly a double, so a JSON reader anywhere keeps it.
   const std::string big = "9007199254740992";
@@ -1051,14 +1063,3 @@ TEST(DocumentIoIds, IdsUpTo2To53AreValidAndRoundTrip) {
 }
 
 }  // namespace continuum::core
-
-TEST(DocumentIoFile, SaveWorksForANameNearTheSystemLimit) {
-  // A 250-byte name: the temporary beside it must not exceed the 255-byte limit of a name (ENAMETOOLONG).
-  TempDir dir;
-  const fs::path path = dir.path() / (std::string(235, 'n') + ".continuum.json");
-  ASSERT_EQ(path.filename().string().size(), 250u);
-  const Status s = writeFileAtomic(path.string(), "{}");
-  ASSERT_TRUE(s.ok()) << s.error().message;
-  EXPECT_EQ(slurp(path), "{}");
-  EXPECT_EQ(dir.entries(), std::vector<std::string>{path.filename().string()});
-}

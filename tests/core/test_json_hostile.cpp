@@ -115,8 +115,6 @@ TEST(JsonHostile, ExcerptCutsAndEscapes) {
   EXPECT_EQ(excerpt(std::string(70, '\x01')), escapes + "...(70 bytes)");
 }
 
-}  // namespace
-
 TEST(JsonHostile, AnOverflowingNumberIsPlacedAtTheNumberNotAtAnEqualString) {
   // "1e400" first appears inside a string (column 11 of line 1); the number is on line 2, column 22.
   const std::string text = "{\"note\": \"1e400\",\n \"points\": [[0, 0], [1e400, 1]]}";
@@ -124,3 +122,5 @@ TEST(JsonHostile, AnOverflowingNumberIsPlacedAtTheNumberNotAtAnEqualString) {
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.error().message.find("at line 2, column 22"), std::string::npos) << r.error().message;
 }
+
+}  // namespace
