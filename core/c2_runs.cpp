@@ -43,11 +43,20 @@ Status solveC2Run(Curve& c, const C2Run& run) {
   const int n = static_cast<int>(c.knots.size());
   auto at = [&](int i) -> Knot& { return c.knots[((i % n) + n) % n]; };
   if (run.count <= 0) return Ok{};
-  for (int i = 0; i + 1 < n; ++i)
-    if (!(c.knots[i + 1].t > c.knots[i].t)) return Error{"knot " + std::to_string(i + 1) + ": t does not increase"};
-  if (c.closed && !(c.tClose > c.knots[n - 1].t)) return Error{"t_close does not exceed the last knot's t"};
+  // Only the intervals the run uses are checked, so that re-solving one short run of a long curve stays
+  // proportional to the run.
+  auto checkInterval = [&](int i) -> Status {
+    if (i + 1 < n) {
+      if (!(c.knots[i + 1].t > c.knots[i].t)) return Error{"knot " + std::to_string(i + 1) + ": t does not increase"};
+    } else if (!(c.tClose > c.knots[n - 1].t)) {
+      return Error{"t_close does not exceed the last knot's t"};
+    }
+    return Ok{};
+  };
 
   if (run.wholeClosedCurve) {
+    for (int i = 0; i < n; ++i)
+      if (auto st = checkInterval(i); !st) return st;
     std::vector<Vec2> pts;
     std::vector<double> delta;
     for (int i = 0; i < n; ++i) {
@@ -68,6 +77,8 @@ Status solveC2Run(Curve& c, const C2Run& run) {
   const bool openStart = !c.closed && first == 0, openEnd = !c.closed && last == n - 1;
   const int from = openStart ? first : first - 1, to = openEnd ? last : last + 1;
   if (to == from) return Ok{};  // A lone C² knot that is the only knot: nothing to solve.
+  for (int i = from; i < to; ++i)
+    if (auto st = checkInterval(((i % n) + n) % n); !st) return st;
   std::vector<Vec2> pts;
   std::vector<double> delta;
   for (int i = from; i <= to; ++i) {

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/continuity.hpp"
+#include "core/edit.hpp"
 #include "core/excerpt.hpp"
 #include "core/io/file.hpp"
 #include "core/io/fit_io.hpp"
@@ -676,8 +677,15 @@ Result<OpenedInput> openInput(std::string_view text) {
   const InputKind kind = kindOf(*root);
   return guarded([&]() -> OpenedInput {
     switch (kind) {
-      case InputKind::Document:
-        return OpenedInput{readDocument(*root), kind, false};
+      case InputKind::Document: {
+        // parseDocument stays a plain reader; the editor and `render` need the derived handles of every
+        // `interpolate` curve (a document may omit them), so opening derives them.
+        Document d = readDocument(*root);
+        for (Curve& c : d.curves)
+          if (c.kind == CurveKind::Interpolate)
+            if (auto st = deriveInterpolation(c); !st) fail(st.error().message);
+        return OpenedInput{std::move(d), kind, false};
+      }
       case InputKind::FitInput:
         return imported(fitInputAsDocument(text), kind);
       case InputKind::Spline: {

@@ -53,10 +53,12 @@ struct OpenedInput {
 
 /// Open any supported input. Errors: "unknown input kind", or the parser's message (text that is not JSON:
 /// "not valid JSON: parse error at line L, column C: ...").
-/// - A document opens as itself (imported = false).
+/// - A document opens as itself (imported = false), except that the t and handles of its `interpolate` curves
+///   are derived (deriveInterpolation; parseDocument leaves them as read): its errors (coincident knots, a
+///   clamped end without its tangent) refuse the document, naming the curve.
 /// - A fit input opens as one `interpolate` curve through the points (2D only), with the file's
-///   parameterization, end conditions, closed flag and clamped tangents; t from chord lengths (t_i = i when
-///   uniform); in = out = p until the interpolation solver derives the handles; modes c2.
+///   parameterization, end conditions, closed flag and clamped tangents; t and handles are those of `fit`;
+///   modes c2.
 /// - A spline (2D only, degree <= 3 per segment) opens as one `handles` curve per maximal run of segments
 ///   that meet (gap <= kMeetRelative * extent of all control points), lower degrees elevated exactly; each
 ///   joint's mode is what classifyJoints measures (C2 if C = 2, else G2 if G = 2, else C1, G1, C0); open ends
