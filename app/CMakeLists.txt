@@ -21,6 +21,7 @@ target_include_directories(continuum_imgui_opengl3 PRIVATE "${IMGUI_INCLUDEDIR}/
 target_link_libraries(continuum_imgui_opengl3 PRIVATE PkgConfig::IMGUI continuum_glad)
 
 add_library(continuum_editor STATIC
+  cli/bench_edit.cpp
   cli/render.cpp
   cli/replay.cpp
   controller.cpp
@@ -31,6 +32,7 @@ add_library(continuum_editor STATIC
   offscreen.cpp
   options.cpp
   scene_builder.cpp
+  scene_cache.cpp
   ui_style.cpp
   window.cpp)
 target_link_libraries(continuum_editor

@@ -220,7 +220,10 @@ void Editor::buildFrame() {
 
 void Editor::handleCanvasInput() {
   ImGuiIO& io = ImGui::GetIO();
-  const core::Vec2 mouse{io.MousePos.x, io.MousePos.y};
+  // ImGui's floored position when the platform's is not a valid position (ImGui keeps -FLT_MAX for none).
+  const core::Vec2 mouse = ImGui::IsMousePosValid() && std::isfinite(pointer_.x) && std::abs(pointer_.x) < 1e7
+                               ? pointer_
+                               : core::Vec2{io.MousePos.x, io.MousePos.y};
   const bool overCanvas = ImGui::IsMousePosValid() && !io.WantCaptureMouse && layout_.canvas.contains(mouse);
   const bool spaceHeld = !io.WantCaptureKeyboard && ImGui::IsKeyDown(keys_.space);
 

@@ -53,6 +53,9 @@ class Editor {
   void setPresentation(bool on);
   /// Shows `text` on the message line.
   void post(std::string text, Severity severity);
+  /// The pointer's position as the platform reported it for the next frame (ImGui floors io.MousePos to whole
+  /// pixels; the canvas uses this instead so that a dragged point lands exactly under the pointer).
+  void setPointer(core::Vec2 screen) { pointer_ = screen; }
   /// Queues a key press for the next frame.
   void keyPressed(const KeyPress& press) { pendingKeys_.push_back(press); }
 
@@ -102,7 +105,8 @@ class Editor {
   KeyCodes keys_;
   Controller controller_;
   std::vector<StatusLine> statusLog_;
-  bool pointerCaptured_ = false;  ///< The controller got a press and waits for its release.
+  bool pointerCaptured_ = false;
+  core::Vec2 pointer_{0.0};  ///< The controller got a press and waits for its release.
   std::string path_;
   bool imported_ = false;
 

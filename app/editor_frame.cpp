@@ -9,6 +9,9 @@ namespace continuum::app {
 
 void runEditorFrame(Editor& editor, render::Renderer& renderer, render::Size framebuffer) {
   ImGui_ImplOpenGL3_NewFrame();
+  // ImGui::NewFrame floors io.MousePos to whole pixels; the canvas wants the pointer as the platform gave it.
+  const ImVec2 pointer = ImGui::GetIO().MousePos;
+  editor.setPointer(core::Vec2{pointer.x, pointer.y});
   ImGui::NewFrame();
   editor.buildFrame();
   ImGui::Render();

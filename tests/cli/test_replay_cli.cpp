@@ -84,7 +84,7 @@ class ReplayTest : public ::testing::Test {
   continuum::test::TempDir dir_;
 };
 
-TEST_F(ReplayTest, ADragMovesTheKnotToWherethePointerLetGo) {
+TEST_F(ReplayTest, ADragMovesTheKnotToWhereThePointerLetGo) {
   // Knot 11 is at world (1, 0.5): pixel (500, 250).
   const ProcessResult r = replay(script(R"({"down": [500.5, 250.5]}, {"move": [520.5, 240.5]},
       {"move": [540.5, 230.5]}, {"up": [540.5, 230.5]})"));
@@ -116,7 +116,8 @@ TEST_F(ReplayTest, EscapeDuringADragLeavesTheDocumentAsItWas) {
   const ProcessResult r = replay(script(R"({"down": [500.5, 250.5]}, {"move": [600.5, 100.5]},
       {"key": "Escape"}, {"up": [600.5, 100.5]})"));
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  const json& k = knotOf(written(), 11);
+  const json doc = written();
+  const json& k = knotOf(doc, 11);
   EXPECT_EQ(k["p"][0].get<double>(), 1.0);
   EXPECT_EQ(k["out"][0].get<double>(), 1.3);
 }
