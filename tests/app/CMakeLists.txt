@@ -25,3 +25,9 @@ continuum_test(app_window_smoke LABELS app gl
                COMMAND bash ${PROJECT_SOURCE_DIR}/tests/scripts/skip_or_fail.sh app_window_smoke
                        bash ${PROJECT_SOURCE_DIR}/tests/scripts/window_smoke.sh $<TARGET_FILE:continuum>
                        ${PROJECT_SOURCE_DIR}/assets/examples/lecture-continuity.continuum.json ${CONTINUUM_APP_OUTPUT_DIR})
+
+# Editing in the real window under Xvfb: a mouse drag of a knot, Ctrl+Z, a mode key, checked on screenshots.
+continuum_test(app_window_edit LABELS app gl
+               COMMAND bash ${PROJECT_SOURCE_DIR}/tests/scripts/skip_or_fail.sh app_window_edit
+                       bash ${PROJECT_SOURCE_DIR}/tests/scripts/window_edit.sh $<TARGET_FILE:continuum>
+                       ${PROJECT_SOURCE_DIR}/tests/data/app/edit-drag.continuum.json ${CONTINUUM_APP_OUTPUT_DIR})
