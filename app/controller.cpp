@@ -463,6 +463,32 @@ void Controller::dragTo(const render::View& view, Vec2 screen, KeyMods mods) {
     }
   }
 
+  // A clamped end tangent of an interpolate curve: the handle sets the tangent, m = 3 (out − k) / Δ at the
+  // start and 3 (k − in) / Δ at the end, and the curve is re-interpolated with it.
+  if (d.targets.size() == 1 && lead.part != KnotPart::Point) {
+    const auto at = core::findKnot(doc_, lead.knot);
+    const core::Curve& c = doc_.curves[at->curve];
+    if (c.kind == core::CurveKind::Interpolate && c.knots.size() >= 2) {
+      core::InterpolationSettings s = c.interpolation;
+      const int n = static_cast<int>(c.knots.size());
+      if (lead.part == KnotPart::Out && at->knot == 0) {
+        s.startTangent = 3.0 * (to - c.knots[0].p) / (c.knots[1].t - c.knots[0].t);
+      } else if (lead.part == KnotPart::In && at->knot == n - 1) {
+        s.endTangent = 3.0 * (c.knots[n - 1].p - to) / (c.knots[n - 1].t - c.knots[n - 2].t);
+      }
+      auto r = core::setInterpolation(doc_, c.id, s);
+      if (!r) {
+        post(r.error().message, Severity::Warning);
+        return;
+      }
+      core::Knot& k = doc_.curves[at->curve].knots[at->knot];
+      (lead.part == KnotPart::Out ? k.out : k.in) = to;  // Exactly under the pointer (the solve rounds).
+      d.touched.insert(c.id);
+      changedAll();
+      return;
+    }
+  }
+
   std::vector<core::PointMove> moves;
   moves.reserve(d.targets.size());
   for (const Target& t : d.targets) moves.push_back({t.knot, t.part, t.origin + offset});

@@ -417,5 +417,41 @@ TEST_F(ControllerTest, DraggingAKnotOfAnInterpolateCurveReinterpolatesIt) {
   EXPECT_NE(c.hitTest(view, screenOf(got.knots[3].out)).kind, Hit::Kind::Handle);
 }
 
+TEST_F(ControllerTest, AClampedEndTangentOfAnInterpolateCurveIsADraggableHandle) {
+  core::Document d;
+  core::Curve curve;
+  curve.id = 1;
+  curve.kind = core::CurveKind::Interpolate;
+  curve.interpolation.end[0] = core::EndCondition::Clamped;
+  curve.interpolation.startTangent = Vec2{1.0, 0.0};
+  for (int i = 0; i < 5; ++i) {
+    const Vec2 p{-2.0 + i, 0.3 * (i % 2)};
+    curve.knots.push_back(knot(10 + i, p, p, p, i, KnotMode::C2));
+  }
+  d.curves.push_back(curve);
+  ASSERT_TRUE(core::deriveInterpolation(d.curves[0]).ok());
+  c.setDocument(d);
+  const core::Knot first = c.document().curves[0].knots[0];
+  const Hit hit = c.hitTest(view, screenOf(first.out));
+  ASSERT_EQ(hit.kind, Hit::Kind::Handle);
+  const Vec2 to = screenOf(first.out) + Vec2{10.0, -40.0};
+  drag(screenOf(first.out), to);
+  const core::Curve& got = c.document().curves[0];
+  EXPECT_EQ(got.knots[0].out, view.toWorld(to));
+  // The tangent is 3 (out − k) / Δ (MATH.md §5, Bezier form), and the curve is the interpolation with it.
+  const double delta = got.knots[1].t - got.knots[0].t;
+  ASSERT_TRUE(got.interpolation.startTangent.has_value());
+  const Vec2 expectedTangent = 3.0 * (view.toWorld(to) - got.knots[0].p) / delta;
+  EXPECT_NEAR(got.interpolation.startTangent->x, expectedTangent.x, 1e-12);
+  EXPECT_NEAR(got.interpolation.startTangent->y, expectedTangent.y, 1e-12);
+  core::Curve expected = got;
+  ASSERT_TRUE(core::deriveInterpolation(expected).ok());
+  for (std::size_t i = 1; i < got.knots.size(); ++i)
+    EXPECT_NEAR(std::hypot(got.knots[i].in.x - expected.knots[i].in.x, got.knots[i].in.y - expected.knots[i].in.y), 0.0,
+                1e-12);
+  EXPECT_TRUE(key("Z", {.ctrl = true}));
+  EXPECT_EQ(c.document().curves[0], d.curves[0]);
+}
+
 }  // namespace
 }  // namespace continuum::app
