@@ -287,6 +287,15 @@ Vec2 Controller::snapped(const render::View& view, Vec2 world) const {
 
 void Controller::pointerDown(const render::View& view, Vec2 screen, Button button, KeyMods mods, double time) {
   if (drag_ || penPress_) return;  // A second button during a gesture is ignored.
+  if (button == Button::Right) {
+    // A right-click on a knot opens the mode menu for the selection, which then holds that knot.
+    const Hit hit = hitTest(view, screen);
+    if (hit.kind == Hit::Kind::Knot && tool_ == Tool::Select) {
+      if (!selection_.count(hit.knot)) selection_ = {hit.knot};
+      modeMenu_ = true;
+    }
+    return;
+  }
   if (button != Button::Left) return;
   const Hit hit = hitTest(view, screen);
   if (tool_ == Tool::Pen) {
@@ -769,6 +778,7 @@ bool Controller::keyPressed(const render::View& view, std::string_view key, KeyM
     if (key == "J") return joinSelection(), true;
     if (key == "Tab") return stepSelection(-1), true;
   } else {
+    if (key == "V" && !selection_.empty()) return modeMenu_ = true, true;
     if (key == "P") return setTool(Tool::Pen), true;
     if (key == "S") return setTool(Tool::Select), true;
     if (key == "Enter" && tool_ == Tool::Pen) return endPath(), true;

@@ -104,6 +104,12 @@ class Controller {
   void joinSelection();
   void toggleClosed();
   void toggleComb();
+  /// The mode menu was asked for (V, or a right-click on a knot, which selects it) since the last call.
+  bool takeModeMenuRequest() {
+    const bool asked = modeMenu_;
+    modeMenu_ = false;
+    return asked;
+  }
   /// Esc: cancels, in order, a drag (the document is restored bit for bit), a box selection, the pen's path,
   /// then the selection. False when there was nothing to cancel.
   bool cancel();
@@ -181,6 +187,7 @@ class Controller {
   Hit hover_;
   bool grid_ = true;
   bool snap_ = false;
+  bool modeMenu_ = false;
   std::uint64_t revision_ = 0;
   std::vector<StatusLine> status_;
 

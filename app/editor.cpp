@@ -210,6 +210,7 @@ void Editor::buildFrame() {
   sceneOptions.hovered = controller_.hoveredKnot();
   scene_ = buildScene(controller_.document(), sceneOptions);
   drawEditingOverlay();
+  drawModeMenu();
   drawCanvasOverlay();
   if (!presentation_) {
     drawSidePanel();
@@ -255,6 +256,8 @@ void Editor::handleCanvasInput() {
   } else if (!pointerCaptured_ && !panning_ && overCanvas && (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f)) {
     controller_.pointerMove(view_, mouse, mods, freeHandle);  // Hover.
   }
+  if (!panning_ && !pointerCaptured_ && overCanvas && ImGui::IsMouseClicked(ImGuiMouseButton_Right))
+    controller_.pointerDown(view_, mouse, Button::Right, mods, time_);
   if (pointerCaptured_ && !ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
     pointerCaptured_ = false;
     controller_.pointerUp(view_, mouse, Button::Left, mods);
@@ -352,6 +355,27 @@ void Editor::drawEditingOverlay() {
     list.AddCircleFilled(screen(mirror), r, ink);
   }
   list.PopClipRect();
+}
+
+void Editor::drawModeMenu() {
+  if (controller_.takeModeMenuRequest()) ImGui::OpenPopup("##mode menu");
+  if (!ImGui::BeginPopup("##mode menu")) return;
+  ImGui::TextDisabled("Mode of %zu knot%s", controller_.selection().size(),
+                      controller_.selection().size() == 1 ? "" : "s");
+  constexpr std::pair<core::KnotMode, const char*> kModes[] = {{core::KnotMode::C0, "Shift+C"},
+                                                               {core::KnotMode::G1, "Shift+S"},
+                                                               {core::KnotMode::C1, "Shift+Y"},
+                                                               {core::KnotMode::G2, "Shift+G"},
+                                                               {core::KnotMode::C2, "Shift+A"}};
+  for (const auto& [mode, shortcut] : kModes) {
+    modeIcon(mode, 0.8f * kKnotGlyphSizePx * metrics_.scale);
+    ImGui::SameLine();
+    if (ImGui::MenuItem(modeStyle(mode).label, shortcut)) {
+      controller_.setMode(mode);
+      takeControllerStatus();
+    }
+  }
+  ImGui::EndPopup();
 }
 
 void Editor::drawCanvasOverlay() {
@@ -576,6 +600,7 @@ void Editor::drawHelp() {
         {"Append to the selected end knot", "Ctrl+click on empty canvas"},
         {"Delete knots", "Delete, Backspace"},
         {"Mode C\u2070 / G\u00b9 / C\u00b9 / G\u00b2 / C\u00b2", "Shift+C / Shift+S / Shift+Y / Shift+G / Shift+A"},
+        {"Mode menu", "V, right-click on a knot"},
         {"Break / join", "Shift+B / Shift+J"},
         {"Close or open the curve", "Alt+C"},
         {"Nudge (grid step, 10 steps, 1 pixel)", "arrows, Shift+arrows, Alt+arrows"},

@@ -91,6 +91,7 @@ class Editor {
  private:
   void handleCanvasInput();
   void drawEditingOverlay();
+  void drawModeMenu();
   void takeControllerStatus();
   void handleKeys();
   core::Vec2 zoomAnchor() const;

@@ -453,5 +453,16 @@ TEST_F(ControllerTest, AClampedEndTangentOfAnInterpolateCurveIsADraggableHandle)
   EXPECT_EQ(c.document().curves[0], d.curves[0]);
 }
 
+TEST_F(ControllerTest, ARightClickOnAKnotSelectsItAndAsksForTheModeMenu) {
+  c.pointerDown(view, screenOf(knotById(13).p), Button::Right, {}, 1.0);
+  EXPECT_EQ(c.selection(), (std::set<std::int64_t>{13}));
+  EXPECT_TRUE(c.takeModeMenuRequest());
+  EXPECT_FALSE(c.takeModeMenuRequest());
+  c.pointerDown(view, {5.5, 5.5}, Button::Right, {}, 2.0);  // Empty canvas: no menu.
+  EXPECT_FALSE(c.takeModeMenuRequest());
+  EXPECT_TRUE(key("V"));
+  EXPECT_TRUE(c.takeModeMenuRequest());
+}
+
 }  // namespace
 }  // namespace continuum::app
