@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "core/continuity.hpp"
+#include "core/io/document_io.hpp"
 #include "render/image.hpp"
 #include "run_process.hpp"
 #include "temp_dir.hpp"
@@ -211,6 +213,43 @@ TEST_F(ReplayTest, ARefusedGestureIsNotAnError) {
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_EQ(written()["curves"].size(), 2u);
   EXPECT_FALSE(r.err.empty());
+}
+
+TEST_F(ReplayTest, ModesSetByKeysHoldInTheWrittenDocumentByTheClassifier) {
+  // Ctrl+A then Shift+G (G²), then a drag of knot 11: every interior joint of curve 1 measures G ≥ 2, or
+  // the editor said why not.
+  const ProcessResult r = replay(script(R"({"key": "Ctrl+A"}, {"key": "Shift+G"}, {"down": [500.5, 250.5]},
+      {"move": [520.5, 240.5]}, {"move": [530.5, 235.5]}, {"up": [530.5, 235.5]})"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  std::ifstream in(path("out.json"));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  auto doc = continuum::core::parseDocument(ss.str());
+  ASSERT_TRUE(doc.ok()) << doc.error().message;
+  const bool degraded = r.err.find("cannot hold") != std::string::npos;
+  for (const auto& joint : continuum::core::classifyJoints(continuum::core::toSpline(doc->curves[0]))) {
+    EXPECT_GE(joint.C, 0);
+    if (!degraded) {
+      EXPECT_GE(joint.G, 2) << "joint " << joint.index << "\n" << r.err;
+    }
+  }
+  for (const auto& k : doc->curves[0].knots) EXPECT_EQ(k.mode, continuum::core::KnotMode::G2);
+}
+
+TEST_F(ReplayTest, ABoxSelectionMovesManyKnotsTogether) {
+  // A box from pixel (150, 180) to (560, 320) holds knots 10 (200, 300) and 11 (500, 250), not 12 (600, 400).
+  const ProcessResult r = replay(script(R"({"down": [150.5, 180.5]}, {"move": [300.5, 250.5]},
+      {"move": [560.5, 320.5]}, {"up": [560.5, 320.5]}, {"down": [200.5, 300.5]}, {"move": [210.5, 300.5]},
+      {"move": [230.5, 290.5]}, {"up": [230.5, 290.5]})"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const json doc = written();
+  // Knot 10 went from (-2, 0) to the pointer; knot 11 by the same offset; knot 12 stayed.
+  const double dx = worldX(230.5) + 2.0, dy = worldY(290.5);
+  EXPECT_NEAR(knotOf(doc, 10)["p"][0].get<double>(), -2.0 + dx, 1e-12);
+  EXPECT_NEAR(knotOf(doc, 11)["p"][0].get<double>(), 1.0 + dx, 1e-12);
+  EXPECT_NEAR(knotOf(doc, 11)["p"][1].get<double>(), 0.5 + dy, 1e-12);
+  EXPECT_EQ(knotOf(doc, 12)["p"][0].get<double>(), 2.0);
+  EXPECT_NE(r.err.find("Move 2 knots"), std::string::npos) << r.err;
 }
 
 }  // namespace
