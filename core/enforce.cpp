@@ -19,6 +19,7 @@
 #include <cmath>
 #include <deque>
 #include <limits>
+#include <optional>
 #include <span>
 #include <string>
 #include <unordered_map>
@@ -187,6 +188,19 @@ std::vector<double> positiveRoots(double c3, double c2, double c1, double c0, do
   return roots;
 }
 
+/// Passes round a closed loop of G2 knots before giving up on its fixed point.
+constexpr int kMaxLoopPasses = 60;
+
+double extentOf(const Curve& c) {
+  Box<2> box;
+  for (const Knot& k : c.knots) {
+    box.add(k.p);
+    box.add(k.in);
+    box.add(k.out);
+  }
+  return box.extent();
+}
+
 class Enforcer {
  public:
   explicit Enforcer(const Curve& c)
@@ -227,7 +241,7 @@ class Enforcer {
     }
     return kCoincidentRelative * box.extent();
   }
-  void note(int j, const char* why) { reasons_.emplace(j, why); }
+  void note(int j, const char* why) { reasons_[j] = why; }
 
   void mark(int seg);
   bool conflicts(int j, Side s) const;
@@ -238,6 +252,9 @@ class Enforcer {
   void fixMode(int j, bool strict, std::vector<int>& preferred);
   Status solveRun(int r) { return solveC2Run(w_, runs_[r]); }
   Status g2Task(int j);
+  /// Sets the length of knot j's planned handle for G2; dryRun: only finds why it cannot be (for a knot whose
+  /// adjusted side is not clamping a run), changing nothing.
+  Status g2Length(int j, bool dryRun = false);
   Status execute();
 
   Curve w_;
@@ -246,10 +263,14 @@ class Enforcer {
   std::vector<C2Run> runs_;
   std::vector<int> segRun_;                   ///< The run whose stretch holds each segment, or -1.
   std::vector<std::pair<int, int>> stretch_;  ///< Each run's segments [first, second), indices mod n.
-  std::vector<char> runAffected_, segChanged_, touched_;
+  std::vector<char> runAffected_, segChanged_, touched_, conflicted_;
   std::vector<Plan> plan_;
   std::deque<std::pair<int, Side>> events_;  ///< (knot, the side whose segment changed).
   std::unordered_map<int, const char*> reasons_;
+  /// Set when the curve is a ring: closed, every knot G2 or C2, at least one G2 (no knot a wave stops at).
+  /// Then every G2 knot adjusts the same side, this one.
+  std::optional<Side> ring_;
+  bool cycle_ = false;  ///< The tasks waited on each other round a loop (execute broke it).
   EditReport report_;
 };
 
@@ -282,6 +303,13 @@ bool Enforcer::conflicts(int j, Side s) const {
 }
 
 void Enforcer::assign(int j, Side preferred) {
+  if (ring_) {
+    // Round a ring every knot adjusts the same way; the chain closes on itself and execute() finds the fixed
+    // point by passes.
+    plan_[j] = planOf(*ring_);
+    mark(segOn(j, *ring_));
+    return;
+  }
   for (Side s : {preferred, opposite(preferred)}) {
     if (!conflicts(j, s)) {
       plan_[j] = planOf(s);
@@ -391,6 +419,16 @@ void Enforcer::fixMode(int j, bool strict, std::vector<int>& preferred) {
 }
 
 Status Enforcer::g2Task(int j) {
+  const int ar = segRun_[segOn(j, plan_[j] == Plan::Out ? Side::Out : Side::In)];
+  if (auto st = g2Length(j); !st) return st;
+  // The run clamped by the adjusted handle was solved with trial handles: leave it solved with the final one,
+  // whatever order the tasks run in.
+  return ar >= 0 ? solveRun(ar) : Status(Ok{});
+}
+
+Status Enforcer::g2Length(int j, bool dryRun) {
+  if (dryRun && segRun_[segOn(j, plan_[j] == Plan::Out ? Side::Out : Side::In)] >= 0) return Ok{};
+  reasons_.erase(j);                                            // The reason of this attempt replaces any earlier one.
   const Side s = plan_[j] == Plan::Out ? Side::Out : Side::In;  // The side whose handle length is set.
   const Side fs = opposite(s);
   Knot& k = w_.knots[j];
@@ -437,7 +475,7 @@ Status Enforcer::g2Task(int j) {
     handle = p + chord * dir;
     if (auto st = solveRun(ar); !st) return st;
     const Vec2 qa1 = farAdjusted(), qf1 = farFixed();
-    handle = old;  // The run's own task solves it again with the final handle.
+    handle = old;
     aA = cross(tangent, qa0 - p);
     bA = cross(tangent, qa1 - qa0) / chord;
     aF = cross(tangent, qf0 - p);
@@ -489,6 +527,10 @@ Status Enforcer::g2Task(int j) {
     }
     h = x * chord;
   }
+  if (dryRun) {
+    note(j, "G2 cannot be restored here: the G2 knots round the closed curve depend on each other in a loop");
+    return Ok{};
+  }
   handle = p + h * dir;
   return Ok{};
 }
@@ -528,27 +570,69 @@ Status Enforcer::execute() {
     const int ar = segRun_[segOn(j, s)], fr = segRun_[segOn(j, fs)];
     if (fr >= 0 && fr != ar) edge(taskOfRun[fr], t);
     if (ar >= 0) edge(t, taskOfRun[ar]);
+    // Two knots adjusting towards each other (across a segment or a run) each need the other's handle: the
+    // one that runs first is undone by the other. Order such pairs and remember who loses.
+    const Plan facing = planOf(fs);
+    const int anb = neighbour(j, s);
+    if (g2Joint(anb) && plan_[anb] == facing && s == Side::Out) {
+      edge(t, taskOfKnot[anb]);
+      conflicted_[j] = 1;
+    }
+    if (ar >= 0) {
+      const int far = s == Side::Out ? runTo(runs_[ar]) : runFrom(runs_[ar]);
+      if (far >= 0 && far != j && g2Joint(far) && plan_[far] == facing) conflicted_[j] = 1;
+    }
   }
   std::deque<int> ready;
   for (std::size_t t = 0; t < tasks.size(); ++t)
     if (needs[t] == 0) ready.push_back(static_cast<int>(t));
   std::vector<char> done(tasks.size(), 0);
+  std::vector<int> order;  // The order the tasks ran in.
   auto runTask = [&](int t) -> Status {
     done[t] = 1;
+    order.push_back(t);
     return tasks[t].knot >= 0 ? g2Task(tasks[t].knot) : solveRun(tasks[t].run);
   };
-  while (!ready.empty()) {
-    const int t = ready.front();
-    ready.pop_front();
+  for (;;) {
+    while (!ready.empty()) {
+      const int t = ready.front();
+      ready.pop_front();
+      if (auto st = runTask(t); !st) return st;
+      for (int u : after[t])
+        if (--needs[u] == 0) ready.push_back(u);
+    }
+    // What is left waits on itself: the chain of G2 knots (and runs) goes round a closed curve. Break it at
+    // the first task left, which then runs with the curvature of its fixed side as it stands.
+    const auto left = std::find(done.begin(), done.end(), 0);
+    if (left == done.end()) break;
+    cycle_ = true;
+    const int t = static_cast<int>(left - done.begin());
     if (auto st = runTask(t); !st) return st;
     for (int u : after[t])
-      if (--needs[u] == 0) ready.push_back(u);
+      if (--needs[u] == 0 && !done[u]) ready.push_back(u);
   }
-  // A cycle (waves that meet round a closed curve in a way the plan did not foresee): run the rest in
-  // order; the final check reports whatever does not hold.
-  for (std::size_t t = 0; t < tasks.size(); ++t)
-    if (!done[t])
-      if (auto st = runTask(static_cast<int>(t)); !st) return st;
+  if (!cycle_) return Ok{};
+  // Round the loop again in the same order until the handles stop changing: each pass corrects the knot
+  // where the chain was broken and the correction decays along the chain (each length is a square root of a
+  // ratio of distances). If the passes do not settle, keep the first one (one knot left unrestored).
+  const std::vector<Knot> firstPass = w_.knots;
+  const auto firstReasons = reasons_;
+  const double tolerance = 1e-14 * extentOf(w_);
+  bool settled = false;
+  for (int pass = 0; pass < kMaxLoopPasses && !settled; ++pass) {
+    const std::vector<Knot> before = w_.knots;
+    for (int t : order)
+      if (auto st = tasks[t].knot >= 0 ? g2Task(tasks[t].knot) : solveRun(tasks[t].run); !st) return st;
+    double change = 0.0;
+    for (int i = 0; i < n_; ++i)
+      change =
+          std::max({change, glm::length(w_.knots[i].in - before[i].in), glm::length(w_.knots[i].out - before[i].out)});
+    settled = change <= tolerance;
+  }
+  if (!settled) {
+    w_.knots = firstPass;
+    reasons_ = firstReasons;
+  }
   return Ok{};
 }
 
@@ -591,6 +675,7 @@ Result<EditReport> Enforcer::run(const EnforceRequest& request) {
   runAffected_.assign(runs_.size(), 0);
   segChanged_.assign(segs_, 0);
   touched_.assign(n_, 0);
+  conflicted_.assign(n_, 0);
   plan_.assign(n_, Plan::None);
 
   // Sources: moved and pinned handles restore the opposite handle (G1, C1; G2 then sets its length).
@@ -636,8 +721,14 @@ Result<EditReport> Enforcer::run(const EnforceRequest& request) {
   }
 
   // The plan: forced sides first, then the preferred out sides, then the waves.
+  bool anyG2 = false, onlyG2C2 = closed_;
+  for (const Knot& k : w_.knots) {
+    anyG2 |= k.mode == KnotMode::G2;
+    onlyG2C2 &= k.mode == KnotMode::G2 || k.mode == KnotMode::C2;
+  }
+  if (onlyG2C2 && anyG2 && n_ >= 3) ring_ = forced.empty() ? Side::Out : forced.front().second;
   for (const auto& [j, side] : forced) {
-    if (conflicts(j, side)) {
+    if (conflicts(j, side) && !ring_) {
       plan_[j] = Plan::Blocked;
       note(j, "G2 cannot be restored here: the neighbouring knot adjusts the same segment");
     } else {
@@ -663,6 +754,13 @@ Result<EditReport> Enforcer::run(const EnforceRequest& request) {
     const Knot& k = w_.knots[j];
     const JointReport r = jointAt(w_, j);
     if (meetsMode(k.mode, r)) continue;
+    // A knot where a loop of G2 knots was broken ran on geometry that changed after it: say why it fails
+    // now, from the final geometry.
+    if (conflicted_[j]) {
+      note(j, "G2 cannot be restored here: both of its segments are being adjusted from their far ends");
+    } else if (cycle_ && (plan_[j] == Plan::Out || plan_[j] == Plan::In)) {
+      if (auto st = g2Length(j, true); !st) return st.error();
+    }
     const auto reason = reasons_.find(j);
     report_.degradations.push_back(Degradation{
         k.id, k.mode, reachedMode(r), reason != reasons_.end() ? reason->second : "the mode could not be restored"});
