@@ -9,11 +9,13 @@
 // the stretch, so the wave continues past the run. The plan (which G² knot adjusts which side, which runs
 // are re-solved) is made first, then executed in dependency order: a G² knot needs the curvature of its
 // fixed side final, and a run needs its clamping handles final. A G² knot whose adjusted handle clamps a
-// run solves for its length with the run's response (linear in the handle's length: the run is a linear
-// solve), which gives a quadratic (a cubic when the run wraps round to the knot's other side).
+// run reads its far point from the run (solved first with the current handle: the far point's distance from
+// the tangent does not depend on the handle's length, see g2Length).
 // Two waves that face each other across one segment (or one run) cannot both be satisfied by one length
-// each; the knot that would close the gap is left as it is and reported. After execution every knot next to
-// a change is classified, and a mode that does not hold is reported as a degradation with its reason.
+// each; the knot that would close the gap is left as it is and reported. A closed curve whose knots are all
+// G² or C² (a ring, where a wave never stops) is planned in one direction round the loop, and the chain
+// that closes on itself is solved by passes to its fixed point. After execution every knot next to a change
+// is classified, and a mode that does not hold is reported as a degradation with its reason.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -132,62 +134,6 @@ double cross(const Vec2& a, const Vec2& b) {
   return a.x * b.y - a.y * b.x;
 }
 
-/// The real roots of c3 x³ + c2 x² + c1 x + c0 in (0, xmax], ascending: the polynomial is split into
-/// monotone pieces at the roots of its derivative, and each piece with a sign change is bisected.
-std::vector<double> positiveRoots(double c3, double c2, double c1, double c0, double xmax) {
-  if (c0 == 0.0) {
-    if (c3 == 0.0 && c2 == 0.0 && c1 == 0.0) return {};
-    return positiveRoots(0.0, c3, c2, c1, xmax);  // x = 0 is not positive: deflate it.
-  }
-  auto f = [&](double x) { return ((c3 * x + c2) * x + c1) * x + c0; };
-  std::vector<double> breaks{0.0, xmax};
-  // Roots of the derivative 3 c3 x² + 2 c2 x + c1.
-  const double a = 3.0 * c3, b = 2.0 * c2, c = c1;
-  auto addBreak = [&](double x) {
-    if (std::isfinite(x) && x > 0.0 && x < xmax) breaks.push_back(x);
-  };
-  if (a == 0.0) {
-    if (b != 0.0) addBreak(-c / b);
-  } else {
-    const double disc = b * b - 4.0 * a * c;
-    if (disc >= 0.0) {
-      const double q = -0.5 * (b + std::copysign(std::sqrt(disc), b));
-      if (q != 0.0) {
-        addBreak(q / a);
-        addBreak(c / q);
-      } else {
-        addBreak(0.0);
-      }
-    }
-  }
-  std::sort(breaks.begin(), breaks.end());
-  std::vector<double> roots;
-  for (std::size_t i = 0; i + 1 < breaks.size(); ++i) {
-    double lo = breaks[i], hi = breaks[i + 1];
-    double flo = f(lo), fhi = f(hi);
-    if (fhi == 0.0) {
-      if (hi > 0.0) roots.push_back(hi);
-      continue;
-    }
-    if (flo == 0.0 || (flo < 0.0) == (fhi < 0.0)) continue;
-    for (int it = 0; it < 200 && hi - lo > 0.0; ++it) {
-      const double mid = 0.5 * (lo + hi);
-      if (mid <= lo || mid >= hi) break;
-      const double fm = f(mid);
-      if ((fm < 0.0) == (flo < 0.0)) {
-        lo = mid;
-        flo = fm;
-      } else {
-        hi = mid;
-      }
-    }
-    roots.push_back(0.5 * (lo + hi));
-  }
-  std::sort(roots.begin(), roots.end());
-  roots.erase(std::unique(roots.begin(), roots.end()), roots.end());
-  return roots;
-}
-
 /// Passes round a closed loop of G2 knots before giving up on its fixed point.
 constexpr int kMaxLoopPasses = 60;
 
@@ -252,8 +198,7 @@ class Enforcer {
   void fixMode(int j, bool strict, std::vector<int>& preferred);
   Status solveRun(int r) { return solveC2Run(w_, runs_[r]); }
   Status g2Task(int j);
-  /// Sets the length of knot j's planned handle for G2; dryRun: only finds why it cannot be (for a knot whose
-  /// adjusted side is not clamping a run), changing nothing.
+  /// Sets the length of knot j's planned handle for G2; dryRun: only finds why it cannot be, changing nothing.
   Status g2Length(int j, bool dryRun = false);
   Status execute();
 
@@ -427,7 +372,6 @@ Status Enforcer::g2Task(int j) {
 }
 
 Status Enforcer::g2Length(int j, bool dryRun) {
-  if (dryRun && segRun_[segOn(j, plan_[j] == Plan::Out ? Side::Out : Side::In)] >= 0) return Ok{};
   reasons_.erase(j);                                            // The reason of this attempt replaces any earlier one.
   const Side s = plan_[j] == Plan::Out ? Side::Out : Side::In;  // The side whose handle length is set.
   const Side fs = opposite(s);
@@ -444,7 +388,7 @@ Status Enforcer::g2Length(int j, bool dryRun) {
   // The unit tangent (direction of travel) from the fixed handle, and the adjusted handle's direction.
   const Vec2 tangent = s == Side::Out ? (p - fixedHandle) / lf : (fixedHandle - p) / lf;
   const Vec2 dir = s == Side::Out ? tangent : -tangent;
-  const int aseg = segOn(j, s), fseg = segOn(j, fs);
+  const int aseg = segOn(j, s);
   const int anb = neighbour(j, s), fnb = neighbour(j, fs);
   // The far points b+2 / b-1 of the adjusted and of the fixed side.
   auto farAdjusted = [&] { return s == Side::Out ? w_.knots[anb].in : w_.knots[anb].out; };
@@ -454,78 +398,37 @@ Status Enforcer::g2Length(int j, bool dryRun) {
     note(j, "coincident knots: no handle length to choose");
     return Ok{};
   }
-  const double hMax = 10.0 * chord;
   Vec2& handle = handleOf(k, s);
-  const Vec2 old = handle;
-  const double hOld = glm::length(old - p);
 
-  // e(h) = a + b h: the signed distances of the far points from the tangent line, as functions of the
-  // adjusted handle's length h (constant unless a run clamped by this handle derives the far point).
-  // G2 (MATH.md §3): e_adjusted / h² = e_fixed / lf² (both sides' curvature (2/3) e / length²).
+  // G2 (MATH.md §3): e_adjusted / h² = e_fixed / lf², e the signed distances of the far points from the
+  // tangent line (both sides' curvature is (2/3) e / length²). When the adjusted handle clamps a C2 run, the
+  // far point is derived by the run; it moves with h, but only along the tangent (the interpolation is one
+  // scalar system for every coordinate, so its response to the clamping velocity 3 h T / Δ is a multiple of
+  // T), so its distance from the line does not depend on h: one solve with the current handle gives it.
   const int ar = segRun_[aseg];
-  const bool loop = ar >= 0 && segRun_[fseg] == ar;
-  double aA = 0.0, bA = 0.0, aF = 0.0, bF = 0.0;
-  if (ar < 0) {
-    aA = cross(tangent, farAdjusted() - p);
-    aF = cross(tangent, farFixed() - p);
-  } else {
-    handle = p;
+  if (ar >= 0 && !dryRun)
     if (auto st = solveRun(ar); !st) return st;
-    const Vec2 qa0 = farAdjusted(), qf0 = farFixed();
-    handle = p + chord * dir;
-    if (auto st = solveRun(ar); !st) return st;
-    const Vec2 qa1 = farAdjusted(), qf1 = farFixed();
-    handle = old;
-    aA = cross(tangent, qa0 - p);
-    bA = cross(tangent, qa1 - qa0) / chord;
-    aF = cross(tangent, qf0 - p);
-    bF = loop ? cross(tangent, qf1 - qf0) / chord : 0.0;
+  double eA = cross(tangent, farAdjusted() - p), eF = cross(tangent, farFixed() - p);
+  if (std::abs(eA) <= eps) eA = 0.0;
+  if (std::abs(eF) <= eps) eF = 0.0;
+  if (eA == 0.0 && eF == 0.0) return Ok{};  // Both sides straight: any h; keep it.
+  if (eF == 0.0) {
+    note(j, "the fixed side is straight at the knot and the other is not: G2 would need an endless handle");
+    return Ok{};
   }
-  if (std::abs(aA) <= eps) aA = 0.0;
-  if (std::abs(aF) <= eps) aF = 0.0;
-  if (std::abs(bA) * hMax <= eps) bA = 0.0;
-  if (std::abs(bF) * hMax <= eps) bF = 0.0;
-  if (aA == 0.0 && aF == 0.0 && bA == 0.0 && bF == 0.0) return Ok{};  // Both sides straight: any h; keep it.
-
-  double h = 0.0;
-  if (bA == 0.0 && bF == 0.0) {
-    if (aF == 0.0) {
-      note(j, "the fixed side is straight at the knot and the other is not: G2 would need an endless handle");
-      return Ok{};
-    }
-    if (aA == 0.0) {
-      note(j, "the far point lies on the tangent and the other side bends: G2 would need a handle of length 0");
-      return Ok{};
-    }
-    if ((aA > 0.0) != (aF > 0.0)) {
-      note(j, "the two sides bend opposite ways (an inflection at the knot): no handle length gives G2");
-      return Ok{};
-    }
-    h = lf * std::sqrt(aA / aF);
-    if (!(h <= hMax)) {
-      note(j, "the handle would exceed 10x the chord");
-      return Ok{};
-    }
-  } else {
-    // In x = h / chord: (aA + bA h) lf² - (aF + bF h) h² = 0, divided by chord³.
-    const double l2 = (lf / chord) * (lf / chord);
-    const double c0 = aA / chord * l2, c1 = bA * l2, c2 = -aF / chord, c3 = -bF;
-    const auto roots = positiveRoots(c3, c2, c1, c0, 10.0);
-    if (roots.empty()) {
-      note(j, "no handle length up to 10x the chord gives equal curvature");
-      return Ok{};
-    }
-    const double xOld = hOld / chord;
-    double x = *std::min_element(roots.begin(), roots.end(),
-                                 [&](double u, double v) { return std::abs(u - xOld) < std::abs(v - xOld); });
-    for (int it = 0; it < 2; ++it) {  // Newton polish of the bisected root.
-      const double fx = ((c3 * x + c2) * x + c1) * x + c0, dfx = (3.0 * c3 * x + 2.0 * c2) * x + c1;
-      if (dfx == 0.0) break;
-      const double nx = x - fx / dfx;
-      if (!(nx > 0.0 && nx <= 10.0)) break;
-      x = nx;
-    }
-    h = x * chord;
+  if (eA == 0.0) {
+    note(j, "the far point lies on the tangent and the other side bends: G2 would need a handle of length 0");
+    return Ok{};
+  }
+  if ((eA > 0.0) != (eF > 0.0)) {
+    note(j, "the two sides bend opposite ways (an inflection at the knot): no handle length gives G2");
+    return Ok{};
+  }
+  // h = sqrt(2 e / (3 |kappa_fixed|)) with kappa_fixed = (2/3) eF / lf².
+  const double h = lf * std::sqrt(eA / eF);
+  if (!(h <= 10.0 * chord)) {
+    note(j, "the handle would exceed 10x the chord");
+    return Ok{};
   }
   if (dryRun) {
     note(j, "G2 cannot be restored here: the G2 knots round the closed curve depend on each other in a loop");
