@@ -256,7 +256,10 @@ Result<EditReport> appendKnot(Document& d, std::int64_t curveId, bool atStart, V
   k.id = *id;
   k.p = p;
   k.t = t;
-  if (handle) {
+  if (c.kind == CurveKind::Interpolate) {
+    k.mode = KnotMode::C2;  // Its handles are derived: only the position counts.
+    k.in = k.out = p;
+  } else if (handle) {
     k.mode = KnotMode::C1;
     (atStart ? k.in : k.out) = *handle;
     (atStart ? k.out : k.in) = 2.0 * p - *handle;

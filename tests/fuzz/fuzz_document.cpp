@@ -1,12 +1,14 @@
 // libFuzzer target: the document reader (parseDocument), the opener of every input kind (openInput) and
 // the writer. Invariants: no crash and no exception; refusals are one short line; an accepted document
 // validates, serializes and parses back equal, and serializing that gives the same text; an opened input
-// (document, fit input or spline) is a valid document the editor could save.
+// (document, fit input or spline) is a valid document the editor could save; an opened document is the
+// parsed one with its interpolate curves derived.
 #include <cstddef>
 #include <cstdint>
 #include <string>
 #include <string_view>
 
+#include "core/edit.hpp"
 #include "core/io/document_io.hpp"
 #include "tests/fuzz/fuzz_check.hpp"
 
@@ -39,17 +41,27 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     } else {
       fuzz::requireMessage(document.error().message);
     }
+    // openInput is parseDocument with the handles of `interpolate` curves derived; the derivation may refuse
+    // (coincident knots, a clamped end without its tangent).
+    bool derives = document.ok();
+    core::Document derived;
+    if (document.ok()) {
+      derived = *document;
+      for (core::Curve& c : derived.curves)
+        if (c.kind == core::CurveKind::Interpolate) derives = derives && core::deriveInterpolation(c).ok();
+    }
     const auto opened = core::openInput(text);
     if (opened.ok()) {
       fuzz::require(opened->kind == kind, "openInput's kind differs from detectInputKind");
       fuzz::require(opened->imported == (kind != core::InputKind::Document), "imported flag wrong for its kind");
       if (kind == core::InputKind::Document)
-        fuzz::require(document.ok() && opened->document == *document,
-                      "openInput of a document differs from parseDocument");
+        fuzz::require(derives && opened->document == derived,
+                      "openInput of a document differs from parseDocument with derived interpolate curves");
       requireSavable(opened->document, "openInput gave an invalid document");
     } else {
       fuzz::requireMessage(opened.error().message);
-      fuzz::require(!document.ok(), "openInput refused a document parseDocument accepts", opened.error().message);
+      fuzz::require(!derives, "openInput refused a document parseDocument accepts and can derive",
+                    opened.error().message);
     }
   });
 }
