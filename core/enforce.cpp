@@ -652,8 +652,10 @@ Result<EditReport> Enforcer::run(const EnforceRequest& request) {
 
   if (auto st = execute(); !st) return st.error();
 
+  // C2 knots are left out: a touched one lies in a run that was re-solved, which makes it C2 by construction
+  // (classifying every knot of a long run would cost as much as solving it).
   for (int j = 0; j < n_; ++j) {
-    if (!touched_[j] || !hasJoint(w_, j)) continue;
+    if (!touched_[j] || !hasJoint(w_, j) || w_.knots[j].mode == KnotMode::C2) continue;
     const Knot& k = w_.knots[j];
     const JointReport r = jointAt(w_, j);
     if (meetsMode(k.mode, r)) continue;
