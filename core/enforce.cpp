@@ -9,16 +9,19 @@
 // the stretch, so the wave continues past the run. The plan (which G² knot adjusts which side, which runs
 // are re-solved) is made first, then executed in dependency order: a G² knot needs the curvature of its
 // fixed side final, and a run needs its clamping handles final. A G² knot whose adjusted handle clamps a
-// run solves for its length with the run's response (linear in the handle's length: the run is a linear
-// solve), which gives a quadratic (a cubic when the run wraps round to the knot's other side).
+// run reads its far point from the run (solved first with the current handle: the far point's distance from
+// the tangent does not depend on the handle's length, see g2Length).
 // Two waves that face each other across one segment (or one run) cannot both be satisfied by one length
-// each; the knot that would close the gap is left as it is and reported. After execution every knot next to
-// a change is classified, and a mode that does not hold is reported as a degradation with its reason.
+// each; the knot that would close the gap is left as it is and reported. A closed curve whose knots are all
+// G² or C² (a ring, where a wave never stops) is planned in one direction round the loop, and the chain
+// that closes on itself is solved by passes to its fixed point. After execution every knot next to a change
+// is classified, and a mode that does not hold is reported as a degradation with its reason.
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <deque>
 #include <limits>
+#include <optional>
 #include <span>
 #include <string>
 #include <unordered_map>
@@ -131,60 +134,17 @@ double cross(const Vec2& a, const Vec2& b) {
   return a.x * b.y - a.y * b.x;
 }
 
-/// The real roots of c3 x³ + c2 x² + c1 x + c0 in (0, xmax], ascending: the polynomial is split into
-/// monotone pieces at the roots of its derivative, and each piece with a sign change is bisected.
-std::vector<double> positiveRoots(double c3, double c2, double c1, double c0, double xmax) {
-  if (c0 == 0.0) {
-    if (c3 == 0.0 && c2 == 0.0 && c1 == 0.0) return {};
-    return positiveRoots(0.0, c3, c2, c1, xmax);  // x = 0 is not positive: deflate it.
+/// Passes round a closed loop of G2 knots before giving up on its fixed point.
+constexpr int kMaxLoopPasses = 60;
+
+double extentOf(const Curve& c) {
+  Box<2> box;
+  for (const Knot& k : c.knots) {
+    box.add(k.p);
+    box.add(k.in);
+    box.add(k.out);
   }
-  auto f = [&](double x) { return ((c3 * x + c2) * x + c1) * x + c0; };
-  std::vector<double> breaks{0.0, xmax};
-  // Roots of the derivative 3 c3 x² + 2 c2 x + c1.
-  const double a = 3.0 * c3, b = 2.0 * c2, c = c1;
-  auto addBreak = [&](double x) {
-    if (std::isfinite(x) && x > 0.0 && x < xmax) breaks.push_back(x);
-  };
-  if (a == 0.0) {
-    if (b != 0.0) addBreak(-c / b);
-  } else {
-    const double disc = b * b - 4.0 * a * c;
-    if (disc >= 0.0) {
-      const double q = -0.5 * (b + std::copysign(std::sqrt(disc), b));
-      if (q != 0.0) {
-        addBreak(q / a);
-        addBreak(c / q);
-      } else {
-        addBreak(0.0);
-      }
-    }
-  }
-  std::sort(breaks.begin(), breaks.end());
-  std::vector<double> roots;
-  for (std::size_t i = 0; i + 1 < breaks.size(); ++i) {
-    double lo = breaks[i], hi = breaks[i + 1];
-    double flo = f(lo), fhi = f(hi);
-    if (fhi == 0.0) {
-      if (hi > 0.0) roots.push_back(hi);
-      continue;
-    }
-    if (flo == 0.0 || (flo < 0.0) == (fhi < 0.0)) continue;
-    for (int it = 0; it < 200 && hi - lo > 0.0; ++it) {
-      const double mid = 0.5 * (lo + hi);
-      if (mid <= lo || mid >= hi) break;
-      const double fm = f(mid);
-      if ((fm < 0.0) == (flo < 0.0)) {
-        lo = mid;
-        flo = fm;
-      } else {
-        hi = mid;
-      }
-    }
-    roots.push_back(0.5 * (lo + hi));
-  }
-  std::sort(roots.begin(), roots.end());
-  roots.erase(std::unique(roots.begin(), roots.end()), roots.end());
-  return roots;
+  return box.extent();
 }
 
 class Enforcer {
@@ -227,7 +187,7 @@ class Enforcer {
     }
     return kCoincidentRelative * box.extent();
   }
-  void note(int j, const char* why) { reasons_.emplace(j, why); }
+  void note(int j, const char* why) { reasons_[j] = why; }
 
   void mark(int seg);
   bool conflicts(int j, Side s) const;
@@ -238,6 +198,8 @@ class Enforcer {
   void fixMode(int j, bool strict, std::vector<int>& preferred);
   Status solveRun(int r) { return solveC2Run(w_, runs_[r]); }
   Status g2Task(int j);
+  /// Sets the length of knot j's planned handle for G2; dryRun: only finds why it cannot be, changing nothing.
+  Status g2Length(int j, bool dryRun = false);
   Status execute();
 
   Curve w_;
@@ -246,10 +208,14 @@ class Enforcer {
   std::vector<C2Run> runs_;
   std::vector<int> segRun_;                   ///< The run whose stretch holds each segment, or -1.
   std::vector<std::pair<int, int>> stretch_;  ///< Each run's segments [first, second), indices mod n.
-  std::vector<char> runAffected_, segChanged_, touched_;
+  std::vector<char> runAffected_, segChanged_, touched_, conflicted_;
   std::vector<Plan> plan_;
   std::deque<std::pair<int, Side>> events_;  ///< (knot, the side whose segment changed).
   std::unordered_map<int, const char*> reasons_;
+  /// Set when the curve is a ring: closed, every knot G2 or C2, at least one G2 (no knot a wave stops at).
+  /// Then every G2 knot adjusts the same side, this one.
+  std::optional<Side> ring_;
+  bool cycle_ = false;  ///< The tasks waited on each other round a loop (execute broke it).
   EditReport report_;
 };
 
@@ -282,6 +248,13 @@ bool Enforcer::conflicts(int j, Side s) const {
 }
 
 void Enforcer::assign(int j, Side preferred) {
+  if (ring_) {
+    // Round a ring every knot adjusts the same way; the chain closes on itself and execute() finds the fixed
+    // point by passes.
+    plan_[j] = planOf(*ring_);
+    mark(segOn(j, *ring_));
+    return;
+  }
   for (Side s : {preferred, opposite(preferred)}) {
     if (!conflicts(j, s)) {
       plan_[j] = planOf(s);
@@ -391,6 +364,15 @@ void Enforcer::fixMode(int j, bool strict, std::vector<int>& preferred) {
 }
 
 Status Enforcer::g2Task(int j) {
+  const int ar = segRun_[segOn(j, plan_[j] == Plan::Out ? Side::Out : Side::In)];
+  if (auto st = g2Length(j); !st) return st;
+  // The run clamped by the adjusted handle was solved with trial handles: leave it solved with the final one,
+  // whatever order the tasks run in.
+  return ar >= 0 ? solveRun(ar) : Status(Ok{});
+}
+
+Status Enforcer::g2Length(int j, bool dryRun) {
+  reasons_.erase(j);                                            // The reason of this attempt replaces any earlier one.
   const Side s = plan_[j] == Plan::Out ? Side::Out : Side::In;  // The side whose handle length is set.
   const Side fs = opposite(s);
   Knot& k = w_.knots[j];
@@ -406,7 +388,7 @@ Status Enforcer::g2Task(int j) {
   // The unit tangent (direction of travel) from the fixed handle, and the adjusted handle's direction.
   const Vec2 tangent = s == Side::Out ? (p - fixedHandle) / lf : (fixedHandle - p) / lf;
   const Vec2 dir = s == Side::Out ? tangent : -tangent;
-  const int aseg = segOn(j, s), fseg = segOn(j, fs);
+  const int aseg = segOn(j, s);
   const int anb = neighbour(j, s), fnb = neighbour(j, fs);
   // The far points b+2 / b-1 of the adjusted and of the fixed side.
   auto farAdjusted = [&] { return s == Side::Out ? w_.knots[anb].in : w_.knots[anb].out; };
@@ -416,78 +398,41 @@ Status Enforcer::g2Task(int j) {
     note(j, "coincident knots: no handle length to choose");
     return Ok{};
   }
-  const double hMax = 10.0 * chord;
   Vec2& handle = handleOf(k, s);
-  const Vec2 old = handle;
-  const double hOld = glm::length(old - p);
 
-  // e(h) = a + b h: the signed distances of the far points from the tangent line, as functions of the
-  // adjusted handle's length h (constant unless a run clamped by this handle derives the far point).
-  // G2 (MATH.md §3): e_adjusted / h² = e_fixed / lf² (both sides' curvature (2/3) e / length²).
+  // G2 (MATH.md §3): e_adjusted / h² = e_fixed / lf², e the signed distances of the far points from the
+  // tangent line (both sides' curvature is (2/3) e / length²). When the adjusted handle clamps a C2 run, the
+  // far point is derived by the run; it moves with h, but only along the tangent (the interpolation is one
+  // scalar system for every coordinate, so its response to the clamping velocity 3 h T / Δ is a multiple of
+  // T), so its distance from the line does not depend on h: one solve with the current handle gives it.
   const int ar = segRun_[aseg];
-  const bool loop = ar >= 0 && segRun_[fseg] == ar;
-  double aA = 0.0, bA = 0.0, aF = 0.0, bF = 0.0;
-  if (ar < 0) {
-    aA = cross(tangent, farAdjusted() - p);
-    aF = cross(tangent, farFixed() - p);
-  } else {
-    handle = p;
+  if (ar >= 0 && !dryRun)
     if (auto st = solveRun(ar); !st) return st;
-    const Vec2 qa0 = farAdjusted(), qf0 = farFixed();
-    handle = p + chord * dir;
-    if (auto st = solveRun(ar); !st) return st;
-    const Vec2 qa1 = farAdjusted(), qf1 = farFixed();
-    handle = old;  // The run's own task solves it again with the final handle.
-    aA = cross(tangent, qa0 - p);
-    bA = cross(tangent, qa1 - qa0) / chord;
-    aF = cross(tangent, qf0 - p);
-    bF = loop ? cross(tangent, qf1 - qf0) / chord : 0.0;
+  double eA = cross(tangent, farAdjusted() - p), eF = cross(tangent, farFixed() - p);
+  if (std::abs(eA) <= eps) eA = 0.0;
+  if (std::abs(eF) <= eps) eF = 0.0;
+  if (eA == 0.0 && eF == 0.0) return Ok{};  // Both sides straight: any h; keep it.
+  if (eF == 0.0) {
+    note(j, "the fixed side is straight at the knot and the other is not: G2 would need an endless handle");
+    return Ok{};
   }
-  if (std::abs(aA) <= eps) aA = 0.0;
-  if (std::abs(aF) <= eps) aF = 0.0;
-  if (std::abs(bA) * hMax <= eps) bA = 0.0;
-  if (std::abs(bF) * hMax <= eps) bF = 0.0;
-  if (aA == 0.0 && aF == 0.0 && bA == 0.0 && bF == 0.0) return Ok{};  // Both sides straight: any h; keep it.
-
-  double h = 0.0;
-  if (bA == 0.0 && bF == 0.0) {
-    if (aF == 0.0) {
-      note(j, "the fixed side is straight at the knot and the other is not: G2 would need an endless handle");
-      return Ok{};
-    }
-    if (aA == 0.0) {
-      note(j, "the far point lies on the tangent and the other side bends: G2 would need a handle of length 0");
-      return Ok{};
-    }
-    if ((aA > 0.0) != (aF > 0.0)) {
-      note(j, "the two sides bend opposite ways (an inflection at the knot): no handle length gives G2");
-      return Ok{};
-    }
-    h = lf * std::sqrt(aA / aF);
-    if (!(h <= hMax)) {
-      note(j, "the handle would exceed 10x the chord");
-      return Ok{};
-    }
-  } else {
-    // In x = h / chord: (aA + bA h) lf² - (aF + bF h) h² = 0, divided by chord³.
-    const double l2 = (lf / chord) * (lf / chord);
-    const double c0 = aA / chord * l2, c1 = bA * l2, c2 = -aF / chord, c3 = -bF;
-    const auto roots = positiveRoots(c3, c2, c1, c0, 10.0);
-    if (roots.empty()) {
-      note(j, "no handle length up to 10x the chord gives equal curvature");
-      return Ok{};
-    }
-    const double xOld = hOld / chord;
-    double x = *std::min_element(roots.begin(), roots.end(),
-                                 [&](double u, double v) { return std::abs(u - xOld) < std::abs(v - xOld); });
-    for (int it = 0; it < 2; ++it) {  // Newton polish of the bisected root.
-      const double fx = ((c3 * x + c2) * x + c1) * x + c0, dfx = (3.0 * c3 * x + 2.0 * c2) * x + c1;
-      if (dfx == 0.0) break;
-      const double nx = x - fx / dfx;
-      if (!(nx > 0.0 && nx <= 10.0)) break;
-      x = nx;
-    }
-    h = x * chord;
+  if (eA == 0.0) {
+    note(j, "the far point lies on the tangent and the other side bends: G2 would need a handle of length 0");
+    return Ok{};
+  }
+  if ((eA > 0.0) != (eF > 0.0)) {
+    note(j, "the two sides bend opposite ways (an inflection at the knot): no handle length gives G2");
+    return Ok{};
+  }
+  // h = sqrt(2 e / (3 |kappa_fixed|)) with kappa_fixed = (2/3) eF / lf².
+  const double h = lf * std::sqrt(eA / eF);
+  if (!(h <= 10.0 * chord)) {
+    note(j, "the handle would exceed 10x the chord");
+    return Ok{};
+  }
+  if (dryRun) {
+    note(j, "G2 cannot be restored here: the G2 knots round the closed curve depend on each other in a loop");
+    return Ok{};
   }
   handle = p + h * dir;
   return Ok{};
@@ -528,27 +473,69 @@ Status Enforcer::execute() {
     const int ar = segRun_[segOn(j, s)], fr = segRun_[segOn(j, fs)];
     if (fr >= 0 && fr != ar) edge(taskOfRun[fr], t);
     if (ar >= 0) edge(t, taskOfRun[ar]);
+    // Two knots adjusting towards each other (across a segment or a run) each need the other's handle: the
+    // one that runs first is undone by the other. Order such pairs and remember who loses.
+    const Plan facing = planOf(fs);
+    const int anb = neighbour(j, s);
+    if (g2Joint(anb) && plan_[anb] == facing && s == Side::Out) {
+      edge(t, taskOfKnot[anb]);
+      conflicted_[j] = 1;
+    }
+    if (ar >= 0) {
+      const int far = s == Side::Out ? runTo(runs_[ar]) : runFrom(runs_[ar]);
+      if (far >= 0 && far != j && g2Joint(far) && plan_[far] == facing) conflicted_[j] = 1;
+    }
   }
   std::deque<int> ready;
   for (std::size_t t = 0; t < tasks.size(); ++t)
     if (needs[t] == 0) ready.push_back(static_cast<int>(t));
   std::vector<char> done(tasks.size(), 0);
+  std::vector<int> order;  // The order the tasks ran in.
   auto runTask = [&](int t) -> Status {
     done[t] = 1;
+    order.push_back(t);
     return tasks[t].knot >= 0 ? g2Task(tasks[t].knot) : solveRun(tasks[t].run);
   };
-  while (!ready.empty()) {
-    const int t = ready.front();
-    ready.pop_front();
+  for (;;) {
+    while (!ready.empty()) {
+      const int t = ready.front();
+      ready.pop_front();
+      if (auto st = runTask(t); !st) return st;
+      for (int u : after[t])
+        if (--needs[u] == 0) ready.push_back(u);
+    }
+    // What is left waits on itself: the chain of G2 knots (and runs) goes round a closed curve. Break it at
+    // the first task left, which then runs with the curvature of its fixed side as it stands.
+    const auto left = std::find(done.begin(), done.end(), 0);
+    if (left == done.end()) break;
+    cycle_ = true;
+    const int t = static_cast<int>(left - done.begin());
     if (auto st = runTask(t); !st) return st;
     for (int u : after[t])
-      if (--needs[u] == 0) ready.push_back(u);
+      if (--needs[u] == 0 && !done[u]) ready.push_back(u);
   }
-  // A cycle (waves that meet round a closed curve in a way the plan did not foresee): run the rest in
-  // order; the final check reports whatever does not hold.
-  for (std::size_t t = 0; t < tasks.size(); ++t)
-    if (!done[t])
-      if (auto st = runTask(static_cast<int>(t)); !st) return st;
+  if (!cycle_) return Ok{};
+  // Round the loop again in the same order until the handles stop changing: each pass corrects the knot
+  // where the chain was broken and the correction decays along the chain (each length is a square root of a
+  // ratio of distances). If the passes do not settle, keep the first one (one knot left unrestored).
+  const std::vector<Knot> firstPass = w_.knots;
+  const auto firstReasons = reasons_;
+  const double tolerance = 1e-14 * extentOf(w_);
+  bool settled = false;
+  for (int pass = 0; pass < kMaxLoopPasses && !settled; ++pass) {
+    const std::vector<Knot> before = w_.knots;
+    for (int t : order)
+      if (auto st = tasks[t].knot >= 0 ? g2Task(tasks[t].knot) : solveRun(tasks[t].run); !st) return st;
+    double change = 0.0;
+    for (int i = 0; i < n_; ++i)
+      change =
+          std::max({change, glm::length(w_.knots[i].in - before[i].in), glm::length(w_.knots[i].out - before[i].out)});
+    settled = change <= tolerance;
+  }
+  if (!settled) {
+    w_.knots = firstPass;
+    reasons_ = firstReasons;
+  }
   return Ok{};
 }
 
@@ -591,6 +578,7 @@ Result<EditReport> Enforcer::run(const EnforceRequest& request) {
   runAffected_.assign(runs_.size(), 0);
   segChanged_.assign(segs_, 0);
   touched_.assign(n_, 0);
+  conflicted_.assign(n_, 0);
   plan_.assign(n_, Plan::None);
 
   // Sources: moved and pinned handles restore the opposite handle (G1, C1; G2 then sets its length).
@@ -636,8 +624,14 @@ Result<EditReport> Enforcer::run(const EnforceRequest& request) {
   }
 
   // The plan: forced sides first, then the preferred out sides, then the waves.
+  bool anyG2 = false, onlyG2C2 = closed_;
+  for (const Knot& k : w_.knots) {
+    anyG2 |= k.mode == KnotMode::G2;
+    onlyG2C2 &= k.mode == KnotMode::G2 || k.mode == KnotMode::C2;
+  }
+  if (onlyG2C2 && anyG2 && n_ >= 3) ring_ = forced.empty() ? Side::Out : forced.front().second;
   for (const auto& [j, side] : forced) {
-    if (conflicts(j, side)) {
+    if (conflicts(j, side) && !ring_) {
       plan_[j] = Plan::Blocked;
       note(j, "G2 cannot be restored here: the neighbouring knot adjusts the same segment");
     } else {
@@ -658,11 +652,20 @@ Result<EditReport> Enforcer::run(const EnforceRequest& request) {
 
   if (auto st = execute(); !st) return st.error();
 
+  // C2 knots are left out: a touched one lies in a run that was re-solved, which makes it C2 by construction
+  // (classifying every knot of a long run would cost as much as solving it).
   for (int j = 0; j < n_; ++j) {
-    if (!touched_[j] || !hasJoint(w_, j)) continue;
+    if (!touched_[j] || !hasJoint(w_, j) || w_.knots[j].mode == KnotMode::C2) continue;
     const Knot& k = w_.knots[j];
     const JointReport r = jointAt(w_, j);
     if (meetsMode(k.mode, r)) continue;
+    // A knot where a loop of G2 knots was broken ran on geometry that changed after it: say why it fails
+    // now, from the final geometry.
+    if (conflicted_[j]) {
+      note(j, "G2 cannot be restored here: both of its segments are being adjusted from their far ends");
+    } else if (cycle_ && (plan_[j] == Plan::Out || plan_[j] == Plan::In)) {
+      if (auto st = g2Length(j, true); !st) return st.error();
+    }
     const auto reason = reasons_.find(j);
     report_.degradations.push_back(Degradation{
         k.id, k.mode, reachedMode(r), reason != reasons_.end() ? reason->second : "the mode could not be restored"});
