@@ -197,6 +197,29 @@ std::vector<CurvatureSample<D>> sampleCurvatureByArcLength(const BezierSpline<D>
   return out;
 }
 
+namespace {
+
+/// The curvature at the comb's tooth j of the jet's segment (the parameter moved inside where it is
+/// undefined at an end), 0 where still undefined: definedParameter and curvature in one.
+template <int D>
+double toothCurvature(const SegmentJet<D>& jet, int density, int j) {
+  const double u = static_cast<double>(j) / density;
+  if (const auto kappa = jet.curvature(u)) return *kappa;
+  return jet.curvature(u < 0.5 ? kRetractedEndInset : 1.0 - kRetractedEndInset).value_or(0.0);
+}
+
+template <int D>
+CombTooth<D> toothOf(const SegmentJet<D>& jet, double scale, int density, int j) {
+  const double u = definedParameter(jet, static_cast<double>(j) / density);
+  CombTooth<D> t;
+  t.base = jet.point(u);
+  t.tip = t.base - scale * jet.curvatureVector(u).value_or(Vec<D>(0.0));
+  t.kappa = jet.curvature(u).value_or(0.0);
+  return t;
+}
+
+}  // namespace
+
 template <int D>
 Comb<D> curvatureComb(const BezierSpline<D>& s, double scale, int density) {
   assert(density >= 1);
@@ -221,18 +244,53 @@ Comb<D> curvatureComb(const BezierSpline<D>& s, double scale, int density) {
   return comb;
 }
 
+double autoCombScaleOf(double controlExtent, double maxKappa, double fraction) {
+  if (maxKappa <= 0.0) return fraction * controlExtent * controlExtent;
+  return fraction * controlExtent / maxKappa;
+}
+
 template <int D>
 double autoCombScale(const BezierSpline<D>& s, int density, double fraction) {
-  const double extent = controlBounds(s).extent();
   double maxKappa = 0.0;  // At the comb's own teeth (no arc lengths needed).
   for (const auto& seg : s.segments) {
     const SegmentJet<D> jet(seg);
-    for (int j = 0; j <= density; ++j)
-      maxKappa = std::max(
-          maxKappa, std::abs(jet.curvature(definedParameter(jet, static_cast<double>(j) / density)).value_or(0.0)));
+    for (int j = 0; j <= density; ++j) maxKappa = std::max(maxKappa, std::abs(toothCurvature(jet, density, j)));
   }
-  if (maxKappa <= 0.0) return fraction * extent * extent;
-  return fraction * extent / maxKappa;
+  return autoCombScaleOf(controlBounds(s).extent(), maxKappa, fraction);
+}
+
+template <int D>
+void appendCombTeeth(const Bezier<D>& segment, double scale, int density, std::vector<CombTooth<D>>& out) {
+  assert(density >= 1);
+  const SegmentJet<D> jet(segment);
+  for (int j = 0; j <= density; ++j) out.push_back(toothOf(jet, scale, density, j));
+}
+
+template <int D>
+CombTooth<D> combTooth(const Bezier<D>& segment, double scale, int density, int j) {
+  assert(density >= 1 && j >= 0 && j <= density);
+  return toothOf(SegmentJet<D>(segment), scale, density, j);
+}
+
+template <int D>
+ToothCurvatures combToothCurvatures(const Bezier<D>& segment, int density) {
+  assert(density >= 1);
+  const SegmentJet<D> jet(segment);
+  ToothCurvatures c;
+  c.first = c.min = c.max = toothCurvature(jet, density, 0);
+  for (int j = 1; j <= density; ++j) {
+    const double kappa = toothCurvature(jet, density, j);
+    if (kappa < c.min) {
+      c.min = kappa;
+      c.argMin = j;
+    }
+    if (kappa > c.max) {
+      c.max = kappa;
+      c.argMax = j;
+    }
+    c.last = kappa;
+  }
+  return c;
 }
 
 std::vector<double> inflections(const Bezier<2>& b) {
@@ -283,6 +341,9 @@ std::vector<double> curvatureExtrema(const Bezier<D>& b) {
   template std::vector<CurvatureSample<D>> sampleCurvatureByArcLength(const BezierSpline<D>&, int); \
   template Comb<D> curvatureComb(const BezierSpline<D>&, double, int);                              \
   template double autoCombScale(const BezierSpline<D>&, int, double);                               \
+  template void appendCombTeeth(const Bezier<D>&, double, int, std::vector<CombTooth<D>>&);         \
+  template CombTooth<D> combTooth(const Bezier<D>&, double, int, int);                              \
+  template ToothCurvatures combToothCurvatures(const Bezier<D>&, int);                              \
   template std::vector<double> curvatureExtrema(const Bezier<D>&);
 
 CONTINUUM_INSTANTIATE_CURVATURE(2)

@@ -61,6 +61,43 @@ Comb<D> curvatureComb(const BezierSpline<D>& s, double scale, int density);
 template <int D>
 double autoCombScale(const BezierSpline<D>& s, int density, double fraction = 0.15);
 
+// ---- A comb one segment at a time (for callers that keep only some teeth, such as a renderer's scene) ----
+
+/// One tooth of a comb, from base to tip (world units), with the curvature at its parameter (signed in 2D,
+/// 0 where undefined).
+template <int D>
+struct CombTooth {
+  Vec<D> base{0.0};
+  Vec<D> tip{0.0};
+  double kappa = 0.0;
+};
+
+/// The density + 1 teeth of one segment, appended to `out`: the same values curvatureComb gives that segment.
+template <int D>
+void appendCombTeeth(const Bezier<D>& segment, double scale, int density, std::vector<CombTooth<D>>& out);
+
+/// Tooth j (0 ... density) of one segment, as appendCombTeeth gives it.
+template <int D>
+CombTooth<D> combTooth(const Bezier<D>& segment, double scale, int density, int j);
+
+/// The curvature at one segment's density + 1 teeth, as autoCombScale reads it (signed in 2D, 0 where
+/// undefined): the least and the greatest with the index of the first tooth that has it, and the curvature
+/// at the first and at the last tooth.
+struct ToothCurvatures {
+  double min = 0.0;
+  double max = 0.0;
+  double first = 0.0;
+  double last = 0.0;
+  int argMin = 0;
+  int argMax = 0;
+};
+template <int D>
+ToothCurvatures combToothCurvatures(const Bezier<D>& segment, int density);
+
+/// autoCombScale from its parts: the spline's control extent and the largest |kappa| at its teeth (the
+/// largest max(-min, max) of combToothCurvatures over its segments).
+double autoCombScaleOf(double controlExtent, double maxKappa, double fraction = 0.15);
+
 /// Inflection points of a 2D curve: parameters u in (0, 1) where the signed curvature changes sign
 /// (roots of x' x x'' of odd multiplicity). A straight segment has none.
 std::vector<double> inflections(const Bezier<2>& b);

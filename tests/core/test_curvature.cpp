@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <vector>
 
 #include <glm/geometric.hpp>
 
@@ -184,6 +185,46 @@ void expectCombMatchesThePlainOne(std::mt19937& rng) {
     }
   }
   EXPECT_EQ(autoCombScale(s, 7, 0.15), 0.15 * controlBounds(s).extent() / maxKappa);
+  EXPECT_EQ(autoCombScaleOf(controlBounds(s).extent(), maxKappa, 0.15), autoCombScale(s, 7, 0.15));
+
+  // One segment at a time: the same teeth, and the curvature at them (signed in 2D) with its extremes.
+  std::vector<CombTooth<D>> teeth;
+  for (std::size_t i = 0; i < s.segments.size(); ++i) {
+    const Bezier<D>& seg = s.segments[i];
+    teeth.clear();
+    appendCombTeeth(seg, scale, 7, teeth);
+    ASSERT_EQ(teeth.size(), 8u);
+    const ToothCurvatures range = combToothCurvatures(seg, 7);
+    double least = 1e300, greatest = -1e300;
+    for (int j = 0; j <= 7; ++j) {
+      const std::size_t k = plain.segmentStart[i] + j;
+      EXPECT_EQ(teeth[j].base, plain.base[k]) << "segment " << i << " tooth " << j;
+      EXPECT_EQ(teeth[j].tip, plain.tip[k]) << "segment " << i << " tooth " << j;
+      const CombTooth<D> alone = combTooth(seg, scale, 7, j);
+      EXPECT_EQ(alone.base, teeth[j].base);
+      EXPECT_EQ(alone.tip, teeth[j].tip);
+      EXPECT_EQ(alone.kappa, teeth[j].kappa);
+      const double u = plainToothParameter(seg, j, 7);
+      double kappa = plainDefined(seg, u) ? plainCurvatureMagnitude(seg, u) : 0.0;
+      if constexpr (D == 2) {  // Signed: positive turning left.
+        const Vec<D> v = derivative(seg, u, 1), a = derivative(seg, u, 2);
+        if (v.x * a.y - v.y * a.x < 0.0) kappa = -kappa;
+      }
+      EXPECT_NEAR(teeth[j].kappa, kappa, 1e-9 * std::max(1.0, std::abs(kappa)));
+      if (j == 0) {
+        EXPECT_EQ(range.first, teeth[j].kappa);
+      }
+      if (j == 7) {
+        EXPECT_EQ(range.last, teeth[j].kappa);
+      }
+      least = std::min(least, teeth[j].kappa);
+      greatest = std::max(greatest, teeth[j].kappa);
+    }
+    EXPECT_EQ(range.min, least);
+    EXPECT_EQ(range.max, greatest);
+    EXPECT_EQ(teeth[range.argMin].kappa, least);
+    EXPECT_EQ(teeth[range.argMax].kappa, greatest);
+  }
 }
 
 TEST(Curvature, CombTeethAreThePlainDefinitionBitForBit) {
