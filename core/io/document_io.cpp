@@ -423,8 +423,7 @@ WorldRect viewAround(const Document& d) {
 
 /// A fit input (FORMAT.md `fit`) as one `interpolate` curve through the points, with the settings of the file
 /// and the handles of the C² interpolating spline (the same solve as `continuum fit`, same errors).
-Document fitInputAsDocument(std::string_view text) {
-  auto input = parseFitInput(text);
+Document fitInputAsDocument(const Result<FitInput>& input) {
   if (!input) fail(input.error().message);
   if (input->dimension() != 2) fail("a 3D fit input cannot be opened as a document (documents are 2D)");
   FitSettings settings;
@@ -454,6 +453,7 @@ Document fitInputAsDocument(std::string_view text) {
   c.id = nextId++;
   const auto& pts = std::get<0>(input->points);
   const int n = static_cast<int>(pts.size()), segments = spline.segmentCount();
+  c.knots.reserve(pts.size());
   for (int i = 0; i < n; ++i) {
     Knot k;
     k.id = nextId++;
@@ -630,6 +630,7 @@ Status validateDocument(const Document& d) {
 Result<Document> parseDocument(std::string_view text) {
   auto root = parseJson(text);
   if (!root) return root.error();
+  const DismantleOnExit guard(*root);
   return guarded([&] { return readDocument(*root); });
 }
 
@@ -657,6 +658,7 @@ Status saveDocument(const Document& d, const std::string& path) {
 InputKind detectInputKind(std::string_view text) {
   auto root = parseJson(text);
   if (!root) return InputKind::Unknown;
+  const DismantleOnExit guard(*root);
   return kindOf(*root);
 }
 
@@ -673,16 +675,20 @@ OpenedInput imported(Document d, InputKind kind) {
 Result<OpenedInput> openInput(std::string_view text) {
   auto root = parseJson(text);
   if (!root) return root.error();
+  const DismantleOnExit guard(*root);
   const InputKind kind = kindOf(*root);
   return guarded([&]() -> OpenedInput {
     switch (kind) {
       case InputKind::Document:
         return OpenedInput{readDocument(*root), kind, false};
-      case InputKind::FitInput:
-        return imported(fitInputAsDocument(text), kind);
+      case InputKind::FitInput: {
+        const Result<FitInput> input = fitInputFromJson(*root);
+        dismantle(*root);  // The JSON tree, the largest thing in memory here, is not needed any more.
+        return imported(fitInputAsDocument(input), kind);
+      }
       case InputKind::Spline: {
         auto spline = splineFromJson(*root);
-        *root = nullptr;  // The JSON tree, the largest thing in memory here, is not needed any more.
+        dismantle(*root);  // The JSON tree, the largest thing in memory here, is not needed any more.
         if (!spline) fail(spline.error().message);
         return imported(splineAsDocument(std::move(*spline)), kind);
       }

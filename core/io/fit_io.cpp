@@ -189,7 +189,11 @@ Result<CubicSpline<D>> fitPoints(const std::vector<Vec<D>>& pts, const FitInput&
 Result<FitInput> parseFitInput(std::string_view text) {
   auto parsed = parseJson(text);
   if (!parsed) return parsed.error();
-  const json& root = *parsed;
+  const DismantleOnExit guard(*parsed);
+  return fitInputFromJson(*parsed);
+}
+
+Result<FitInput> io_detail::fitInputFromJson(const json& root) {
   try {
     if (!root.is_object()) fail("a fit input must be a JSON object with a points array");
     FitInput in;

@@ -130,6 +130,7 @@ Result<json> parseJson(std::string_view text) {
   if (const auto nul = text.find('\0'); nul != std::string_view::npos)
     return Error{"not valid JSON: a NUL byte at " + whereIn(text, nul)};
   json root;
+  const DismantleOnExit guard(root);  // Out of memory half way, the partial tree goes without allocating.
   CheckedDomParser parser(root);
   try {
     if (!json::sax_parse(text.begin(), text.end(), &parser)) return Error{"not valid JSON: " + parser.error()};
@@ -152,6 +153,18 @@ Result<json> parseJson(std::string_view text) {
                  " (numbers must be finite and at most 1e15 in magnitude)"};
   } catch (const json::exception& e) {
     return Error{"not valid JSON: " + shortened(stripExceptionPrefix(e.what()), parser.token())};
+  }
+}
+
+void dismantle(json& value) noexcept {
+  if (value.is_array()) {
+    json::array_t& items = value.get_ref<json::array_t&>();
+    for (json& item : items) dismantle(item);
+    items.clear();
+  } else if (value.is_object()) {
+    json::object_t& members = value.get_ref<json::object_t&>();
+    for (auto& member : members) dismantle(member.second);
+    members.clear();
   }
 }
 

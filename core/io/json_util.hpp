@@ -11,6 +11,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "core/io/fit_io.hpp"
 #include "core/io/spline_io.hpp"
 #include "core/result.hpp"
 
@@ -27,6 +28,29 @@ struct InputError {
 /// Parse JSON text. The error says where the text stopped being JSON ("not valid JSON: parse error at line
 /// 3, column 7: ..."); a number too large for a double ("1e400") is refused by name.
 Result<nlohmann::json> parseJson(std::string_view text);
+
+/// Empties a JSON tree from the leaves up without allocating. nlohmann's destructor moves the children of a
+/// tree onto a stack it allocates; out of memory, that allocation throws inside a destructor and ends the
+/// process (std::terminate) instead of reporting. Emptied first, a tree leaves it nothing to allocate.
+/// Recursive, as deep as the tree (parseJson limits the depth).
+void dismantle(nlohmann::json& value) noexcept;
+
+/// Dismantles a tree when it goes out of scope, however it goes (an exception included). Declared after the
+/// tree, so that it runs before the tree's destructor.
+class DismantleOnExit {
+ public:
+  explicit DismantleOnExit(nlohmann::json& value) : value_(value) {}
+  ~DismantleOnExit() { dismantle(value_); }
+  DismantleOnExit(const DismantleOnExit&) = delete;
+  DismantleOnExit& operator=(const DismantleOnExit&) = delete;
+
+ private:
+  nlohmann::json& value_;
+};
+
+/// A fit input from its parsed JSON (parseFitInput without the parsing), for a reader that has parsed the
+/// text already.
+Result<FitInput> fitInputFromJson(const nlohmann::json& root);
 
 /// The shortest text that reads back as exactly x (std::to_chars), e.g. "0.1", "1e-08", "3". Negative zero
 /// is written "-0.0" so that it reads back as a double -0.0. Precondition: x is finite.

@@ -177,6 +177,7 @@ Result<AnySpline> splineFromJson(const json& root) {
 Result<AnySpline> parseSpline(std::string_view text) {
   auto root = parseJson(text);
   if (!root) return root.error();
+  const DismantleOnExit guard(*root);
   return splineFromJson(*root);
 }
 
