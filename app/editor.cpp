@@ -184,6 +184,9 @@ void Editor::buildFrame() {
   SceneOptions sceneOptions;
   sceneOptions.editorStyle = true;
   sceneOptions.glyphScale = metrics_.scale;
+  // Built for the view it is drawn through: off-canvas and sub-pixel detail cost no memory.
+  const float ratio = io.DisplayFramebufferScale.x;
+  sceneOptions.view = SceneView{view_, ratio > 0.0f ? ratio : 1.0};
   scene_ = buildScene(document_, sceneOptions);
   drawCanvasOverlay();
   if (!presentation_) {

@@ -7,7 +7,7 @@
 
 namespace continuum::app {
 
-void runEditorFrame(Editor& editor, render::Renderer& renderer, render::Size framebuffer) {
+core::Status runEditorFrame(Editor& editor, render::Renderer& renderer, render::Size framebuffer) {
   ImGui_ImplOpenGL3_NewFrame();
   ImGui::NewFrame();
   editor.buildFrame();
@@ -15,8 +15,10 @@ void runEditorFrame(Editor& editor, render::Renderer& renderer, render::Size fra
   // One ratio for both passes: ImGui scales its clip rectangles by the same io.DisplayFramebufferScale.
   const float ratio = ImGui::GetIO().DisplayFramebufferScale.x;
   render::beginFrame(framebuffer, colours::kCanvas);
-  renderer.draw(editor.scene(), editor.view(), framebuffer, ratio > 0.0f ? ratio : 1.0);
+  core::Status canvas = renderer.draw(editor.scene(), editor.view(), framebuffer, ratio > 0.0f ? ratio : 1.0);
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  if (!canvas) editor.post("The canvas cannot be drawn: " + canvas.error().message, Severity::Error);
+  return canvas;
 }
 
 }  // namespace continuum::app

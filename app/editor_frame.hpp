@@ -13,7 +13,9 @@ namespace continuum::app {
 
 /// Renders one editor frame into the current GL context, whose default framebuffer is `framebuffer`
 /// pixels large. The pixel ratio (framebuffer pixels per screen coordinate) is io.DisplayFramebufferScale,
-/// as ImGui's own pass uses it; `renderer` was created on this context.
-void runEditorFrame(Editor& editor, render::Renderer& renderer, render::Size framebuffer);
+/// as ImGui's own pass uses it; `renderer` was created on this context. When the canvas's geometry is more
+/// than GL can be given (render::Renderer::draw), the canvas shows its background, the panels are drawn,
+/// the message is posted to the editor and returned.
+core::Status runEditorFrame(Editor& editor, render::Renderer& renderer, render::Size framebuffer);
 
 }  // namespace continuum::app

@@ -2,6 +2,7 @@
 // headless (never touching GLFW or the display); otherwise the arguments are the editor's.
 #include <csignal>
 #include <iostream>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -33,7 +34,10 @@ int main(int argc, char** argv) {
   try {
     if (options->offscreenPng) return app::runOffscreen(*options, std::cin, std::cerr);
     return app::runWindow(*options, std::cin, std::cerr);
-  } catch (const std::exception& e) {  // Out of memory and the like: a message and exit 1, not an abort.
+  } catch (const std::bad_alloc&) {  // A message and exit 1, not an abort.
+    std::cerr << "continuum: out of memory\n";
+    return 1;
+  } catch (const std::exception& e) {
     std::cerr << "continuum: internal error: " << e.what() << "\n";
     return 1;
   }

@@ -3,6 +3,7 @@
 #include <cassert>
 #include <cmath>
 #include <iostream>
+#include <new>
 
 #include <imgui.h>
 
@@ -50,7 +51,7 @@ void OffscreenEditor::frame(const std::function<void(ImGuiIO&)>& input) {
   io.MouseWheel = 0.0f;
   io.MouseWheelH = 0.0f;
   if (input) input(io);
-  runEditorFrame(*editor_, *renderer_, framebuffer_);
+  canvasStatus_ = runEditorFrame(*editor_, *renderer_, framebuffer_);
   context_->present();
 }
 
@@ -59,19 +60,28 @@ render::Image OffscreenEditor::read() const {
 }
 
 int runOffscreen(const EditorOptions& options, std::istream& in, std::ostream& err) {
-  auto offscreen = OffscreenEditor::create(options.size);
-  if (!offscreen) {
-    err << "continuum: " << offscreen.error().message << "\n";
+  try {
+    auto offscreen = OffscreenEditor::create(options.size);
+    if (!offscreen) {
+      err << "continuum: " << offscreen.error().message << "\n";
+      return 1;
+    }
+    startEditor((*offscreen)->editor(), options, in, err);
+    for (int i = 0; i < options.offscreenFrames; ++i) (*offscreen)->frame();
+    if (const core::Status& canvas = (*offscreen)->canvasStatus(); !canvas) {
+      err << "continuum: " << canvas.error().message << "\n";
+      return 1;
+    }
+    const render::Image image = (*offscreen)->read();
+    if (auto written = render::writePng(image, *options.offscreenPng); !written) {
+      err << "continuum: " << written.error().message << "\n";
+      return 1;
+    }
+    return 0;
+  } catch (const std::bad_alloc&) {  // The document, its scene or the frame: a message, not an abort.
+    err << "continuum: out of memory\n";
     return 1;
   }
-  startEditor((*offscreen)->editor(), options, in, err);
-  for (int i = 0; i < options.offscreenFrames; ++i) (*offscreen)->frame();
-  const render::Image image = (*offscreen)->read();
-  if (auto written = render::writePng(image, *options.offscreenPng); !written) {
-    err << "continuum: " << written.error().message << "\n";
-    return 1;
-  }
-  return 0;
 }
 
 }  // namespace continuum::app

@@ -45,6 +45,8 @@ class OffscreenEditor {
   render::Size framebufferSize() const { return framebuffer_; }
   /// The scene renderer that draws the canvas (its stats() describe the last frame).
   const render::Renderer& renderer() const { return *renderer_; }
+  /// Whether the last frame's canvas was drawn (runEditorFrame); the message if not.
+  const core::Status& canvasStatus() const { return canvasStatus_; }
 
  private:
   OffscreenEditor(std::unique_ptr<render::GlContext> context, render::Size size, double pixelRatio);
@@ -56,10 +58,12 @@ class OffscreenEditor {
   render::Size size_;  // Screen coordinates.
   render::Size framebuffer_;
   double pixelRatio_ = 1.0;
+  core::Status canvasStatus_ = core::Ok{};
 };
 
 /// `continuum [DOC] --offscreen OUT.png`: renders options.offscreenFrames frames at options.size and writes
-/// the PNG. Returns the exit code: 0, or 1 with a message on `err` (no GL context, unwritable output).
+/// the PNG. Returns the exit code: 0, or 1 with a message on `err` (no GL context, unwritable output, a
+/// canvas whose geometry is more than GL can be given, out of memory).
 int runOffscreen(const EditorOptions& options, std::istream& in, std::ostream& err);
 
 }  // namespace continuum::app

@@ -1,15 +1,181 @@
 #include "app/scene_builder.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+#include <glm/geometric.hpp>
+
+#include "core/bezier.hpp"
 #include "core/curvature.hpp"
+#include "render/flatten.hpp"
 
 namespace continuum::app {
 namespace {
+
+using core::Vec2;
 
 render::Rgba rgb(int r, int g, int b, float a = 1.0f) {
   return {r / 255.0f, g / 255.0f, b / 255.0f, a};
 }
 
 constexpr double kCombAutoFraction = 0.15;  ///< Auto comb scale: longest tooth 15 % of the curve's extent.
+
+// The styles of what the scene draws besides curves and knots.
+constexpr float kToothWidthPx = 1.0f;
+const render::Rgba kToothColour = rgb(200, 70, 70, 0.75f);
+constexpr float kEnvelopeWidthPx = 1.5f;
+const render::Rgba kEnvelopeColour = rgb(190, 40, 40);
+constexpr float kTickWidthPx = 1.5f;
+const render::Rgba kTickColour = rgb(120, 20, 20);
+constexpr float kHandleLineWidthPx = 1.0f;
+const render::Rgba kHandleLineColour = rgb(120, 128, 140);
+constexpr float kHandleDotSizePx = 6.0f;
+
+/// The segments of a curve as core::toSpline makes them, without making the spline (whose segments each
+/// hold their own allocation): segment j runs from knot j to knot j + 1 (the last of a closed curve back to
+/// knot 0).
+std::size_t segmentCount(const core::Curve& c) {
+  const std::size_t n = c.knots.size();
+  return n == 0 ? 0 : c.closed ? n : n - 1;
+}
+
+void segmentOf(const core::Curve& c, std::size_t j, core::Bezier2& out) {
+  const core::Knot& a = c.knots[j];
+  const core::Knot& b = c.knots[(j + 1) % c.knots.size()];
+  out.p.resize(4);
+  out.p[0] = a.p;
+  out.p[1] = a.out;
+  out.p[2] = b.in;
+  out.p[3] = b.p;
+}
+
+render::Polyline envelopeLine() {
+  render::Polyline envelope;
+  envelope.widthPx = kEnvelopeWidthPx;
+  envelope.colour = kEnvelopeColour;
+  return envelope;
+}
+
+render::SegmentSet segmentSet(float widthPx, render::Rgba colour) {
+  render::SegmentSet set;
+  set.widthPx = widthPx;
+  set.colour = colour;
+  return set;
+}
+
+render::CurveStroke curveStroke(const core::Curve& curve, const SceneOptions& o) {
+  render::CurveStroke stroke;
+  stroke.closed = curve.closed;
+  const std::size_t n = segmentCount(curve);
+  stroke.bezier.reserve(3 * n + 1);
+  for (std::size_t j = 0; j < n; ++j) {
+    const core::Knot& a = curve.knots[j];
+    const core::Knot& b = curve.knots[(j + 1) % curve.knots.size()];
+    stroke.bezier.push_back(a.p);
+    stroke.bezier.push_back(a.out);
+    stroke.bezier.push_back(b.in);
+  }
+  stroke.bezier.push_back(curve.knots[n % curve.knots.size()].p);
+  if (o.editorStyle) {
+    stroke.widthPx = static_cast<float>(curve.style.width);
+    stroke.colour = render::parseHexColour(curve.style.color.c_str());
+  } else {
+    stroke.widthPx = o.strokeWidthPx;
+    stroke.colour = rgb(26, 26, 26);
+  }
+  return stroke;
+}
+
+render::Glyph knotGlyph(const core::Knot& k, const SceneOptions& o) {
+  const ModeStyle style = modeStyle(k.mode);
+  render::Glyph g;
+  g.position = k.p;
+  g.shape = style.shape;
+  g.sizePx = kKnotGlyphSizePx * o.glyphScale;
+  g.fill = style.fill;
+  g.outline = kKnotGlyphOutline;
+  g.selected = o.selected.count(k.id) != 0;
+  g.hovered = o.hovered && *o.hovered == k.id;
+  return g;
+}
+
+render::Glyph handleDot(Vec2 position, const SceneOptions& o) {
+  render::Glyph dot;
+  dot.shape = render::GlyphShape::HandleDot;
+  dot.sizePx = kHandleDotSizePx * o.glyphScale;
+  dot.fill = rgb(255, 255, 255);
+  dot.outline = rgb(90, 98, 110);
+  dot.position = position;
+  return dot;
+}
+
+bool hasIn(const core::Curve& c, std::size_t i) {
+  return c.closed || i > 0;
+}
+bool hasOut(const core::Curve& c, std::size_t i) {
+  return c.closed || i + 1 < c.knots.size();
+}
+
+// ---- Boxes ----
+
+core::Box<2> grown(core::Box<2> b, double r) {
+  b.lo -= Vec2(r);
+  b.hi += Vec2(r);
+  return b;
+}
+
+/// A few units in the last place of the box's coordinates: what rounding may put a computed point outside
+/// the box of the points it was computed from.
+double roundingSlack(const core::Box<2>& b) {
+  const double m = std::max({std::abs(b.lo.x), std::abs(b.lo.y), std::abs(b.hi.x), std::abs(b.hi.y)});
+  return 1e-12 * m;
+}
+
+bool inside(const core::Box<2>& inner, const core::Box<2>& outer) {
+  return inner.lo.x >= outer.lo.x && inner.lo.y >= outer.lo.y && inner.hi.x <= outer.hi.x && inner.hi.y <= outer.hi.y;
+}
+
+bool misses(const core::Box<2>& b, const render::ScreenRect& r) {
+  return b.hi.x < r.x || b.lo.x > r.x + r.width || b.hi.y < r.y || b.lo.y > r.y + r.height;
+}
+
+render::ScreenRect grow(const render::ScreenRect& r, double margin) {
+  return {r.x - margin, r.y - margin, r.width + 2.0 * margin, r.height + 2.0 * margin};
+}
+
+double distance2(Vec2 a, Vec2 b) {
+  const Vec2 d = a - b;
+  return glm::dot(d, d);
+}
+
+/// The pixels (whole cells) of a rectangle that hold something already: one bit each, allocated on first use.
+class CellSet {
+ public:
+  explicit CellSet(const render::ScreenRect& area)
+      : x0_(std::floor(area.x)),
+        y0_(std::floor(area.y)),
+        width_(static_cast<std::size_t>(std::max(0.0, std::ceil(area.x + area.width) - x0_)) + 1),
+        height_(static_cast<std::size_t>(std::max(0.0, std::ceil(area.y + area.height) - y0_)) + 1) {}
+
+  /// Marks the cell of `p` (pixels); false when it was marked already. Points outside the area are never
+  /// marked.
+  bool insert(Vec2 p) {
+    const double cx = std::floor(p.x) - x0_, cy = std::floor(p.y) - y0_;
+    if (!(cx >= 0.0 && cy >= 0.0 && cx < static_cast<double>(width_) && cy < static_cast<double>(height_))) return true;
+    if (bits_.empty()) bits_.assign((width_ * height_ + 63) / 64, 0);
+    const std::size_t i = static_cast<std::size_t>(cy) * width_ + static_cast<std::size_t>(cx);
+    const std::uint64_t bit = std::uint64_t{1} << (i % 64);
+    if (bits_[i / 64] & bit) return false;
+    bits_[i / 64] |= bit;
+    return true;
+  }
+
+ private:
+  double x0_, y0_;
+  std::size_t width_, height_;
+  std::vector<std::uint64_t> bits_;
+};
 
 }  // namespace
 
@@ -30,110 +196,453 @@ ModeStyle modeStyle(core::KnotMode mode) {
   return {"?", "?", GlyphShape::Circle, rgb(0, 0, 0)};
 }
 
-render::Scene buildScene(const core::Document& doc, const SceneOptions& o) {
+SceneBuilder::SceneBuilder(const core::Document& doc, const SceneOptions& options) : doc_(doc), options_(options) {
+  combs_.resize(doc.curves.size());
+  core::Bezier2 seg;
+  for (std::size_t i = 0; i < doc.curves.size(); ++i) {
+    const core::Curve& curve = doc.curves[i];
+    const std::size_t n = segmentCount(curve);
+    if (n == 0 || !(options.comb || (options.editorStyle && curve.comb.on))) continue;
+    CurveComb& comb = combs_[i];
+    comb.on = true;
+    comb.density = curve.comb.density;
+    comb.segments.reserve(n);
+    core::Box<2> control;  // Of the spline, as autoCombScale measures its extent.
+    double maxKappa = 0.0;
+    for (std::size_t j = 0; j < n; ++j) {
+      segmentOf(curve, j, seg);
+      for (const Vec2& q : seg.p) control.add(q);
+      const core::ToothCurvatures c = core::combToothCurvatures(seg, comb.density);
+      maxKappa = std::max({maxKappa, c.max, -c.min});
+      comb.segments.push_back({c.min, c.max, static_cast<float>(c.first), static_cast<float>(c.last),
+                               static_cast<std::uint16_t>(c.argMin), static_cast<std::uint16_t>(c.argMax)});
+    }
+    comb.scale = options.combScale  ? *options.combScale
+                 : curve.comb.scale ? *curve.comb.scale
+                                    : core::autoCombScaleOf(control.extent(), maxKappa, kCombAutoFraction);
+  }
+}
+
+core::Box<2> SceneBuilder::bounds() const {
+  const SceneOptions& o = options_;
+  const bool polygon = o.polygon || o.editorStyle;
+  core::Box<2> box;
+  // Points drawn where they are: knots (on the curve) and, with the control polygon, handles.
+  for (const core::Curve& curve : doc_.curves) {
+    if (segmentCount(curve) == 0) continue;
+    for (std::size_t i = 0; i < curve.knots.size(); ++i) {
+      const core::Knot& k = curve.knots[i];
+      box.add(k.p);
+      if (polygon && hasIn(curve, i)) box.add(k.in);
+      if (polygon && hasOut(curve, i)) box.add(k.out);
+    }
+  }
+  // The curves' tight bounds, of the segments that may reach beyond (the curve lies within its control
+  // points).
+  core::Bezier2 seg;
+  for (const core::Curve& curve : doc_.curves) {
+    for (std::size_t j = 0; j < segmentCount(curve); ++j) {
+      segmentOf(curve, j, seg);
+      const core::Box<2> control = core::controlBounds(seg);
+      if (!inside(grown(control, roundingSlack(control)), box)) box.add(core::bounds(seg));
+    }
+  }
+  // Comb bases (on the curve) and tips: a segment's teeth lie within its control points grown by its longest
+  // tooth.
+  std::vector<core::CombTooth<2>> teeth;
+  for (std::size_t i = 0; i < doc_.curves.size(); ++i) {
+    const CurveComb& comb = combs_[i];
+    if (!comb.on) continue;
+    const core::Curve& curve = doc_.curves[i];
+    for (std::size_t j = 0; j < comb.segments.size(); ++j) {
+      segmentOf(curve, j, seg);
+      const core::Box<2> control = core::controlBounds(seg);
+      const double longest = comb.scale * std::max(comb.segments[j].max, -comb.segments[j].min);
+      if (inside(grown(control, longest * (1.0 + 1e-9) + roundingSlack(control)), box)) continue;
+      teeth.clear();
+      core::appendCombTeeth(seg, comb.scale, comb.density, teeth);
+      for (const auto& t : teeth) {
+        box.add(t.base);
+        box.add(t.tip);
+      }
+    }
+  }
+  return box;
+}
+
+/// Emits the comb of one curve through a view: teeth, ticks and tip envelopes of the segments that reach
+/// the canvas, merged where they are finer than a pixel (SceneOptions::view).
+class CombEmitter {
+ public:
+  CombEmitter(const core::Curve& curve, const SceneBuilder::CurveComb& comb, const render::PixelMap& map,
+              const render::ScreenRect& clip, double pixelRatio, render::Scene& scene)
+      : curve_(curve),
+        comb_(comb),
+        map_(map),
+        scene_(scene),
+        teeth_(segmentSet(kToothWidthPx, kToothColour)),
+        ticks_(segmentSet(kTickWidthPx, kTickColour)),
+        toothThinner_(map, kToothWidthPx * pixelRatio, clip),
+        tickThinner_(map, kTickWidthPx * pixelRatio, clip),
+        tickClip_(grow(clip, render::strokeReach(kTickWidthPx * pixelRatio))),
+        reachClip_(
+            grow(clip, render::strokeReach(std::max({kToothWidthPx, kEnvelopeWidthPx, kTickWidthPx}) * pixelRatio))),
+        envelope_(envelopeLine()) {}
+
+  void emit() {
+    const std::size_t n = comb_.segments.size();
+    // The last tooth's tip of segment s - 1 when it was computed.
+    bool haveLastTip = false;
+    Vec2 lastTip{0.0};
+    for (std::size_t s = 0; s < n; ++s) {
+      segmentOf(curve_, s, seg_);
+      Vec2 px[4];
+      for (int k = 0; k < 4; ++k) px[k] = map_.toPixels(seg_.p[k]);
+      const core::Box<2> cheap = cheapBox(s, px);
+      const bool joint = s > 0 || curve_.closed;
+      if (misses(cheap, reachClip_)) {  // Nothing of this segment's comb reaches the canvas.
+        flush();
+        breakEnvelope();
+        if (joint) culledTick(s, cheap);
+        haveLastTip = false;
+        continue;
+      }
+      if (open_ && std::all_of(px, px + 4, [&](Vec2 q) { return distance2(q, origin_) <= kMergePx * kMergePx; })) {
+        addWholeSegment(s, joint);
+        haveLastTip = false;
+        continue;
+      }
+      buffer_.clear();
+      core::appendCombTeeth(seg_, comb_.scale, comb_.density, buffer_);
+      for (int j = 0; j <= comb_.density; ++j) {
+        const core::CombTooth<2>& t = buffer_[j];
+        const Vec2 base = map_.toPixels(t.base);
+        if (!open_ || distance2(base, origin_) > kMergePx * kMergePx) {
+          flush();
+          open_ = true;
+          origin_ = base;
+        }
+        if (j == 0 && joint) {
+          const Vec2 before = haveLastTip ? lastTip : tooth(previous(s), comb_.density).tip;
+          addTick({s, before, t.tip, false});
+        }
+        addTooth({s, j, t.base, t.tip, t.kappa, false});
+      }
+      lastTip = buffer_.back().tip;
+      haveLastTip = true;
+    }
+    flush();
+    breakEnvelope();
+    if (!teeth_.a.empty()) scene_.combTeeth.push_back(std::move(teeth_));
+    if (!ticks_.a.empty()) scene_.ticks.push_back(std::move(ticks_));
+  }
+
+ private:
+  /// A tooth in a place: one computed, or the extreme one of a whole segment (`whole`; its ends are
+  /// computed when it is kept).
+  struct Tooth {
+    std::size_t segment = 0;
+    int j = 0;
+    Vec2 base{0.0}, tip{0.0};
+    double kappa = 0.0;
+    bool whole = false;
+  };
+  /// The tick at the joint where `segment` starts, from the tip before it to the tip after it; for a whole
+  /// segment its length is estimated from the curvatures (and its ends computed when it is kept).
+  struct Tick {
+    std::size_t segment = 0;
+    Vec2 a{0.0}, b{0.0};
+    bool whole = false;
+    double length = 0.0;
+  };
+
+  std::size_t previous(std::size_t s) const { return s == 0 ? comb_.segments.size() - 1 : s - 1; }
+
+  core::CombTooth<2> tooth(std::size_t s, int j) {
+    segmentOf(curve_, s, other_);
+    return core::combTooth(other_, comb_.scale, comb_.density, j);
+  }
+
+  /// Where a segment's teeth can be, pixels: its control points grown by its longest tooth.
+  core::Box<2> cheapBox(std::size_t s, const Vec2 (&px)[4]) const {
+    core::Box<2> box;
+    for (const Vec2& q : px) box.add(q);
+    const auto& c = comb_.segments[s];
+    const double longest = comb_.scale * std::max(c.max, -c.min) * map_.pixelsPerUnit();
+    return grown(box, longest * (1.0 + 1e-9) + roundingSlack(box) + 1e-9);
+  }
+  core::Box<2> cheapBox(std::size_t s) {
+    segmentOf(curve_, s, other_);
+    Vec2 px[4];
+    for (int k = 0; k < 4; ++k) px[k] = map_.toPixels(other_.p[k]);
+    return cheapBox(s, px);
+  }
+
+  /// The tick at the start of a segment whose comb is off the canvas: drawn if the segment from the tip before
+  /// to the tip after can cross the canvas.
+  void culledTick(std::size_t s, const core::Box<2>& cheap) {
+    core::Box<2> both = cheapBox(previous(s));
+    both.add(cheap);
+    if (misses(both, tickClip_)) return;
+    const Vec2 a = tooth(previous(s), comb_.density).tip, b = tooth(s, 0).tip;
+    if (tickThinner_.take(a, b)) pushTick(a, b);
+  }
+
+  void addTooth(const Tooth& t) {
+    if (!lossy_ && run_.size() < static_cast<std::size_t>(kTeethPerPixel)) {
+      run_.push_back(t);
+    } else {
+      lossy_ = true;
+    }
+    consider(t);
+  }
+  void consider(const Tooth& t) {
+    if (!first_) first_ = t;
+    if (t.kappa > 0.0 && (!plus_ || t.kappa > plus_->kappa)) plus_ = t;
+    if (t.kappa < 0.0 && (!minus_ || t.kappa < minus_->kappa)) minus_ = t;
+  }
+  void addTick(const Tick& k) {
+    if (!ticksLossy_ && runTicks_.size() < static_cast<std::size_t>(kTeethPerPixel)) {
+      runTicks_.push_back(k);
+    } else {
+      ticksLossy_ = true;
+    }
+    Tick scored = k;
+    if (!k.whole) scored.length = glm::length(k.b - k.a);
+    if (!longestTick_ || scored.length > longestTick_->length) longestTick_ = scored;
+  }
+  /// A segment that lies within the current place as a whole: its extreme teeth and its tick join the
+  /// merged ones without being computed.
+  void addWholeSegment(std::size_t s, bool joint) {
+    lossy_ = true;
+    const auto& c = comb_.segments[s];
+    if (!first_) first_ = Tooth{s, 0, Vec2{0.0}, Vec2{0.0}, c.first, true};
+    if (c.max > 0.0 && (!plus_ || c.max > plus_->kappa)) plus_ = Tooth{s, c.argMax, Vec2{0.0}, Vec2{0.0}, c.max, true};
+    if (c.min < 0.0 && (!minus_ || c.min < minus_->kappa))
+      minus_ = Tooth{s, c.argMin, Vec2{0.0}, Vec2{0.0}, c.min, true};
+    if (joint) {
+      ticksLossy_ = true;
+      const double jump = comb_.scale * std::abs(static_cast<double>(c.first) - comb_.segments[previous(s)].last);
+      if (!longestTick_ || jump > longestTick_->length) longestTick_ = Tick{s, Vec2{0.0}, Vec2{0.0}, true, jump};
+    }
+  }
+
+  /// Ends the current place: its teeth and ticks go through the thinners (all of them, or the merged ones).
+  void flush() {
+    if (!open_) return;
+    if (!lossy_) {
+      for (const Tooth& t : run_) keepTooth(t, true);
+    } else {
+      Tooth kept[2];
+      int count = 0;
+      if (minus_) kept[count++] = *minus_;
+      if (plus_) kept[count++] = *plus_;
+      if (count == 0) kept[count++] = *first_;
+      for (int i = 0; i < count; ++i) {
+        if (kept[i].whole) {
+          const core::CombTooth<2> t = tooth(kept[i].segment, kept[i].j);
+          kept[i].base = t.base;
+          kept[i].tip = t.tip;
+        }
+      }
+      if (count == 2 && std::pair(kept[1].segment, kept[1].j) < std::pair(kept[0].segment, kept[0].j))
+        std::swap(kept[0], kept[1]);
+      for (int i = 0; i < count; ++i) keepTooth(kept[i], false);
+    }
+    if (!ticksLossy_) {
+      for (const Tick& k : runTicks_)
+        if (tickThinner_.take(k.a, k.b)) pushTick(k.a, k.b);
+    } else if (longestTick_) {
+      Tick k = *longestTick_;
+      if (k.whole) {
+        k.a = tooth(previous(k.segment), comb_.density).tip;
+        k.b = tooth(k.segment, 0).tip;
+      }
+      if (tickThinner_.take(k.a, k.b)) pushTick(k.a, k.b);
+    }
+    open_ = lossy_ = ticksLossy_ = false;
+    run_.clear();
+    runTicks_.clear();
+    first_.reset();
+    plus_.reset();
+    minus_.reset();
+    longestTick_.reset();
+  }
+
+  void keepTooth(const Tooth& t, bool exact) {
+    if (toothThinner_.take(t.base, t.tip)) {
+      teeth_.a.push_back(t.base);
+      teeth_.b.push_back(t.tip);
+    }
+    addToEnvelope(t.segment, t.tip, exact);
+  }
+  void pushTick(Vec2 a, Vec2 b) {
+    ticks_.a.push_back(a);
+    ticks_.b.push_back(b);
+  }
+
+  /// The tip envelope: one polyline per segment where every tooth is kept (so a G1 joint shows as a jump),
+  /// through the kept tips across joints where teeth are merged.
+  void addToEnvelope(std::size_t segment, Vec2 tip, bool exact) {
+    if (!envelope_.points.empty() && segment != envelopeSegment_ && exact && envelopeExact_) breakEnvelope();
+    envelope_.points.push_back(tip);
+    envelopeSegment_ = segment;
+    envelopeExact_ = exact;
+  }
+  void breakEnvelope() {
+    if (envelope_.points.size() >= 2) scene_.polylines.push_back(envelope_);
+    envelope_.points.clear();
+  }
+
+  const core::Curve& curve_;
+  const SceneBuilder::CurveComb& comb_;
+  const render::PixelMap& map_;
+  render::Scene& scene_;
+  render::SegmentSet teeth_, ticks_;
+  render::SegmentThinner toothThinner_, tickThinner_;
+  render::ScreenRect tickClip_, reachClip_;
+  core::Bezier2 seg_, other_;
+  std::vector<core::CombTooth<2>> buffer_;
+  // The current place (teeth within kMergePx of origin_).
+  bool open_ = false;
+  Vec2 origin_{0.0};
+  bool lossy_ = false, ticksLossy_ = false;
+  std::vector<Tooth> run_;
+  std::vector<Tick> runTicks_;
+  std::optional<Tooth> first_, plus_, minus_;
+  std::optional<Tick> longestTick_;
+  // The envelope being built.
+  render::Polyline envelope_;
+  std::size_t envelopeSegment_ = 0;
+  bool envelopeExact_ = true;
+};
+
+render::Scene SceneBuilder::build(const std::optional<SceneView>& view) const {
+  const SceneOptions& o = options_;
   render::Scene scene;
   scene.background = rgb(255, 255, 255);
   scene.grid.on = o.grid || o.editorStyle;
   const bool knots = o.knots || o.editorStyle, polygon = o.polygon || o.editorStyle;
-  for (const core::Curve& curve : doc.curves) {
-    const core::BezierSpline2 spline = core::toSpline(curve);
-    if (spline.segments.empty()) continue;
-    // The curve as flat Bezier points b_0 ... b_{3n}.
-    render::CurveStroke stroke;
-    stroke.closed = curve.closed;
-    for (const auto& seg : spline.segments)
-      for (int j = 0; j < 3; ++j) stroke.bezier.push_back(seg.p[j]);
-    stroke.bezier.push_back(spline.segments.back().p[3]);
-    if (o.editorStyle) {
-      stroke.widthPx = static_cast<float>(curve.style.width);
-      stroke.colour = render::parseHexColour(curve.style.color.c_str());
-    } else {
-      stroke.widthPx = o.strokeWidthPx;
-      stroke.colour = rgb(26, 26, 26);
-    }
 
-    const bool comb = o.comb || (o.editorStyle && curve.comb.on);
-    if (comb) {
-      const int density = curve.comb.density;
-      const double scale = o.combScale        ? *o.combScale
-                           : curve.comb.scale ? *curve.comb.scale
-                                              : core::autoCombScale(spline, density, kCombAutoFraction);
-      core::Comb<2> c = core::curvatureComb(spline, scale, density);
-      // The tip envelope, per segment (a G¹ joint shows as a jump between two envelopes).
-      for (size_t s = 0; s + 1 < c.segmentStart.size(); ++s) {
-        render::Polyline envelope;
-        envelope.points.assign(c.tip.begin() + c.segmentStart[s], c.tip.begin() + c.segmentStart[s + 1]);
-        envelope.widthPx = 1.5f;
-        envelope.colour = rgb(190, 40, 40);
+  std::optional<render::PixelMap> map;
+  render::ScreenRect clip;
+  double ratio = 1.0;
+  if (view) {
+    ratio = view->pixelRatio > 0.0 ? view->pixelRatio : 1.0;
+    map.emplace(view->view, ratio);
+    clip = map->canvas();
+  }
+  // Glyph centres land on pixel centres (render::buildSceneGeometry): one glyph of a kind per pixel.
+  const double glyphMargin = render::glyphReach(0.5 * kKnotGlyphSizePx * o.glyphScale * ratio, ratio) +
+                             render::glyphReach(0.5 * kHandleDotSizePx * o.glyphScale * ratio, ratio);
+  CellSet knotCells(grow(clip, glyphMargin)), dotCells(grow(clip, glyphMargin)), lineCells(grow(clip, glyphMargin));
+  const auto glyphVisible = [&](const render::Glyph& g, Vec2& p) {
+    p = map->toPixels(g.position);
+    const double r = render::glyphReach(0.5 * g.sizePx * ratio, ratio);
+    return !(p.x < clip.x - r || p.x > clip.x + clip.width + r || p.y < clip.y - r || p.y > clip.y + clip.height + r);
+  };
+
+  std::vector<core::CombTooth<2>> teeth;
+  core::Bezier2 seg;
+  for (std::size_t ci = 0; ci < doc_.curves.size(); ++ci) {
+    const core::Curve& curve = doc_.curves[ci];
+    const std::size_t n = segmentCount(curve);
+    if (n == 0) continue;
+
+    const CurveComb& comb = combs_[ci];
+    if (comb.on && map) {
+      CombEmitter(curve, comb, *map, clip, ratio, scene).emit();
+    } else if (comb.on) {
+      render::SegmentSet teethSet = segmentSet(kToothWidthPx, kToothColour);
+      render::SegmentSet ticks = segmentSet(kTickWidthPx, kTickColour);
+      teethSet.a.reserve(n * (comb.density + 1));
+      teethSet.b.reserve(n * (comb.density + 1));
+      Vec2 lastTip{0.0};  // Of the segment before.
+      for (std::size_t s = 0; s < n; ++s) {
+        segmentOf(curve, s, seg);
+        teeth.clear();
+        core::appendCombTeeth(seg, comb.scale, comb.density, teeth);
+        // The tip envelope, per segment (a G¹ joint shows as a jump between two envelopes).
+        render::Polyline envelope = envelopeLine();
+        envelope.points.reserve(teeth.size());
+        for (const auto& t : teeth) {
+          envelope.points.push_back(t.tip);
+          teethSet.a.push_back(t.base);
+          teethSet.b.push_back(t.tip);
+        }
         scene.polylines.push_back(std::move(envelope));
+        // A tick across the curve at every joint: from the base to the tips on both sides.
+        if (s > 0) {
+          ticks.a.push_back(lastTip);
+          ticks.b.push_back(teeth.front().tip);
+        }
+        lastTip = teeth.back().tip;
       }
-      // A tick across the curve at every joint: from the base to the tips on both sides.
-      render::SegmentSet ticks;
-      for (size_t s = 0; s < spline.segments.size(); ++s) {
-        if (s == 0 && !curve.closed) continue;
-        const int at = c.segmentStart[s];
-        const int before = s == 0 ? c.segmentStart.back() - 1 : at - 1;
-        ticks.a.push_back(c.tip[before]);
-        ticks.b.push_back(c.tip[at]);
+      if (curve.closed) {  // The closing joint's tick comes first.
+        ticks.a.insert(ticks.a.begin(), lastTip);
+        ticks.b.insert(ticks.b.begin(), teethSet.b.front());
       }
-      ticks.widthPx = 1.5f;
-      ticks.colour = rgb(120, 20, 20);
       if (!ticks.a.empty()) scene.ticks.push_back(std::move(ticks));
-      // The teeth take the comb's arrays (last: envelopes and ticks read the tips), not copies of them.
-      render::SegmentSet teeth;
-      teeth.a = std::move(c.base);
-      teeth.b = std::move(c.tip);
-      teeth.widthPx = 1.0f;
-      teeth.colour = rgb(200, 70, 70, 0.75f);
-      scene.combTeeth.push_back(std::move(teeth));
+      scene.combTeeth.push_back(std::move(teethSet));
     }
 
     if (polygon) {
       // Handle lines from each knot to its handles (the control polygon of a cubic spline).
-      render::Polyline lines;
-      lines.widthPx = 1.0f;
-      lines.colour = rgb(120, 128, 140);
-      const int n = static_cast<int>(curve.knots.size());
-      for (int i = 0; i < n; ++i) {
+      const double lineReach = render::strokeReach(kHandleLineWidthPx * ratio);
+      for (std::size_t i = 0; i < curve.knots.size(); ++i) {
         const core::Knot& k = curve.knots[i];
-        const bool hasIn = curve.closed || i > 0, hasOut = curve.closed || i + 1 < n;
-        render::Polyline handle = lines;
-        if (hasIn) handle.points.push_back(k.in);
+        render::Polyline handle;
+        handle.widthPx = kHandleLineWidthPx;
+        handle.colour = kHandleLineColour;
+        if (hasIn(curve, i)) handle.points.push_back(k.in);
         handle.points.push_back(k.p);
-        if (hasOut) handle.points.push_back(k.out);
-        if (handle.points.size() > 1) scene.polylines.push_back(std::move(handle));
-        render::Glyph dot;
-        dot.shape = render::GlyphShape::HandleDot;
-        dot.sizePx = 6.0f * o.glyphScale;
-        dot.fill = rgb(255, 255, 255);
-        dot.outline = rgb(90, 98, 110);
-        if (hasIn) {
-          dot.position = k.in;
-          scene.glyphs.push_back(dot);
+        if (hasOut(curve, i)) handle.points.push_back(k.out);
+        bool keep = handle.points.size() > 1;
+        if (keep && map) {
+          core::Box<2> box;
+          for (const Vec2& q : handle.points) box.add(map->toPixels(q));
+          keep = !misses(box, grow(clip, lineReach)) &&
+                 (box.hi.x - box.lo.x >= kMergePx || box.hi.y - box.lo.y >= kMergePx ||
+                  lineCells.insert(map->toPixels(k.p)));
         }
-        if (hasOut) {
-          dot.position = k.out;
+        if (keep) scene.polylines.push_back(std::move(handle));
+        for (const bool in : {true, false}) {
+          if (in ? !hasIn(curve, i) : !hasOut(curve, i)) continue;
+          const render::Glyph dot = handleDot(in ? k.in : k.out, o);
+          Vec2 p;
+          if (map && (!glyphVisible(dot, p) || !dotCells.insert(p))) continue;
           scene.glyphs.push_back(dot);
         }
       }
     }
-    scene.curves.push_back(std::move(stroke));
+
+    render::CurveStroke stroke = curveStroke(curve, o);
+    if (map) {  // A curve entirely off the canvas is left out (render::flattenCubics would drop every piece).
+      core::Box<2> box;
+      for (const Vec2& q : stroke.bezier) box.add(map->toPixels(q));
+      if (!misses(box, grow(clip, render::strokeReach(stroke.widthPx * ratio) + render::kFlattenTolerancePx)))
+        scene.curves.push_back(std::move(stroke));
+    } else {
+      scene.curves.push_back(std::move(stroke));
+    }
+
     if (knots) {
       for (const core::Knot& k : curve.knots) {
-        const ModeStyle style = modeStyle(k.mode);
-        render::Glyph g;
-        g.position = k.p;
-        g.shape = style.shape;
-        g.sizePx = kKnotGlyphSizePx * o.glyphScale;
-        g.fill = style.fill;
-        g.outline = kKnotGlyphOutline;
-        g.selected = o.selected.count(k.id) != 0;
-        g.hovered = o.hovered && *o.hovered == k.id;
+        const render::Glyph g = knotGlyph(k, o);
+        Vec2 p;
+        if (map && !glyphVisible(g, p)) continue;
+        // Selected and hovered knots are always drawn; of the others, one per pixel.
+        if (map && !g.selected && !g.hovered && !knotCells.insert(p)) continue;
+        if (map && (g.selected || g.hovered)) knotCells.insert(p);
         scene.glyphs.push_back(g);
       }
     }
   }
   return scene;
+}
+
+render::Scene buildScene(const core::Document& doc, const SceneOptions& options) {
+  return SceneBuilder(doc, options).build();
 }
 
 core::Box<2> sceneBounds(const render::Scene& scene) {

@@ -114,7 +114,7 @@ int runWindow(const EditorOptions& options, std::istream& in, std::ostream& err)
       // ImGui's GLFW backend sets io.DisplaySize (screen coordinates) and io.DisplayFramebufferScale
       // (framebuffer pixels per screen coordinate, > 1 on a high-dpi framebuffer), read by runEditorFrame.
       ImGui_ImplGlfw_NewFrame();
-      runEditorFrame(editor, **renderer, window.framebufferSize());
+      (void)runEditorFrame(editor, **renderer, window.framebufferSize());  // A failure is posted to the editor.
       window.present();
       if (editor.title() != title) {
         title = editor.title();

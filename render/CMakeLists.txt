@@ -45,6 +45,7 @@ add_library(continuum_render STATIC
   gl_loader.cpp
   frame.cpp
   image.cpp
+  memory.cpp
   view.cpp
   scene.cpp
   flatten.cpp

@@ -523,29 +523,42 @@ void strokeSegment(Vec2 a, Vec2 b, const StrokeStyle& style, StrokeMesh& out) {
   w.quad(i, i + 2);
 }
 
+double strokeReach(double widthPx) {
+  return 0.5 * std::max(widthPx, kMinDrawnWidthPx) + kAaFringePx;
+}
+
+SegmentThinner::SegmentThinner(const PixelMap& map, double widthPx, const ScreenRect& clip)
+    : map_(map), bounds_(grow(clip, strokeReach(widthPx))) {}
+
+bool SegmentThinner::take(Vec2 a, Vec2 b, Vec2& pa, Vec2& pb) {
+  constexpr double kSpacing2 = kSegmentSpacingPx * kSegmentSpacingPx;
+  pa = map_.toPixels(a);
+  pb = map_.toPixels(b);
+  if (have_) {
+    const Vec2 da = pa - lastA_, db = pb - lastB_;
+    if (glm::dot(da, da) < kSpacing2 && glm::dot(db, db) < kSpacing2) return false;
+  }
+  double t0 = 0.0, t1 = 1.0;
+  if (!clipSegment(pa, pb, bounds_, t0, t1)) return false;
+  lastA_ = pa;
+  lastB_ = pb;
+  have_ = true;
+  const Vec2 d = pb - pa;
+  if (t1 < 1.0) pb = pa + t1 * d;
+  if (t0 > 0.0) pa = pa + t0 * d;
+  return true;
+}
+
 std::size_t strokeSegments(std::span<const Vec2> a, std::span<const Vec2> b, const PixelMap& map,
                            const StrokeStyle& style, const ScreenRect& clip, StrokeMesh& out) {
   assert(a.size() == b.size());
-  const double reach = 0.5 * std::max(style.widthPx, kMinDrawnWidthPx) + kAaFringePx;
-  const ScreenRect bounds = grow(clip, reach);
-  constexpr double kSpacing2 = kSegmentSpacingPx * kSegmentSpacingPx;
+  SegmentThinner thinner(map, style.widthPx, clip);
   std::size_t drawn = 0;
-  Vec2 lastA{0.0}, lastB{0.0};
-  bool have = false;
   const std::size_t n = std::min(a.size(), b.size());
   for (std::size_t i = 0; i < n; ++i) {
-    const Vec2 pa = map.toPixels(a[i]);
-    const Vec2 pb = map.toPixels(b[i]);
-    if (have) {
-      const Vec2 da = pa - lastA, db = pb - lastB;
-      if (glm::dot(da, da) < kSpacing2 && glm::dot(db, db) < kSpacing2) continue;
-    }
-    double t0 = 0.0, t1 = 1.0;
-    if (!clipSegment(pa, pb, bounds, t0, t1)) continue;
-    strokeSegment(t0 > 0.0 ? pa + t0 * (pb - pa) : pa, t1 < 1.0 ? pa + t1 * (pb - pa) : pb, style, out);
-    lastA = pa;
-    lastB = pb;
-    have = true;
+    Vec2 pa, pb;
+    if (!thinner.take(a[i], b[i], pa, pb)) continue;
+    strokeSegment(pa, pb, style, out);
     ++drawn;
   }
   return drawn;
@@ -616,21 +629,22 @@ double glyphReach(double radius, double pixelRatio) {
   return 1.3 * radius + 7.0 * pixelRatio + 1.0;  // As assets/shaders/glyph.vert.glsl.
 }
 
-void buildSceneGeometry(const Scene& scene, const View& view, int framebufferWidth, int framebufferHeight,
-                        double pixelRatio, SceneGeometry& out) {
-  out.clear();
-  const PixelMap map(view, pixelRatio);
-  // The canvas within the framebuffer.
+ScreenRect canvasClip(const PixelMap& map, int framebufferWidth, int framebufferHeight) {
   const ScreenRect& c = map.canvas();
   const double x0 = std::max(c.x, 0.0), y0 = std::max(c.y, 0.0);
   const double x1 = std::min(c.x + c.width, static_cast<double>(framebufferWidth));
   const double y1 = std::min(c.y + c.height, static_cast<double>(framebufferHeight));
-  out.clip = {x0, y0, std::max(0.0, x1 - x0), std::max(0.0, y1 - y0)};
+  return {x0, y0, std::max(0.0, x1 - x0), std::max(0.0, y1 - y0)};
+}
+
+void buildSceneGeometry(const Scene& scene, const View& view, int framebufferWidth, int framebufferHeight,
+                        double pixelRatio, SceneGeometry& out) {
+  out.clear();
+  const PixelMap map(view, pixelRatio);
+  out.clip = canvasClip(map, framebufferWidth, framebufferHeight);
   if (out.clip.width <= 0.0 || out.clip.height <= 0.0) return;
   const ScreenRect& clip = out.clip;
-  const auto reach = [&](float widthPx) {
-    return 0.5 * std::max(widthPx * pixelRatio, kMinDrawnWidthPx) + kAaFringePx;
-  };
+  const auto reach = [&](float widthPx) { return strokeReach(widthPx * pixelRatio); };
 
   gridMesh(scene.grid, map, clip, out.strokes);
   for (const SegmentSet& teeth : scene.combTeeth) {

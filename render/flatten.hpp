@@ -175,9 +175,36 @@ void strokePath(const FlatPath& path, const StrokeStyle& style, StrokeMesh& out)
 /// One straight segment a-b (pixels) with round caps: one quad.
 void strokeSegment(core::Vec2 a, core::Vec2 b, const StrokeStyle& style, StrokeMesh& out);
 
+/// How far a stroke of `widthPx` (framebuffer pixels) reaches from its centre line: half the drawn width
+/// (at least kMinDrawnWidthPx) plus the anti-aliasing fringe, pixels.
+double strokeReach(double widthPx);
+
+/// The culling and thinning of strokeSegments, one segment at a time, for a caller that must know which
+/// segments of a sequence are drawn without drawing them (the scene builder leaves the others out of the
+/// scene). A segment is skipped when both its ends lie within kSegmentSpacingPx of those of the last drawn
+/// one, or when nothing of it is left after clipping to `clip` grown by the stroke's reach; skipped segments
+/// do not count as the last drawn.
+class SegmentThinner {
+ public:
+  /// `widthPx` framebuffer pixels (the scene's width times the pixel ratio); `clip` framebuffer pixels.
+  SegmentThinner(const PixelMap& map, double widthPx, const ScreenRect& clip);
+  /// Whether the segment a-b (world units) is drawn; if so, `pa` and `pb` are its ends clipped, in pixels.
+  bool take(core::Vec2 a, core::Vec2 b, core::Vec2& pa, core::Vec2& pb);
+  bool take(core::Vec2 a, core::Vec2 b) {
+    core::Vec2 pa, pb;
+    return take(a, b, pa, pb);
+  }
+
+ private:
+  const PixelMap& map_;
+  ScreenRect bounds_;
+  core::Vec2 lastA_{0.0}, lastB_{0.0};
+  bool have_ = false;
+};
+
 /// Comb teeth or ticks (world units, a[i] to b[i]): mapped to pixels, clipped to `clip` grown by the stroke's
 /// reach, and thinned: a segment whose both ends lie within kSegmentSpacingPx of those of the last drawn one
-/// is skipped. Returns how many were drawn.
+/// is skipped (SegmentThinner). Returns how many were drawn.
 std::size_t strokeSegments(std::span<const core::Vec2> a, std::span<const core::Vec2> b, const PixelMap& map,
                            const StrokeStyle& style, const ScreenRect& clip, StrokeMesh& out);
 
@@ -237,6 +264,10 @@ struct SceneGeometry {
     scratch.clear();
   }
 };
+
+/// The framebuffer pixels a frame draws into: the map's canvas within a framebuffer of `framebufferWidth` x
+/// `framebufferHeight` pixels (empty when they do not overlap).
+ScreenRect canvasClip(const PixelMap& map, int framebufferWidth, int framebufferHeight);
 
 /// Builds the geometry of `scene` seen through `view` on a framebuffer of `framebufferWidth` x
 /// `framebufferHeight` pixels, `pixelRatio` framebuffer pixels per screen coordinate. Scene widths and sizes

@@ -4,9 +4,12 @@
 #include <chrono>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <string>
 
 #include <glad/gl.h>
 
+#include "render/memory.hpp"
 #include "render/program.hpp"
 #include "shaders.hpp"  // Generated from assets/shaders/*.glsl (render/embed_shaders.cmake).
 
@@ -100,9 +103,35 @@ void Renderer::drawGlyphInstances(int count) {
   ++stats_.drawCalls;
 }
 
-void Renderer::draw(const Scene& scene, const View& view, Size framebuffer, double pixelRatio) {
+core::Status Renderer::draw(const Scene& scene, const View& view, Size framebuffer, double pixelRatio) {
   prepare(scene, view, framebuffer, pixelRatio, frame_);
-  draw(frame_);
+  return draw(frame_);
+}
+
+std::uint64_t Renderer::uploadBytes(const PreparedFrame& frame) {
+  const SceneGeometry& g = frame.geometry;
+  return static_cast<std::uint64_t>(g.strokes.vertices.size()) * sizeof(StrokeVertex) +
+         static_cast<std::uint64_t>(g.strokes.indices.size()) * sizeof(std::uint32_t) +
+         static_cast<std::uint64_t>(g.glyphs.size()) * sizeof(GlyphInstance);
+}
+
+core::Status Renderer::uploadFits(const PreparedFrame& frame) {
+  const std::uint64_t bytes = uploadBytes(frame);
+  if (bytes <= kUncheckedUploadBytes && !addressSpaceLimited()) return core::Ok{};
+  const std::uint64_t needed = kUploadFactor * bytes + kDriverSlackBytes, available = allocatableBytes();
+  // GL sizes and counts are signed 32-bit and 2^31 - 1 indices at most.
+  const bool countsFit = frame.geometry.strokes.indices.size() <= static_cast<std::size_t>(INT32_MAX) &&
+                         frame.geometry.glyphs.size() <= static_cast<std::size_t>(INT32_MAX);
+  if (needed <= available && countsFit) return core::Ok{};
+  std::string message = "picture too large: its geometry (";
+  message += std::to_string(frame.geometry.strokes.vertices.size());
+  message += " vertices, ";
+  message += std::to_string(frame.geometry.glyphs.size());
+  message += " glyphs) needs about ";
+  message += gigabytes(needed);
+  message += " to draw, and ";
+  message += countsFit ? gigabytes(available) + " can be allocated" : std::string("GL takes at most 2^31 - 1 indices");
+  return core::Error{message};
 }
 
 void Renderer::prepare(const Scene& scene, const View& view, Size framebuffer, double pixelRatio, PreparedFrame& out) {
@@ -119,10 +148,11 @@ void Renderer::prepare(const Scene& scene, const View& view, Size framebuffer, d
   out.buildMilliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
-void Renderer::draw(const PreparedFrame& frame) {
+core::Status Renderer::draw(const PreparedFrame& frame) {
   stats_ = {};
   const Size framebuffer = frame.framebuffer;
-  if (framebuffer.width <= 0 || framebuffer.height <= 0) return;
+  if (framebuffer.width <= 0 || framebuffer.height <= 0) return core::Ok{};
+  const core::Status fits = uploadFits(frame);
   const SceneGeometry& geometry = frame.geometry;
   stats_.buildMilliseconds = frame.buildMilliseconds;
   stats_.geometry = geometry.counts;
@@ -158,6 +188,11 @@ void Renderer::draw(const PreparedFrame& frame) {
   glClearColor(bg.r * bg.a, bg.g * bg.a, bg.b * bg.a, bg.a);
   glClear(GL_COLOR_BUFFER_BIT);
 
+  if (!fits) {  // The canvas shows its background only.
+    glDisable(GL_SCISSOR_TEST);
+    return fits;
+  }
+
   const auto width = static_cast<float>(framebuffer.width);
   const auto height = static_cast<float>(framebuffer.height);
   const StrokeMesh& strokes = geometry.strokes;
@@ -190,6 +225,7 @@ void Renderer::draw(const PreparedFrame& frame) {
   glBindBuffer(GL_ARRAY_BUFFER, 0);
   glUseProgram(0);
   glDisable(GL_SCISSOR_TEST);
+  return core::Ok{};
 }
 
 }  // namespace continuum::render

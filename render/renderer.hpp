@@ -56,13 +56,32 @@ class Renderer {
 
   /// Draws `scene` seen through `view` into the default framebuffer, `framebuffer` pixels in size.
   /// `pixelRatio` = framebuffer pixels per screen coordinate (the View works in screen coordinates; scene
-  /// widths and glyph sizes are in screen pixels and scale with it).
-  void draw(const Scene& scene, const View& view, Size framebuffer, double pixelRatio = 1.0);
+  /// widths and glyph sizes are in screen pixels and scale with it). Fails, drawing nothing but the canvas's
+  /// background, when the geometry is more than GL could be given (uploadFits); memory the CPU side cannot get
+  /// throws std::bad_alloc.
+  core::Status draw(const Scene& scene, const View& view, Size framebuffer, double pixelRatio = 1.0);
 
   /// The two halves of draw(scene, ...): prepare() flattens and tessellates without GL, so it may run on
   /// another thread (reusing `out`'s storage); draw(frame) uploads and draws what it built.
   static void prepare(const Scene& scene, const View& view, Size framebuffer, double pixelRatio, PreparedFrame& out);
-  void draw(const PreparedFrame& frame);
+  core::Status draw(const PreparedFrame& frame);
+
+  /// The bytes draw(frame) hands to GL: stroke vertices and indices, glyph instances.
+  static std::uint64_t uploadBytes(const PreparedFrame& frame);
+  /// Whether the frame's geometry can be drawn with the memory this process may still allocate
+  /// (render/memory.hpp). A driver that runs out of memory inside a draw call dies of a signal or aborts
+  /// rather than report GL_OUT_OF_MEMORY (Mesa's llvmpipe does, and LLVM when it compiles a shader), so
+  /// draw() asks first. The driver copies every buffer and bins the triangles, so it wants kUploadFactor
+  /// times the bytes plus kDriverSlackBytes for its own work (measured with llvmpipe under ulimit -v: a draw
+  /// with about the upload's size left died, one with 1.8 times passed; LLVM's shader compilation aborted
+  /// with some 30 MB left). Without an address-space limit, uploads of at most kUncheckedUploadBytes are not
+  /// looked at (only the system's available memory could stop them). The message when it cannot:
+  /// "picture too large: its geometry (N vertices, M glyphs) needs about X GB to draw, and Y GB can be
+  /// allocated".
+  static core::Status uploadFits(const PreparedFrame& frame);
+  static constexpr std::uint64_t kUploadFactor = 2;
+  static constexpr std::uint64_t kDriverSlackBytes = 64u << 20;
+  static constexpr std::uint64_t kUncheckedUploadBytes = 16u << 20;
 
   const RenderStats& stats() const { return stats_; }
 

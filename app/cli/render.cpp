@@ -9,17 +9,13 @@
 // their futures. Never touches GLFW or the display.
 #include "app/cli/render.hpp"
 
-#include <sys/resource.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <fstream>
 #include <future>
 #include <iostream>
-#include <limits>
+#include <new>
 #include <optional>
 #include <sstream>
 
@@ -30,6 +26,7 @@
 #include "core/io/document_io.hpp"
 #include "render/context.hpp"
 #include "render/image.hpp"
+#include "render/memory.hpp"
 #include "render/renderer.hpp"
 
 namespace continuum::app {
@@ -209,8 +206,9 @@ core::Result<render::PreparedFrame> preparePicture(const Job& job, const cli::Ve
   if (!text) return text.error();
   auto opened = core::openInput(*text);
   if (!opened) return opened.error();
+  *text = std::string();  // The input's text is not needed any more.
   const core::Document& doc = opened->document;
-  const render::Scene scene = buildScene(doc, s.scene);
+  const SceneBuilder builder(doc, s.scene);
 
   const core::Box<2> stored = [&] {
     core::Box<2> box;
@@ -226,7 +224,7 @@ core::Result<render::PreparedFrame> preparePicture(const Job& job, const cli::Ve
     world = stored;
     whose = "the document's view";
   } else {
-    world = core::withViewMargin(sceneBounds(scene));
+    world = core::withViewMargin(builder.bounds());
     whose = "the drawing's extent";
     if (world.empty()) world = stored;
   }
@@ -241,9 +239,18 @@ core::Result<render::PreparedFrame> preparePicture(const Job& job, const cli::Ve
                   render::View::kMaxScale);
     return core::Error{message};
   }
+  // The scene for that view only: what is off the picture or finer than its pixels is left out or merged.
+  const render::View view = render::View::fitting(world, canvas);
+  const render::Scene scene = builder.build(SceneView{view, 1.0});
   render::PreparedFrame frame;
-  render::Renderer::prepare(scene, render::View::fitting(world, canvas), s.size, 1.0, frame);
+  render::Renderer::prepare(scene, view, s.size, 1.0, frame);
   return frame;
+}
+
+/// The message of an exception that fails a job: out of memory says so.
+std::string failureOf(const std::exception& e) {
+  if (dynamic_cast<const std::bad_alloc*>(&e) != nullptr) return "out of memory";
+  return std::string("internal error: ") + e.what();
 }
 
 /// What a failed job gives: an input error (2) outweighs an environment error (1).
@@ -259,32 +266,10 @@ std::uint64_t pictureBytes(render::Size size, bool contextHasIt) {
   return (contextHasIt ? 4 : 12) * pixels;
 }
 
-/// How many bytes this process may still allocate: what its address-space limit (ulimit -v) leaves beside
-/// what it has mapped, and no more than the memory the system has available.
-std::uint64_t allocatableBytes() {
-  std::uint64_t available = std::numeric_limits<std::uint64_t>::max();
-  if (std::ifstream meminfo("/proc/meminfo"); meminfo) {
-    for (std::string key; meminfo >> key;) {
-      std::uint64_t kb = 0;
-      meminfo >> kb;
-      if (key == "MemAvailable:") available = kb * 1024;
-      meminfo.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
-    }
-  }
-  rlimit limit{};
-  if (::getrlimit(RLIMIT_AS, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY) {
-    std::uint64_t mapped = 0;  // Pages of address space in use (/proc/self/statm's first field).
-    if (std::ifstream statm("/proc/self/statm"); statm) statm >> mapped;
-    mapped *= static_cast<std::uint64_t>(::sysconf(_SC_PAGESIZE));
-    available = std::min<std::uint64_t>(available, limit.rlim_cur > mapped ? limit.rlim_cur - mapped : 0);
-  }
-  return available;
-}
-
 /// None when a picture of `size` can be drawn with the memory there is now (what is held already, such as a
 /// picture still being written, counts as used); else why not, in so many words.
 std::optional<std::string> tooLarge(render::Size size, bool contextHasIt) {
-  const std::uint64_t needed = pictureBytes(size, contextHasIt), available = allocatableBytes();
+  const std::uint64_t needed = pictureBytes(size, contextHasIt), available = render::allocatableBytes();
   if (needed <= available) return std::nullopt;
   char message[200];
   std::snprintf(message, sizeof message, "picture too large: %dx%d needs about %.2g GB, and %.2g GB can be allocated",
@@ -319,9 +304,12 @@ int renderJobs(const std::vector<Job>& jobs, const cli::Verb& verb) {
     return std::async(std::launch::async, preparePicture, std::cref(jobs[k]), std::cref(verb));
   };
 
-  std::future<core::Result<render::PreparedFrame>> next = prepare(0);
-  // GL is set up here while the first input is read. Its size is the first valid job's that fits in memory;
-  // others resize it.
+  // GL is set up here while the first input is read, unless the process runs under an address-space limit:
+  // then Mesa, which dies of a signal when its mappings fail, makes them before this process's own.
+  std::future<core::Result<render::PreparedFrame>> next;
+  const bool glFirst = render::addressSpaceLimited();
+  if (!glFirst) next = prepare(0);
+  // The context's size is the first valid job's that fits in memory; others resize it.
   render::Size size{1, 1};
   for (const Job& job : jobs) {
     if (job.settings && !tooLarge(job.settings->size, false)) {
@@ -333,6 +321,7 @@ int renderJobs(const std::vector<Job>& jobs, const cli::Verb& verb) {
   if (!context) return verb.fail("no offscreen GL context: " + context.error().message, 1);
   auto renderer = render::Renderer::create();
   if (!renderer) return verb.fail("cannot set up the renderer: " + renderer.error().message, 1);
+  if (glFirst) next = prepare(0);
 
   // Three stages overlap: while this thread draws job k, one task builds job k+1's geometry and another
   // compresses and writes job k-1's picture (a copy of the buffer, which the next draw overwrites).
@@ -344,7 +333,7 @@ int renderJobs(const std::vector<Job>& jobs, const cli::Verb& verb) {
     try {
       if (const auto failed = writing.get()) code = worse(code, failJob(writingJob, *failed, 1));
     } catch (const std::exception& e) {  // Out of memory while compressing.
-      code = worse(code, failJob(writingJob, std::string("internal error: ") + e.what(), 1));
+      code = worse(code, failJob(writingJob, failureOf(e), 1));
     }
   };
   for (std::size_t k = 0; k < jobs.size(); ++k) {
@@ -353,7 +342,7 @@ int renderJobs(const std::vector<Job>& jobs, const cli::Verb& verb) {
     try {
       picture = next.get();
     } catch (const std::exception& e) {  // Out of memory and the like, on the preparing thread.
-      failure = {std::string("internal error: ") + e.what(), 1};
+      failure = {failureOf(e), 1};
     }
     std::vector<std::uint8_t> drawn;
     render::Size drawnSize;
@@ -376,10 +365,10 @@ int renderJobs(const std::vector<Job>& jobs, const cli::Verb& verb) {
         } else if (!sameSize) {
           ready = (*context)->resize(frame.framebuffer);
         }
+        if (ready) ready = (*renderer)->draw(frame);
         if (!ready) {
           failure = {ready.error().message, 1};
         } else {
-          (*renderer)->draw(frame);
           (*context)->present();
           drawnSize = frame.framebuffer;
           const std::uint8_t* rgba = (*context)->pixels();
@@ -387,7 +376,7 @@ int renderJobs(const std::vector<Job>& jobs, const cli::Verb& verb) {
         }
       }
     } catch (const std::exception& e) {
-      failure = {std::string("internal error: ") + e.what(), 1};
+      failure = {failureOf(e), 1};
     }
     finishWriting();  // Job k-1's, so that messages come in job order.
     if (failure) {
@@ -399,7 +388,7 @@ int renderJobs(const std::vector<Job>& jobs, const cli::Verb& verb) {
                            std::ref(verb.out()));
       writingJob = k;
     } catch (const std::exception& e) {  // No thread to be had.
-      code = worse(code, failJob(k, std::string("internal error: ") + e.what(), 1));
+      code = worse(code, failJob(k, failureOf(e), 1));
     }
   }
   finishWriting();
@@ -446,7 +435,7 @@ int runRenderVerb(const std::vector<std::string>& args, std::istream& in, std::o
   try {
     return renderVerb(args, in, out, err);
   } catch (const std::exception& e) {  // Out of memory and the like; as the other verbs.
-    err << "render: internal error: " << e.what() << "\n";
+    err << "render: " << failureOf(e) << "\n";
     return 1;
   }
 }

@@ -1,6 +1,7 @@
 // Hostile files through the real executable: bounded reads (/dev/zero, a file past the input limit,
 // --max-input), and writes that go through symlinks, keep a file's permission bits, refuse what is not a
-// regular file, and survive a file-size limit (SIGXFSZ ignored: exit 1, no temporary left). Every write of
+// regular file, and survive a file-size limit (SIGXFSZ ignored: exit 1, no temporary left); pictures and
+// geometry beyond an address-space limit are refused with a message. Every write of
 // these tests goes into a fresh temporary folder: the device node is one made there.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
@@ -194,6 +195,33 @@ TEST_F(FilesCliTest, AFileSizeLimitIsAWriteErrorAndLeavesNothingBehind) {
   expectOneLine(r, "render: cannot save " + out + ": write failed: File too large");
   EXPECT_EQ(bytes(out), "the old picture");
   EXPECT_EQ(dir_.entries(), std::vector<std::string>{"picture.png"}) << "no temporary file left";
+}
+
+TEST_F(FilesCliTest, GeometryBeyondTheMemoryThereIsIsRefusedNotASignal) {
+  // A zigzag of 20,000 points across the picture: its curve and comb are 1.7 million vertices (about 0.15 GB
+  // to draw) that no merging can make smaller (each tooth lies pixels away from the one before), under an
+  // address-space limit that leaves less than that once Mesa has started. It used to die inside Mesa
+  // (SIGSEGV) or of an uncaught std::bad_alloc; now it is refused with a message: the geometry by its size,
+  // or whatever allocation fails first as out of memory. LP_NUM_THREADS pins Mesa's threads (each one
+  // reserves address space) to what the limit was chosen for.
+  const std::string input = path("zigzag.json");
+  {
+    std::ofstream out(input);
+    out << "{\"points\": [";
+    for (int i = 0; i < 20000; ++i) out << (i ? "," : "") << "[" << i * 1e-5 << "," << i % 2 << "]";
+    out << "]}";
+  }
+  const std::string png = path("zigzag.png");
+  const ProcessResult r = runProcess("/usr/bin/env",
+                                     {"LP_NUM_THREADS=2", "/usr/bin/prlimit", "--as=" + std::to_string(768u << 20),
+                                      kExe, "render", input, "-o", png, "--size", "800x600", "--comb"},
+                                     "", "", 60.0);
+  EXPECT_EQ(r.exitCode, 1) << "not a signal (128 + N): " << r.err;
+  EXPECT_TRUE(r.err.rfind("render: picture too large: its geometry (", 0) == 0 ||
+              r.err.rfind("render: out of memory", 0) == 0)
+      << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(fs::exists(png));
 }
 
 }  // namespace

@@ -108,7 +108,7 @@ int main(int argc, char** argv) {
 
   std::vector<double> build;
   const std::vector<double> ours = time(frames, [&] {
-    (*renderer)->draw(scene, view, size);
+    (void)(*renderer)->draw(scene, view, size);
     (*context)->present();
     build.push_back((*renderer)->stats().buildMilliseconds);
   });
@@ -119,7 +119,7 @@ int main(int argc, char** argv) {
   const auto layer = [&](const char* name, render::Scene part) {
     std::vector<double> cpu;
     const std::vector<double> t = time(std::max(3, frames / 3), [&] {
-      (*renderer)->draw(part, view, size);
+      (void)(*renderer)->draw(part, view, size);
       (*context)->present();
       cpu.push_back((*renderer)->stats().buildMilliseconds);
     });
@@ -176,7 +176,7 @@ int main(int argc, char** argv) {
     ImGui::TextUnformatted("The canvas is the right 1200 px.");
     ImGui::End();
     ImGui::Render();
-    (*renderer)->draw(scene, inset, size);
+    (void)(*renderer)->draw(scene, inset, size);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     (*context)->present();
   }

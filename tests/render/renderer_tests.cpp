@@ -7,11 +7,17 @@
 // context made at that size. (Typical scenes are goldens of `continuum render`: tests/image/golden_tests.cpp.)
 //
 // These suites are named Gl*. Without an offscreen context each skips and the program exits 77 (ctest:
-// skipped), with the reason on stderr; under CI=true they fail instead.
+// skipped), with the reason on stderr; under CI=true they fail instead. RendererUpload needs no GL: the
+// memory check a draw makes before it uploads.
+#include <sys/resource.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -79,7 +85,7 @@ class GlTest : public ::testing::Test {
   }
 
   Image render(const Scene& scene, const View& view, double pixelRatio = 1.0) {
-    renderer_->draw(scene, view, size_, pixelRatio);
+    EXPECT_TRUE(renderer_->draw(scene, view, size_, pixelRatio).ok());
     context_->present();
     return readFramebuffer(size_);
   }
@@ -635,7 +641,7 @@ TEST_F(GlTest, AFramePreparedOnAnotherThreadDrawsTheSame) {
   }  // The scene is gone.
   ASSERT_GT(directStats.drawCalls, 1);
   ASSERT_GT(directStats.geometry.glyphs, 0u);
-  renderer_->draw(frame);
+  EXPECT_TRUE(renderer_->draw(frame).ok());
   context_->present();
   EXPECT_EQ(differingBytes(readFramebuffer(size), direct), 0);
   EXPECT_EQ(renderer_->stats().drawCalls, directStats.drawCalls);
@@ -652,7 +658,7 @@ TEST_F(GlTest, AFramePreparedOnAnotherThreadDrawsTheSame) {
   const Image smallDirect = render(small, view);
   Renderer::prepare(small, view, size, 1.0, frame);
   EXPECT_TRUE(frame.geometry.glyphs.empty());
-  renderer_->draw(frame);
+  EXPECT_TRUE(renderer_->draw(frame).ok());
   context_->present();
   EXPECT_EQ(differingBytes(readFramebuffer(size), smallDirect), 0);
   EXPECT_EQ(renderer_->stats().drawCalls, 1);
@@ -693,7 +699,7 @@ TEST_F(GlTest, TheOffscreenBufferHoldsThePresentedFrame) {
   {
     auto renderer = Renderer::create();
     ASSERT_TRUE(renderer.ok()) << renderer.error().message;
-    (*renderer)->draw(everyProgramScene(view), view, size);
+    EXPECT_TRUE((*renderer)->draw(everyProgramScene(view), view, size).ok());
     (*second)->present();
     EXPECT_EQ(differingBytes(readFramebuffer(size), readBack), 0);
   }
@@ -730,7 +736,7 @@ TEST_F(GlTest, AResizedContextDrawsEverySizeAsAContextMadeAtThatSize) {
     line.bezier = toWorld(view, testing::lineBezier(a, b));
     line.widthPx = 3.0f;
     scene.curves.push_back(line);
-    renderer_->draw(scene, view, size);
+    EXPECT_TRUE(renderer_->draw(scene, view, size).ok());
     context_->present();
     const Image image = readFramebuffer(size);
     expectContract(checkStroke(image, 3.0, toRgb(kInk), samplesOf(testing::lineBezier(a, b), 400),
@@ -750,7 +756,7 @@ TEST_F(GlTest, AResizedContextDrawsEverySizeAsAContextMadeAtThatSize) {
       ASSERT_TRUE(fresh.ok()) << fresh.error().message;
       auto renderer = Renderer::create();
       ASSERT_TRUE(renderer.ok()) << renderer.error().message;
-      (*renderer)->draw(scene, view, size);
+      EXPECT_TRUE((*renderer)->draw(scene, view, size).ok());
       (*fresh)->present();
       EXPECT_EQ(differingBytes(readFramebuffer(size), image), 0) << what << ": against a context made at that size";
     }
@@ -773,9 +779,54 @@ TEST_F(GlTest, AResizedContextDrawsEverySizeAsAContextMadeAtThatSize) {
     EXPECT_TRUE(std::equal(before.begin(), before.end(), osmesa->pixels()));
   }
   // And the context still draws at that size as before.
-  renderer_->draw(lastScene, lastView, last);
+  EXPECT_TRUE(renderer_->draw(lastScene, lastView, last).ok());
   context_->present();
   EXPECT_EQ(differingBytes(readFramebuffer(last), lastImage), 0);
+}
+
+// ---- Without GL: the memory check before an upload ----
+
+TEST(RendererUpload, GeometryBeyondTheAddressSpaceLeftIsRefused) {
+  PreparedFrame frame;
+  frame.framebuffer = {64, 64};
+  frame.geometry.strokes.vertices.resize(4'000'000);  // 112 MB.
+  frame.geometry.glyphs.resize(1000);
+  EXPECT_EQ(Renderer::uploadBytes(frame), 4'000'000u * sizeof(StrokeVertex) + 1000u * sizeof(GlyphInstance));
+
+  // An address-space limit 64 MB above what is mapped now: less than twice the upload plus the driver's part.
+  rlimit saved{};
+  ASSERT_EQ(::getrlimit(RLIMIT_AS, &saved), 0);
+  std::uint64_t pages = 0;
+  std::ifstream("/proc/self/statm") >> pages;
+  const rlim_t mapped = static_cast<rlim_t>(pages) * static_cast<rlim_t>(::sysconf(_SC_PAGESIZE));
+  rlimit tight = saved;
+  tight.rlim_cur = mapped + (64u << 20);
+  if (saved.rlim_cur != RLIM_INFINITY && saved.rlim_cur < tight.rlim_cur) tight.rlim_cur = saved.rlim_cur;
+  ASSERT_EQ(::setrlimit(RLIMIT_AS, &tight), 0);
+  const core::Status refused = Renderer::uploadFits(frame);
+  ASSERT_EQ(::setrlimit(RLIMIT_AS, &saved), 0);
+
+  ASSERT_FALSE(refused.ok());
+  EXPECT_EQ(
+      refused.error().message.rfind(
+          "picture too large: its geometry (4000000 vertices, 1000 glyphs) needs about 0.29 GB to draw, and 0.0", 0),
+      0u)
+      << refused.error().message;
+
+  // Without the limit, small frames are not looked at; this one fits where the system has the memory.
+  PreparedFrame small;
+  small.geometry.strokes.vertices.resize(1000);
+  EXPECT_TRUE(Renderer::uploadFits(small).ok());
+  std::uint64_t availableKb = 0;
+  std::ifstream meminfo("/proc/meminfo");
+  for (std::string key; meminfo >> key;) {
+    std::uint64_t kb = 0;
+    meminfo >> kb;
+    if (key == "MemAvailable:") availableKb = kb;
+  }
+  if (saved.rlim_cur == RLIM_INFINITY && availableKb > 1'000'000) {
+    EXPECT_TRUE(Renderer::uploadFits(frame).ok());
+  }
 }
 
 }  // namespace

@@ -1,0 +1,336 @@
+// The scene builder through a view (SceneOptions::view): what is off the canvas is left out and what is finer
+// than a pixel merged, so that a scene's size follows the pixels it covers; at normal densities the geometry
+// the renderer builds from it is the very geometry of the scene built without the view; SceneBuilder::bounds
+// is sceneBounds of the whole scene. CPU only: the geometry is render::buildSceneGeometry's.
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <glm/geometric.hpp>
+
+#include "app/scene_builder.hpp"
+#include "core/io/document_io.hpp"
+#include "render/flatten.hpp"
+
+namespace continuum {
+namespace {
+
+using core::Vec2;
+using render::ScreenRect;
+
+const std::string kLecture = std::string(CONTINUUM_EXAMPLES_DIR) + "/lecture-continuity.continuum.json";
+
+core::Document lecture() {
+  auto d = core::loadDocument(kLecture);
+  EXPECT_TRUE(d.ok()) << d.error().message;
+  return d.ok() ? *d : core::Document{};
+}
+
+/// A closed curve of `segments` cubic arcs approximating a circle (handles tangent, 4/3 tan(pi / 2n) of the
+/// radius long); with `wobble`, the radius of knot i is multiplied by 1 + wobble sin(period i), so that the
+/// curvature changes sign along it.
+core::Curve circle(int segments, Vec2 centre, double radius, std::int64_t firstId, double wobble = 0.0,
+                   double period = 0.0) {
+  core::Curve c;
+  c.id = firstId++;
+  c.closed = true;
+  const double h = 4.0 / 3.0 * std::tan(std::numbers::pi / (2.0 * segments));
+  for (int i = 0; i < segments; ++i) {
+    const double angle = 2.0 * std::numbers::pi * i / segments;
+    const double r = radius * (1.0 + wobble * std::sin(period * i));
+    const Vec2 radial{std::cos(angle), std::sin(angle)}, tangent{-radial.y, radial.x};
+    core::Knot k;
+    k.id = firstId++;
+    k.t = i;
+    k.p = centre + r * radial;
+    k.in = k.p - h * r * tangent;
+    k.out = k.p + h * r * tangent;
+    k.mode = core::KnotMode::C1;
+    c.knots.push_back(k);
+  }
+  c.tClose = segments;
+  return c;
+}
+
+core::Document documentOf(std::vector<core::Curve> curves) {
+  core::Document d;
+  d.curves = std::move(curves);
+  return d;
+}
+
+render::View viewOf(const core::Box<2>& world, ScreenRect canvas) {
+  return render::View::fitting(world, canvas);
+}
+
+core::Box<2> box(Vec2 lo, Vec2 hi) {
+  core::Box<2> b;
+  b.add(lo);
+  b.add(hi);
+  return b;
+}
+
+render::SceneGeometry geometryOf(const render::Scene& scene, const render::View& view, double ratio) {
+  render::SceneGeometry g;
+  const ScreenRect& c = view.canvas();
+  buildSceneGeometry(scene, view, static_cast<int>(std::lround((c.x + c.width) * ratio)),
+                     static_cast<int>(std::lround((c.y + c.height) * ratio)), ratio, g);
+  return g;
+}
+
+void expectSameGeometry(const render::SceneGeometry& a, const render::SceneGeometry& b, const std::string& what) {
+  ASSERT_EQ(a.strokes.vertices.size(), b.strokes.vertices.size()) << what;
+  for (std::size_t i = 0; i < a.strokes.vertices.size(); ++i) {
+    const render::StrokeVertex &u = a.strokes.vertices[i], &v = b.strokes.vertices[i];
+    ASSERT_TRUE(u.x == v.x && u.y == v.y && u.along == v.along && u.across == v.across && u.length == v.length &&
+                u.halfWidth == v.halfWidth && u.colour == v.colour)
+        << what << ": vertex " << i;
+  }
+  EXPECT_EQ(a.strokes.indices, b.strokes.indices) << what;
+  ASSERT_EQ(a.glyphs.size(), b.glyphs.size()) << what;
+  for (std::size_t i = 0; i < a.glyphs.size(); ++i) {
+    const render::GlyphInstance &u = a.glyphs[i], &v = b.glyphs[i];
+    EXPECT_TRUE(u.x == v.x && u.y == v.y && u.radius == v.radius && u.fill == v.fill && u.outline == v.outline &&
+                u.flags == v.flags)
+        << what << ": glyph " << i;
+  }
+}
+
+std::size_t teethOf(const render::Scene& s) {
+  std::size_t n = 0;
+  for (const auto& set : s.combTeeth) n += set.a.size();
+  return n;
+}
+std::size_t ticksOf(const render::Scene& s) {
+  std::size_t n = 0;
+  for (const auto& set : s.ticks) n += set.a.size();
+  return n;
+}
+std::size_t polylinePointsOf(const render::Scene& s) {
+  std::size_t n = 0;
+  for (const auto& l : s.polylines) n += l.points.size();
+  return n;
+}
+
+// ---- Normal densities: the same pictures ----
+
+TEST(SceneThroughAView, AtNormalDensityDrawsTheSameGeometryAsTheWholeScene) {
+  const core::Document doc = lecture();
+  ASSERT_EQ(doc.curves.size(), 2u);
+  app::SceneOptions editor;  // As comb_editor.png and the editor's canvas.
+  editor.editorStyle = true;
+  editor.comb = true;
+  app::SceneOptions layers;  // As knots_polygon.png, with a selection and a comb.
+  layers.knots = layers.polygon = layers.comb = true;
+  layers.selected = {3, 5};
+  layers.hovered = 4;
+  const core::Box<2> stored = box({doc.view.x0, doc.view.y0}, {doc.view.x1, doc.view.y1});
+  struct Case {
+    const char* name;
+    render::View view;
+    double ratio;
+  };
+  const ScreenRect small{0, 0, 480, 360};
+  const std::vector<Case> cases = {
+      {"the document's view", viewOf(stored, small), 1.0},
+      {"zoomed in on the open curve (most of the rest off the canvas)", viewOf(box({-1.0, 0.2}, {-0.2, 0.9}), small),
+       1.0},
+      {"a canvas inside a larger window, pixel ratio 2", viewOf(stored, {140, 60, 500, 400}), 2.0},
+      {"far away (nothing on the canvas)", viewOf(box({40, 40}, {41, 41}), small), 1.0},
+      // Teeth less than a pixel apart (a quarter of a pixel in the tiny one), but never more than
+      // kTeethPerPixel of them in one place.
+      {"a thumbnail", viewOf(stored, {0, 0, 96, 72}), 1.0},
+      {"tiny", viewOf(stored, {0, 0, 24, 18}), 1.0},
+  };
+  for (const app::SceneOptions& options : {editor, layers}) {
+    const render::Scene whole = app::buildScene(doc, options);
+    for (const Case& c : cases) {
+      app::SceneOptions through = options;
+      through.view = app::SceneView{c.view, c.ratio};
+      const render::Scene scene = app::buildScene(doc, through);
+      expectSameGeometry(geometryOf(scene, c.view, c.ratio), geometryOf(whole, c.view, c.ratio), c.name);
+      EXPECT_LE(teethOf(scene), teethOf(whole)) << c.name;
+      EXPECT_LE(scene.glyphs.size(), whole.glyphs.size()) << c.name;
+    }
+  }
+}
+
+TEST(SceneThroughAView, LeavesOutWhatIsOffTheCanvas) {
+  // Two circles far apart; the view shows the first.
+  const core::Document doc = documentOf({circle(12, {0, 0}, 1.0, 1), circle(12, {100, 0}, 1.0, 100)});
+  app::SceneOptions o;
+  o.knots = o.polygon = o.comb = true;
+  const render::View view = viewOf(box({-1.5, -1.5}, {1.5, 1.5}), {0, 0, 300, 300});
+  o.view = app::SceneView{view, 1.0};
+  const render::Scene scene = app::buildScene(doc, o);
+  const render::Scene whole = app::buildScene(doc, {.knots = true, .polygon = true, .comb = true});
+  ASSERT_EQ(whole.curves.size(), 2u);
+  ASSERT_EQ(scene.curves.size(), 1u);
+  EXPECT_EQ(scene.curves[0].bezier.front(), doc.curves[0].knots[0].p);
+  const auto near = [](Vec2 p) { return std::abs(p.x) < 10.0 && std::abs(p.y) < 10.0; };
+  for (const auto& g : scene.glyphs) EXPECT_TRUE(near(g.position)) << g.position.x;
+  for (const auto& l : scene.polylines)
+    for (const auto& p : l.points) EXPECT_TRUE(near(p)) << p.x;
+  for (const auto* sets : {&scene.combTeeth, &scene.ticks})
+    for (const auto& s : *sets)
+      for (const auto& p : s.b) EXPECT_TRUE(near(p)) << p.x;
+  // Everything of the first circle is there: 12 knots, 24 handle dots, 12 handle lines, and 12 x 17 teeth
+  // but for the second of the two at each of the 11 joints passed in order (the same tooth twice, drawn once,
+  // as the renderer would).
+  EXPECT_EQ(scene.glyphs.size(), 36u);
+  EXPECT_EQ(teethOf(scene), 12u * 17u - 11u);
+  EXPECT_EQ(teethOf(whole), 2u * 12u * 17u);
+  EXPECT_EQ(ticksOf(scene), 12u);
+}
+
+// ---- Finer than a pixel: merged ----
+
+struct DenseCircle {
+  static constexpr int kSegments = 100000;
+  static constexpr double kCanvas = 200.0;  // Pixels, square.
+  core::Document doc;
+  render::View view;
+  double radiusPx = 0.0;
+  double lengthPx = 0.0;  // Of the circle on screen.
+};
+
+DenseCircle denseCircle(double wobble = 0.0, double period = 0.0) {
+  DenseCircle c;
+  c.doc = documentOf({circle(DenseCircle::kSegments, {0, 0}, 1.0, 1, wobble, period)});
+  c.view = viewOf(box({-1.1, -1.1}, {1.1, 1.1}), {0, 0, DenseCircle::kCanvas, DenseCircle::kCanvas});
+  c.radiusPx = c.view.scale();
+  c.lengthPx = 2.0 * std::numbers::pi * c.radiusPx;
+  return c;
+}
+
+TEST(SceneThroughAView, ADenseCombCostsPixelsNotSegments) {
+  const DenseCircle c = denseCircle();
+  app::SceneOptions o;
+  o.knots = o.polygon = o.comb = true;
+  const render::Scene whole = app::buildScene(c.doc, o);
+  o.view = app::SceneView{c.view, 1.0};
+  const render::Scene scene = app::buildScene(c.doc, o);
+  ASSERT_EQ(teethOf(whole), 17u * DenseCircle::kSegments);
+
+  // About one tooth, tick, envelope point and glyph of each kind per pixel of the circle (~690 px), not
+  // 1.7 million teeth and 100,000 knots.
+  const double L = c.lengthPx;
+  SCOPED_TRACE("circle of " + std::to_string(L) + " px");
+  EXPECT_GE(static_cast<double>(teethOf(scene)), 0.5 * L);
+  EXPECT_LE(static_cast<double>(teethOf(scene)), 2.0 * (L + 1.0));
+  EXPECT_LE(static_cast<double>(ticksOf(scene)), L + 1.0);
+  EXPECT_LE(static_cast<double>(polylinePointsOf(scene)), 3.0 * (L + 1.0) + 3.0 * L);  // Envelope, handle lines.
+  std::size_t knots = 0, dots = 0;
+  for (const auto& g : scene.glyphs) (g.shape == render::GlyphShape::HandleDot ? dots : knots)++;
+  // A curve of length L passes through at most about 2 L pixels (each pixel step moves one column or row).
+  EXPECT_GE(static_cast<double>(knots), 0.5 * L);
+  EXPECT_LE(static_cast<double>(knots), 2.0 * L + 4.0);
+  EXPECT_LE(static_cast<double>(dots), 2.0 * L + 4.0);
+
+  // The teeth kept are teeth of the comb: on the circle, pointing out, as long as the auto scale makes them
+  // (15 % of the control extent, curvature 1 / radius).
+  const double scale = 0.15 * std::sqrt(8.0) / 1.0;  // Extent: the diagonal of [-1, 1]^2 (within 1e-9).
+  for (const auto& set : scene.combTeeth) {
+    for (std::size_t i = 0; i < set.a.size(); ++i) {
+      EXPECT_NEAR(glm::length(set.a[i]), 1.0, 1e-6);
+      EXPECT_NEAR(glm::length(set.b[i]), 1.0 + scale, 1e-4);
+    }
+  }
+  // Drawn, the two scenes cover the same region.
+  const auto extent = [&](const render::Scene& s) {
+    const render::SceneGeometry g = geometryOf(s, c.view, 1.0);
+    core::Box<2> b;
+    for (const auto& v : g.strokes.vertices) b.add(Vec2{v.x, v.y});
+    return b;
+  };
+  const core::Box<2> merged = extent(scene), all = extent(whole);
+  EXPECT_NEAR(merged.lo.x, all.lo.x, 1.0);
+  EXPECT_NEAR(merged.lo.y, all.lo.y, 1.0);
+  EXPECT_NEAR(merged.hi.x, all.hi.x, 1.0);
+  EXPECT_NEAR(merged.hi.y, all.hi.y, 1.0);
+}
+
+TEST(SceneThroughAView, MergedTeethKeepTheLongestOnBothSides) {
+  // The radius wobbles every 40 segments: the curvature changes sign many times within a pixel.
+  const DenseCircle c = denseCircle(2e-5, 2.0 * std::numbers::pi / 40.0);
+  app::SceneOptions o;
+  o.comb = true;
+  const render::Scene whole = app::buildScene(c.doc, o);
+  o.view = app::SceneView{c.view, 1.0};
+  const render::Scene scene = app::buildScene(c.doc, o);
+  EXPECT_LE(static_cast<double>(teethOf(scene)), 2.0 * (c.lengthPx + 1.0));
+  // Teeth point outward where the curve bends towards the centre and inward where it bends away.
+  const auto longest = [](const render::Scene& s, int side) {
+    double best = 0.0;
+    for (const auto& set : s.combTeeth)
+      for (std::size_t i = 0; i < set.a.size(); ++i) {
+        const Vec2 d = set.b[i] - set.a[i];
+        if ((glm::dot(d, set.a[i]) > 0.0) == (side > 0)) best = std::max(best, glm::length(d));
+      }
+    return best;
+  };
+  for (int side : {-1, 1}) {
+    const double all = longest(whole, side), kept = longest(scene, side);
+    EXPECT_GT(all, 0.0);
+    EXPECT_GE(kept, 0.99 * all) << "side " << side;
+  }
+}
+
+TEST(SceneThroughAView, OneKnotGlyphPerPixelButSelectedAndHoveredOnesStay) {
+  // 1000 knots on a circle 0.2 px across, ids 2 ... 1001.
+  const core::Document doc = documentOf({circle(1000, {0, 0}, 0.001, 1)});
+  app::SceneOptions o;
+  o.knots = true;
+  o.selected = {500};
+  o.hovered = 700;
+  const render::View view = viewOf(box({-1, -1}, {1, 1}), {0, 0, 200, 200});
+  o.view = app::SceneView{view, 1.0};
+  const render::Scene scene = app::buildScene(doc, o);
+  std::size_t selected = 0, hovered = 0;
+  for (const auto& g : scene.glyphs) {
+    selected += g.selected;
+    hovered += g.hovered;
+  }
+  EXPECT_EQ(selected, 1u);
+  EXPECT_EQ(hovered, 1u);
+  // The circle lies in at most 4 pixels: at most one ordinary glyph in each, and the two marked ones.
+  EXPECT_LE(scene.glyphs.size(), 6u);
+  EXPECT_GE(scene.glyphs.size(), 2u);
+}
+
+// ---- Bounds ----
+
+TEST(SceneBuilderBounds, AreTheBoundsOfTheWholeScene) {
+  core::Document wide = documentOf({circle(300, {0, 0}, 1.0, 1, 0.01, 0.7), circle(5, {3, 1}, 0.5, 1000)});
+  wide.curves[1].comb.on = true;
+  wide.curves[1].comb.scale = 0.3;  // Teeth reaching well beyond the curve.
+  wide.curves[1].closed = false;
+  struct Case {
+    const char* name;
+    core::Document doc;
+    app::SceneOptions options;
+  };
+  app::SceneOptions editor;
+  editor.editorStyle = true;
+  app::SceneOptions layers;
+  layers.comb = layers.polygon = layers.knots = true;
+  app::SceneOptions curves;
+  const std::vector<Case> cases = {{"lecture, editor style", lecture(), editor},
+                                   {"lecture, comb, polygon and knots", lecture(), layers},
+                                   {"lecture, curves", lecture(), curves},
+                                   {"circles, editor style", wide, editor},
+                                   {"circles, comb, polygon and knots", wide, layers},
+                                   {"circles, curves", wide, curves}};
+  for (const Case& c : cases) {
+    const app::SceneBuilder builder(c.doc, c.options);
+    const core::Box<2> fast = builder.bounds(), slow = app::sceneBounds(builder.build(std::nullopt));
+    EXPECT_EQ(fast.lo, slow.lo) << c.name;
+    EXPECT_EQ(fast.hi, slow.hi) << c.name;
+  }
+}
+
+}  // namespace
+}  // namespace continuum
