@@ -208,6 +208,9 @@ void Editor::buildFrame() {
   sceneOptions.glyphScale = metrics_.scale;
   sceneOptions.selected = controller_.selection();
   sceneOptions.hovered = controller_.hoveredKnot();
+  // Built for the view it is drawn through: off-canvas and sub-pixel detail cost no memory.
+  const float ratio = io.DisplayFramebufferScale.x;
+  sceneOptions.view = SceneView{view_, ratio > 0.0f ? ratio : 1.0};
   scene_ = buildScene(controller_.document(), sceneOptions);
   drawEditingOverlay();
   drawModeMenu();
