@@ -147,7 +147,9 @@ int benchEdit(const std::vector<std::string>& args, std::istream& in, std::ostre
     const auto t0 = cli::Clock::now();
     (void)resolveFully(c);
     const auto t1 = cli::Clock::now();
-    const render::Scene built = buildScene(naiveDoc, options);
+    SceneOptions viewed = options;
+    viewed.view = SceneView{view, 1.0};
+    const render::Scene built = buildScene(naiveDoc, viewed);
     const auto t2 = cli::Clock::now();
     naiveSolve.push_back(cli::seconds(t1 - t0));
     naiveScene.push_back(cli::seconds(t2 - t1));
