@@ -10,6 +10,8 @@ endfunction()
 continuum_fuzz_target(fuzz_document fuzz_document.cpp)
 continuum_fuzz_target(fuzz_spline fuzz_spline.cpp)
 continuum_fuzz_target(fuzz_fit fuzz_fit.cpp)
+continuum_fuzz_target(fuzz_events fuzz_events.cpp)
+continuum_fuzz_target(fuzz_edit fuzz_edit.cpp)
 # The option readers without the rest of app/cli: args.cpp and options.cpp include only the standard
 # library, core/ and render/context.hpp (a header without GL).
 continuum_fuzz_target(fuzz_options fuzz_options.cpp ${PROJECT_SOURCE_DIR}/app/cli/args.cpp

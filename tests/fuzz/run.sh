@@ -2,7 +2,7 @@
 # Runs libFuzzer targets for a bounded time under ASan + UBSan, from a copy of the seed corpus (the corpus in
 # the repository is never written). Usage:
 #   tests/fuzz/run.sh TARGET|all SECONDS [libFuzzer options...]
-# TARGET is document, spline, fit or options; `all` runs each in turn for SECONDS. Builds build-fuzz/ with
+# TARGET is document, spline, fit, options, events or edit; `all` runs each in turn for SECONDS. Builds build-fuzz/ with
 # clang-14 first (only core and the fuzz targets). The grown corpus and any crash-* input stay in
 # $FUZZ_WORK (default: a new temporary folder, printed). Exits 1 when a target crashed, 2 on usage errors.
 set -euo pipefail
@@ -18,10 +18,10 @@ target=$1
 seconds=$2
 shift 2
 case "$target" in
-  all) targets=(document spline fit options) ;;
-  document | spline | fit | options) targets=("$target") ;;
+  all) targets=(document spline fit options events edit) ;;
+  document | spline | fit | options | events | edit) targets=("$target") ;;
   *)
-    echo "run.sh: unknown target '$target' (document, spline, fit, options or all)" >&2
+    echo "run.sh: unknown target '$target' (document, spline, fit, options, events, edit or all)" >&2
     exit 2
     ;;
 esac
