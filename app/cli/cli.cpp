@@ -19,7 +19,9 @@ std::string topLevelUsage() {
          "       continuum fit [FILE|-] [--param P] [--end E | --end E0,E1] [--closed | --open]\n"
          "       continuum render INPUT -o OUT.png [INPUT2 -o OUT2.png ...] [--size WxH] [--view ...] [layers]\n"
          "       continuum render --jobs LIST [options]\n"
+         "       continuum replay DOC EVENTS -o OUT.continuum.json [--shots DIR]\n"
          "       continuum bench fit|drag FILE [--param P] [--end E] [--closed]\n"
+         "       continuum bench edit FILE [--size WxH] [--view x0,y0,x1,y1] [--comb]\n"
          "       continuum VERB --help\n"
          "\n"
          "Without a verb, opens the editor on DOC (a .continuum.json document, or a spline or fit input,\n"
@@ -27,7 +29,8 @@ std::string topLevelUsage() {
          "  check   classify every joint of a spline by its parametric (C) and geometric (G) continuity\n"
          "  fit     the C2 cubic spline through given points (parameterization, end conditions, closed)\n"
          "  render  draw inputs offscreen into PNGs (curves, knots, control polygon, combs, grid), many per process\n"
-         "  bench   timings of fit and of an incremental drag against a full re-solve\n";
+         "  replay  run a scripted gesture through the editor offscreen; write the document (and screenshots)\n"
+         "  bench   timings of fit, of an incremental drag against a full re-solve, and of a drag in the editor\n";
 }
 
 int runVerb(const std::vector<std::string>& args, std::istream& in, std::ostream& out, std::ostream& err) {
