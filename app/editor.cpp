@@ -293,7 +293,12 @@ void Editor::handleKeys() {
     const KeyMods& m = press.mods;
     // Quitting works even while a text field has focus.
     if (press.key == keys_.q && m.ctrl && !m.alt && !press.repeat) quit_ = true;
-    if (io.WantCaptureKeyboard || press.repeat) continue;
+    if (io.WantCaptureKeyboard) continue;
+    // Held keys repeat only where repeating makes sense: the arrows nudge again, Tab steps on.
+    const std::string_view keyName = keys_.name(press.key);
+    if (press.repeat && keyName != "Left" && keyName != "Right" && keyName != "Up" && keyName != "Down" &&
+        keyName != "Tab")
+      continue;
     const bool noCommand = !m.ctrl && !m.alt && !m.super;
     if (press.key == keys_.f5 && noCommand) {
       setPresentation(!presentation_);
@@ -305,9 +310,8 @@ void Editor::handleKeys() {
       digitShortcut = true;
     } else if (press.key == keys_.escape && noCommand && showHelp_) {
       showHelp_ = false;
-    } else if (const std::string_view name = keys_.name(press.key); !name.empty()) {
-      // Space is the pan modifier, never a tool key.
-      if (press.key != keys_.space) controller_.keyPressed(view_, name, m);
+    } else if (!keyName.empty() && press.key != keys_.space) {  // Space is the pan modifier, never a tool key.
+      controller_.keyPressed(view_, keyName, m);
     }
   }
   if (io.WantCaptureKeyboard || io.WantTextInput) return;
