@@ -15,6 +15,7 @@
 #include "core/io/document_io.hpp"
 #include "core/io/file.hpp"
 #include "core/spline.hpp"
+#include "core/tolerances.hpp"
 
 namespace continuum::app {
 
@@ -194,6 +195,7 @@ void Editor::buildFrame() {
 
   handleCanvasInput();
   handleKeys();
+  keepViewStorable();
   // The layout may have changed by a key (F5); draw with the current one.
   layout_ = computeLayout(io.DisplaySize.x, io.DisplaySize.y, presentation_, metrics_);
   if (!pendingFitAll_) view_.setCanvas(layout_.canvas);
@@ -275,6 +277,19 @@ void Editor::handleCanvasInput() {
     ImGui::SetMouseCursor(ImGuiMouseCursor_Hand);
   }
   cursorWorld_ = overCanvas ? std::optional<core::Vec2>(view_.toWorld(mouse)) : std::nullopt;
+}
+
+void Editor::keepViewStorable() {
+  // A document stores its view with every coordinate within ±kMaxInputMagnitude: zooming out and panning stop
+  // where the canvas would show more, so that Save always works.
+  const render::ScreenRect& c = view_.canvas();
+  if (!(c.width > 0.0 && c.height > 0.0)) return;
+  constexpr double kLimit = core::kMaxInputMagnitude;
+  const double scale = std::max(view_.scale(), std::max(c.width, c.height) / (2.0 * kLimit));
+  const double halfW = 0.5 * c.width / scale, halfH = 0.5 * c.height / scale;
+  const core::Vec2 centre{std::clamp(view_.centre().x, -kLimit + halfW, kLimit - halfW),
+                          std::clamp(view_.centre().y, -kLimit + halfH, kLimit - halfH)};
+  if (scale != view_.scale() || centre != view_.centre()) view_ = render::View(c, centre, scale);
 }
 
 core::Vec2 Editor::zoomAnchor() const {

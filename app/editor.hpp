@@ -94,6 +94,7 @@ class Editor {
   void drawModeMenu();
   void takeControllerStatus();
   void handleKeys();
+  void keepViewStorable();
   core::Vec2 zoomAnchor() const;
   void drawCanvasOverlay();
   void drawPresentationMessage(ImDrawList& list) const;

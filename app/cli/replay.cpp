@@ -1,5 +1,6 @@
 #include "app/cli/replay.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 
@@ -22,6 +23,9 @@ constexpr const char* kReplayUsage =
     "  --shots DIR   where {\"shot\": NAME} events write the window as an RGB PNG (created if missing)\n"
     "The editor's status messages go to stderr, one per line. Exit codes: 0 success, 2 usage or input\n"
     "error (nothing written), 1 environment failure.\n";
+
+/// The shortest frame time a `wait` gives (seconds).
+constexpr float kShortestWait = 1e-9f;
 
 /// Checks what the script asks for against the window before anything runs: positions inside it, keys the
 /// editor knows, and --shots given when there are shots.
@@ -131,7 +135,8 @@ int replay(const std::vector<std::string>& args, std::istream& in, std::ostream&
           io.AddInputCharactersUTF8(e.text.c_str());
           break;
         case Kind::Wait:
-          io.DeltaTime = static_cast<float>(e.seconds);
+          // ImGui needs a positive frame time: a wait too short for a float is a nanosecond.
+          io.DeltaTime = std::max(static_cast<float>(e.seconds), kShortestWait);
           break;
         case Kind::Shot:
           break;

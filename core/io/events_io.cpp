@@ -1,5 +1,7 @@
 #include "core/io/events_io.hpp"
 
+#include <algorithm>
+
 #include <nlohmann/json.hpp>
 
 #include "core/excerpt.hpp"
@@ -35,6 +37,7 @@ void readMods(const json& event, ScriptEvent& e, const std::string& where) {
                  : m == "super" ? &e.super
                                 : nullptr;
     if (flag == nullptr) fail(where + ": unknown modifier '" + excerpt(m) + "' in mods (shift, ctrl, alt, super)");
+    if (*flag) fail(where + ": modifier " + m + " given twice in mods");
     *flag = true;
     if (plus == std::string::npos) break;
     from = plus + 1;
@@ -81,7 +84,9 @@ ScriptEvent readEvent(const json& event, std::size_t index) {
     e.kind = k == "key" ? ScriptEvent::Kind::Key : k == "text" ? ScriptEvent::Kind::Text : ScriptEvent::Kind::Shot;
     e.text = readString(value, where + ": " + k);
     if (e.text.empty()) fail(where + ": " + k + " is empty");
-    if (k == "shot" && (e.text.find('/') != std::string::npos || e.text == "." || e.text == ".."))
+    const bool control =
+        std::any_of(e.text.begin(), e.text.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20; });
+    if (k == "shot" && (control || e.text.find('/') != std::string::npos || e.text == "." || e.text == ".."))
       fail(where + ": shot '" + excerpt(e.text) + "' is not a plain file name");
   } else {
     e.kind = ScriptEvent::Kind::Wait;

@@ -184,6 +184,8 @@ TEST_F(ReplayTest, ErrorsNameTheEventAndWriteNothing) {
       {R"({"move": [1, 1], "mods": "hyper"})", "event 0: unknown modifier"},
       {R"({"shot": "x.png"})", "event 0: a shot needs --shots DIR"},
       {R"({"wait": -1})", "event 0: wait"},
+      {R"({"shot": "a\u0000b.png"})", "event 0: shot"},
+      {R"({"move": [1, 1], "mods": "shift+shift"})", "event 0: modifier shift given twice"},
   };
   for (const Case& c : cases) {
     std::filesystem::remove(path("out.json"));
@@ -250,6 +252,22 @@ TEST_F(ReplayTest, ABoxSelectionMovesManyKnotsTogether) {
   EXPECT_NEAR(knotOf(doc, 11)["p"][1].get<double>(), 0.5 + dy, 1e-12);
   EXPECT_EQ(knotOf(doc, 12)["p"][0].get<double>(), 2.0);
   EXPECT_NE(r.err.find("Move 2 knots"), std::string::npos) << r.err;
+}
+
+TEST_F(ReplayTest, ZoomingOutAsFarAsItGoesStillSavesAndATinyWaitRuns) {
+  // 200 wheel notches out, a jump of 1e15 notches, and a wait too short for a float: the view stays within
+  // what a document stores (±1e15), so the document is written, and nothing aborts.
+  std::string events;
+  for (int i = 0; i < 200; ++i) events += R"({"wheel": [400, 300], "dy": -1}, )";
+  events += R"({"wheel": [400, 300], "dy": -1e15}, {"wait": 1e-50})";
+  const ProcessResult r = replay(script(events));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const json doc = written();
+  for (const char* k : {"x0", "y0", "x1", "y1"}) EXPECT_LE(std::abs(doc["view"][k].get<double>()), 1e15) << k;
+  // A script view at the limit, widened for the window's aspect ratio, is kept within it too.
+  const ProcessResult wide = replay(R"({"format": "continuum-events", "version": 1, "size": [800, 600],
+      "view": [-1e15, -1e15, 1e15, 1e15], "events": [{"move": [10, 10]}]})");
+  ASSERT_EQ(wide.exitCode, 0) << wide.err;
 }
 
 }  // namespace
