@@ -64,19 +64,22 @@ render::SegmentSet segmentSet(float widthPx, render::Rgba colour) {
   return set;
 }
 
-render::CurveStroke curveStroke(const core::Curve& curve, const SceneOptions& o) {
+/// The curve's stroke: its Bezier points b_0 ... b_3n (without `points`, only the style).
+render::CurveStroke curveStroke(const core::Curve& curve, const SceneOptions& o, bool points = true) {
   render::CurveStroke stroke;
   stroke.closed = curve.closed;
   const std::size_t n = segmentCount(curve);
-  stroke.bezier.reserve(3 * n + 1);
-  for (std::size_t j = 0; j < n; ++j) {
-    const core::Knot& a = curve.knots[j];
-    const core::Knot& b = curve.knots[(j + 1) % curve.knots.size()];
-    stroke.bezier.push_back(a.p);
-    stroke.bezier.push_back(a.out);
-    stroke.bezier.push_back(b.in);
+  if (points) {
+    stroke.bezier.reserve(3 * n + 1);
+    for (std::size_t j = 0; j < n; ++j) {
+      const core::Knot& a = curve.knots[j];
+      const core::Knot& b = curve.knots[(j + 1) % curve.knots.size()];
+      stroke.bezier.push_back(a.p);
+      stroke.bezier.push_back(a.out);
+      stroke.bezier.push_back(b.in);
+    }
+    stroke.bezier.push_back(curve.knots[n % curve.knots.size()].p);
   }
-  stroke.bezier.push_back(curve.knots[n % curve.knots.size()].p);
   if (o.editorStyle) {
     stroke.widthPx = static_cast<float>(curve.style.width);
     stroke.colour = render::parseHexColour(curve.style.color.c_str());
@@ -517,6 +520,100 @@ class CombEmitter {
   bool envelopeExact_ = true;
 };
 
+/// Emits one curve through a view: its segments as they are, but for runs of segments smaller than a pixel
+/// (kMergePx both ways), which are flattened here with half the renderer's tolerance and kept as the
+/// straight pieces between the points that come out; the renderer, flattening those again, spends the other
+/// half merging them (render/flatten.hpp), so the stroke stays within kFlattenTolerancePx of the curve. Where
+/// such a run leaves the canvas the stroke ends, and the next part on the canvas starts another.
+class CurveEmitter {
+ public:
+  CurveEmitter(const core::Curve& curve, const render::CurveStroke& style, const render::PixelMap& map,
+               const render::ScreenRect& clip, double pixelRatio)
+      : curve_(curve),
+        style_(style),
+        map_(map),
+        options_{0.5 * render::kFlattenTolerancePx, clip,
+                 render::strokeReach(style.widthPx * pixelRatio) + render::kFlattenTolerancePx} {
+    current_.closed = false;  // Until the end shows that nothing was cut.
+  }
+
+  /// The strokes, in order along the curve; one (closed if the curve is) where nothing was cut.
+  std::vector<render::CurveStroke> emit() {
+    const std::size_t n = segmentCount(curve_), count = curve_.knots.size();
+    for (std::size_t s = 0; s < n; ++s) {
+      const core::Knot& a = curve_.knots[s];
+      const core::Knot& b = curve_.knots[(s + 1) % count];
+      core::Box<2> box;
+      for (const Vec2& q : {a.p, a.out, b.in, b.p}) box.add(map_.toPixels(q));
+      if (box.hi.x - box.lo.x < kMergePx && box.hi.y - box.lo.y < kMergePx) {
+        if (chunk_.empty()) chunk_.push_back(a.p);
+        chunk_.insert(chunk_.end(), {a.out, b.in, b.p});
+        if (chunk_.size() >= 3 * kChunkSegments + 1) flushChunk();
+        continue;
+      }
+      flushChunk();
+      if (current_.bezier.empty()) current_.bezier.push_back(a.p);
+      current_.bezier.insert(current_.bezier.end(), {a.out, b.in, b.p});
+    }
+    flushChunk();
+    current_.closed = curve_.closed && !cut_;
+    endStroke();
+    return std::move(strokes_);
+  }
+
+ private:
+  static constexpr std::size_t kChunkSegments = 4096;  // Tiny segments flattened at a time.
+
+  void flushChunk() {
+    if (chunk_.empty()) return;
+    flat_.clear();
+    render::flattenCubics(chunk_, false, map_, options_, flat_);
+    const Vec2 startPx = map_.toPixels(chunk_.front()), endPx = map_.toPixels(chunk_.back());
+    bool endKept = false;
+    for (std::size_t r = 0; r < flat_.runs.size(); ++r) {
+      const render::FlatPath::Run& run = flat_.runs[r];
+      const Vec2* points = flat_.points.data() + run.first;
+      const bool last = r + 1 == flat_.runs.size();
+      if (r == 0 && points[0] == startPx) {  // Goes on from where the curve is.
+        if (current_.bezier.empty()) current_.bezier.push_back(chunk_.front());
+      } else {  // Comes back onto the canvas.
+        cut();
+        current_.bezier.push_back(map_.toWorld(points[0]));
+      }
+      if (run.count == 1) lineTo(current_.bezier.back());  // A dot.
+      for (std::uint32_t k = 1; k < run.count; ++k) {
+        const bool end = last && k + 1 == run.count && points[k] == endPx;
+        lineTo(end ? chunk_.back() : map_.toWorld(points[k]));
+        endKept = end;
+      }
+    }
+    if (!endKept) cut();  // Leaves the canvas: what follows starts a stroke of its own.
+    chunk_.clear();
+  }
+  void lineTo(Vec2 w) {
+    const Vec2 from = current_.bezier.back();
+    current_.bezier.insert(current_.bezier.end(), {from + (w - from) / 3.0, from + 2.0 * (w - from) / 3.0, w});
+  }
+  void cut() {
+    cut_ = true;
+    endStroke();
+  }
+  void endStroke() {
+    if (current_.bezier.size() >= 4) strokes_.push_back(current_);
+    current_.bezier.clear();
+  }
+
+  const core::Curve& curve_;
+  const render::CurveStroke& style_;
+  const render::PixelMap& map_;
+  render::FlattenOptions options_;
+  render::CurveStroke current_ = style_;
+  std::vector<render::CurveStroke> strokes_;
+  std::vector<Vec2> chunk_;
+  render::FlatPath flat_;
+  bool cut_ = false;
+};
+
 render::Scene SceneBuilder::build(const std::optional<SceneView>& view) const {
   const SceneOptions& o = options_;
   render::Scene scene;
@@ -616,14 +713,18 @@ render::Scene SceneBuilder::build(const std::optional<SceneView>& view) const {
       }
     }
 
-    render::CurveStroke stroke = curveStroke(curve, o);
-    if (map) {  // A curve entirely off the canvas is left out (render::flattenCubics would drop every piece).
-      core::Box<2> box;
-      for (const Vec2& q : stroke.bezier) box.add(map->toPixels(q));
-      if (!misses(box, grow(clip, render::strokeReach(stroke.widthPx * ratio) + render::kFlattenTolerancePx)))
-        scene.curves.push_back(std::move(stroke));
+    if (map) {
+      render::CurveStroke style = curveStroke(curve, o, false);
+      // A stroke entirely off the canvas is left out (render::flattenCubics would drop every piece).
+      const render::ScreenRect reach =
+          grow(clip, render::strokeReach(style.widthPx * ratio) + render::kFlattenTolerancePx);
+      for (render::CurveStroke& stroke : CurveEmitter(curve, style, *map, clip, ratio).emit()) {
+        core::Box<2> box;
+        for (const Vec2& q : stroke.bezier) box.add(map->toPixels(q));
+        if (!misses(box, reach)) scene.curves.push_back(std::move(stroke));
+      }
     } else {
-      scene.curves.push_back(std::move(stroke));
+      scene.curves.push_back(curveStroke(curve, o));
     }
 
     if (knots) {

@@ -55,6 +55,9 @@ struct SceneOptions {
   /// The view the scene is going to be drawn through, if known. Then the scene costs memory in proportion to
   /// the pixels it covers, not to the segments behind it: what lies off the canvas (beyond the reach of its
   /// strokes and glyphs) is left out, and what is finer than a pixel is merged:
+  ///  - runs of curve segments smaller than kMergePx are flattened with half the renderer's tolerance and
+  ///    stored as the straight pieces that come out (the renderer spends the other half), a stroke ending
+  ///    where such a run leaves the canvas;
   ///  - comb teeth and joint ticks are left out where the renderer would skip them (render::SegmentThinner);
   ///    where more than kTeethPerPixel teeth start within kMergePx of one another, or whole segments are
   ///    that small, only the teeth of the greatest and of the least curvature among them are kept (the

@@ -54,6 +54,11 @@ class PixelMap {
   core::Vec2 toPixels(core::Vec2 world) const {
     return {pixelCentre_.x + (world.x - worldCentre_.x) * scale_, pixelCentre_.y - (world.y - worldCentre_.y) * scale_};
   }
+  /// Framebuffer pixels -> world point (toPixels undone up to rounding).
+  core::Vec2 toWorld(core::Vec2 pixels) const {
+    return {worldCentre_.x + (pixels.x - pixelCentre_.x) / scale_,
+            worldCentre_.y - (pixels.y - pixelCentre_.y) / scale_};
+  }
   /// Framebuffer pixels per world unit.
   double pixelsPerUnit() const { return scale_; }
   double pixelRatio() const { return ratio_; }

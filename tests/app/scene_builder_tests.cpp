@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -251,6 +252,58 @@ TEST(SceneThroughAView, ADenseCombCostsPixelsNotSegments) {
   EXPECT_NEAR(merged.lo.y, all.lo.y, 1.0);
   EXPECT_NEAR(merged.hi.x, all.hi.x, 1.0);
   EXPECT_NEAR(merged.hi.y, all.hi.y, 1.0);
+}
+
+TEST(SceneThroughAView, ACurveOfSubPixelSegmentsKeepsOnlyThePointsThePixelsNeed) {
+  const DenseCircle c = denseCircle();
+  // Flattened as the renderer flattens it, every point lies within kFlattenTolerancePx of the circle and so
+  // does every chord (checked at its middle, the farthest point of a chord from a circle).
+  const auto expectWithinTolerance = [](const render::CurveStroke& stroke, const render::View& view) {
+    const render::PixelMap map(view, 1.0);
+    const Vec2 centre = map.toPixels({0.0, 0.0});
+    const double radius = map.pixelsPerUnit();
+    render::FlatPath path;
+    const render::FlattenOptions options{render::kFlattenTolerancePx, map.canvas(),
+                                         render::strokeReach(stroke.widthPx) + render::kFlattenTolerancePx};
+    flattenCubics(stroke.bezier, stroke.closed, map, options, path);
+    std::size_t points = 0;
+    for (const auto& run : path.runs) {
+      for (std::uint32_t k = 0; k < run.count; ++k) {
+        const Vec2 p = path.points[run.first + k];
+        EXPECT_NEAR(glm::length(p - centre), radius, render::kFlattenTolerancePx + 1e-6);
+        if (k + 1 < run.count || run.closed) {
+          const Vec2 q = path.points[run.first + (k + 1) % run.count];
+          EXPECT_GE(glm::length(0.5 * (p + q) - centre), radius - render::kFlattenTolerancePx - 1e-6);
+        }
+        ++points;
+      }
+    }
+    return points;
+  };
+  app::SceneOptions o;
+  o.view = app::SceneView{c.view, 1.0};
+  const render::Scene scene = app::buildScene(c.doc, o);
+  ASSERT_EQ(scene.curves.size(), 1u);
+  EXPECT_TRUE(scene.curves[0].closed) << "nothing was cut: one closed stroke";
+  // 100,000 segments as straight pieces no longer than a fraction of the circle's ~690 pixels.
+  EXPECT_LT(scene.curves[0].bezier.size(), 3u * 2000u);
+  EXPECT_GT(expectWithinTolerance(scene.curves[0], c.view), 100u);
+  EXPECT_EQ(scene.curves[0].bezier.front(), c.doc.curves[0].knots[0].p);
+  EXPECT_EQ(scene.curves[0].bezier.back(), c.doc.curves[0].knots[0].p);
+
+  // Zoomed in on the right side (1000 px per unit; the segments are still a sixteenth of a pixel): what
+  // leaves the canvas ends a stroke, and the strokes kept are within the tolerance too.
+  app::SceneOptions zoomed;
+  const render::View near = viewOf(box({0.9, -0.05}, {1.1, 0.05}), {0, 0, DenseCircle::kCanvas, 100});
+  zoomed.view = app::SceneView{near, 1.0};
+  const render::Scene part = app::buildScene(c.doc, zoomed);
+  ASSERT_FALSE(part.curves.empty());
+  std::size_t points = 0;
+  for (const auto& stroke : part.curves) {
+    EXPECT_FALSE(stroke.closed);
+    points += expectWithinTolerance(stroke, near);
+  }
+  EXPECT_GE(points, 3u);  // 100 px of an arc of radius 1000 px: chords of about 40 px.
 }
 
 TEST(SceneThroughAView, MergedTeethKeepTheLongestOnBothSides) {
