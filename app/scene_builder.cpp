@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <future>
+#include <system_error>
 
 #include <glm/geometric.hpp>
 
@@ -199,9 +201,45 @@ ModeStyle modeStyle(core::KnotMode mode) {
   return {"?", "?", GlyphShape::Circle, rgb(0, 0, 0)};
 }
 
+namespace {
+
+/// The curvature at the teeth of segments [from, to) of a curve into `out` (sized already), with the bounds
+/// of their control points and the largest |kappa|. Allocates nothing (`seg` holds four points already), so
+/// that a second thread running it makes no malloc arena of its own.
+struct CurvaturePass {
+  core::Box<2> control;
+  double maxKappa = 0.0;
+};
+template <class Out>
+CurvaturePass toothCurvatures(const core::Curve& curve, int density, std::size_t from, std::size_t to,
+                              core::Bezier2& seg, Out* out) {
+  CurvaturePass pass;
+  for (std::size_t j = from; j < to; ++j) {
+    segmentOf(curve, j, seg);
+    for (const Vec2& q : seg.p) pass.control.add(q);
+    const core::ToothCurvatures c = core::combToothCurvatures(seg, density);
+    pass.maxKappa = std::max({pass.maxKappa, c.max, -c.min});
+    out[j] = {c.min,
+              c.max,
+              static_cast<float>(c.first),
+              static_cast<float>(c.last),
+              static_cast<std::uint16_t>(c.argMin),
+              static_cast<std::uint16_t>(c.argMax)};
+  }
+  return pass;
+}
+
+/// Curves with more segments than this have their comb's curvature computed in two halves, the second on a
+/// thread of its own (a comb is evaluated at density + 1 teeth a segment, the costliest part of its scene).
+constexpr std::size_t kSegmentsForTwoThreads = 1u << 16;
+
+}  // namespace
+
 SceneBuilder::SceneBuilder(const core::Document& doc, const SceneOptions& options) : doc_(doc), options_(options) {
   combs_.resize(doc.curves.size());
-  core::Bezier2 seg;
+  core::Bezier2 seg, other;
+  seg.p.resize(4);
+  other.p.resize(4);
   for (std::size_t i = 0; i < doc.curves.size(); ++i) {
     const core::Curve& curve = doc.curves[i];
     const std::size_t n = segmentCount(curve);
@@ -209,20 +247,29 @@ SceneBuilder::SceneBuilder(const core::Document& doc, const SceneOptions& option
     CurveComb& comb = combs_[i];
     comb.on = true;
     comb.density = curve.comb.density;
-    comb.segments.reserve(n);
-    core::Box<2> control;  // Of the spline, as autoCombScale measures its extent.
-    double maxKappa = 0.0;
-    for (std::size_t j = 0; j < n; ++j) {
-      segmentOf(curve, j, seg);
-      for (const Vec2& q : seg.p) control.add(q);
-      const core::ToothCurvatures c = core::combToothCurvatures(seg, comb.density);
-      maxKappa = std::max({maxKappa, c.max, -c.min});
-      comb.segments.push_back({c.min, c.max, static_cast<float>(c.first), static_cast<float>(c.last),
-                               static_cast<std::uint16_t>(c.argMin), static_cast<std::uint16_t>(c.argMax)});
+    comb.segments.resize(n);
+    SegmentCurvature* out = comb.segments.data();
+    std::future<CurvaturePass> second;
+    std::size_t firstEnd = n;
+    if (n > kSegmentsForTwoThreads) {
+      try {
+        second = std::async(std::launch::async, [&curve, &comb, &other, out, n] {
+          return toothCurvatures(curve, comb.density, n / 2, n, other, out);
+        });
+        firstEnd = n / 2;
+      } catch (const std::system_error&) {  // No thread to be had: all on this one.
+      }
+    }
+    // The spline's control bounds (autoCombScale measures its extent) and the largest |kappa| at its teeth.
+    CurvaturePass pass = toothCurvatures(curve, comb.density, 0, firstEnd, seg, out);
+    if (second.valid()) {
+      const CurvaturePass rest = second.get();
+      pass.control.add(rest.control);
+      pass.maxKappa = std::max(pass.maxKappa, rest.maxKappa);
     }
     comb.scale = options.combScale  ? *options.combScale
                  : curve.comb.scale ? *curve.comb.scale
-                                    : core::autoCombScaleOf(control.extent(), maxKappa, kCombAutoFraction);
+                                    : core::autoCombScaleOf(pass.control.extent(), pass.maxKappa, kCombAutoFraction);
   }
 }
 
