@@ -57,7 +57,8 @@ constexpr const char* kRenderUsage =
     "                         handles, grid, and its stored view unless --view is given)\n"
     "All pictures share one GL context. A job that fails writes nothing and is reported as\n"
     "'render: job K (INPUT): message'; the others still run.\n"
-    "Exit codes: 0 success, 2 usage or input error (in any job), 1 no GL context or unwritable output.\n";
+    "Exit codes: 0 success, 2 usage or input error (in any job), 1 no GL context, unwritable output, or a\n"
+    "picture or geometry too large for the memory there is.\n";
 
 /// The options a picture is drawn with (every one but -o and --jobs).
 const std::set<std::string> kPictureOptions = {"size", "view", "stroke-width", "comb-scale", "select", "hover"};
