@@ -433,7 +433,10 @@ void Controller::dragTo(const render::View& view, Vec2 screen, KeyMods mods) {
 
   // A lone knot of an interpolate curve: the incremental solver (the cost of a move does not grow with n).
   if (d.targets.size() == 1 && lead.part == KnotPart::Point) {
-    const auto at = core::findKnot(doc_, lead.knot);
+    // Once the solver follows the knot its place is known (looking it up would cost O(n) a move).
+    const bool followed = d.incremental && doc_.curves[d.incrementalCurve].knots[d.incrementalKnot].id == lead.knot;
+    const auto at = followed ? std::optional(core::KnotLocation{d.incrementalCurve, d.incrementalKnot})
+                             : core::findKnot(doc_, lead.knot);
     core::Curve& c = doc_.curves[at->curve];
     if (c.kind == core::CurveKind::Interpolate && c.interpolation.parameterization != core::Parameterization::Affine) {
       if (!d.incremental) {

@@ -211,7 +211,7 @@ void Editor::buildFrame() {
   // Built for the view it is drawn through: off-canvas and sub-pixel detail cost no memory.
   const float ratio = io.DisplayFramebufferScale.x;
   sceneOptions.view = SceneView{view_, ratio > 0.0f ? ratio : 1.0};
-  scene_ = buildScene(controller_.document(), sceneOptions);
+  sceneCache_.update(controller_.document(), sceneOptions, controller_.takeSceneChanges());
   drawEditingOverlay();
   drawModeMenu();
   drawCanvasOverlay();
@@ -382,7 +382,7 @@ void Editor::drawModeMenu() {
 }
 
 void Editor::drawCanvasOverlay() {
-  // The canvas itself (grid, curves, handles, glyphs) is scene_, drawn by render::Renderer before ImGui's
+  // The canvas itself (grid, curves, handles, glyphs) is the scene, drawn by render::Renderer before ImGui's
   // pass; ImGui adds only text over it, behind every window.
   if (!presentation_) return;
   ImDrawList& list = *ImGui::GetBackgroundDrawList();

@@ -17,6 +17,7 @@
 #include "app/controller.hpp"
 #include "app/keys.hpp"
 #include "app/options.hpp"
+#include "app/scene_cache.hpp"
 #include "app/ui_style.hpp"
 #include "core/document.hpp"
 #include "render/scene.hpp"
@@ -73,9 +74,9 @@ class Editor {
   const std::string& path() const { return path_; }
   bool imported() const { return imported_; }
   const render::View& view() const { return view_; }
-  /// The canvas of the last frame built (app::buildScene in editor style, glyphs at the UI scale), to be
-  /// drawn through view() before ImGui's pass.
-  const render::Scene& scene() const { return scene_; }
+  /// The canvas of the last frame built (app::buildScene in editor style, glyphs at the UI scale, kept up to
+  /// date by a SceneCache), to be drawn through view() before ImGui's pass.
+  const render::Scene& scene() const { return sceneCache_.scene(); }
   /// The layout of the last frame built.
   const Layout& layout() const { return layout_; }
   const UiMetrics& metrics() const { return metrics_; }
@@ -112,7 +113,7 @@ class Editor {
   bool imported_ = false;
 
   render::View view_;
-  render::Scene scene_;
+  SceneCache sceneCache_;  ///< The canvas's scene, following the controller's changes.
   std::optional<core::WorldRect> pendingView_;
   bool pendingFitAll_ = false;
   Layout layout_;

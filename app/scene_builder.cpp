@@ -1,8 +1,10 @@
 #include "app/scene_builder.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <cstdint>
+#include <iterator>
 
 #include <glm/geometric.hpp>
 
@@ -32,14 +34,8 @@ constexpr float kHandleLineWidthPx = 1.0f;
 const render::Rgba kHandleLineColour = rgb(120, 128, 140);
 constexpr float kHandleDotSizePx = 6.0f;
 
-/// The segments of a curve as core::toSpline makes them, without making the spline (whose segments each
-/// hold their own allocation): segment j runs from knot j to knot j + 1 (the last of a closed curve back to
-/// knot 0).
-std::size_t segmentCount(const core::Curve& c) {
-  const std::size_t n = c.knots.size();
-  return n == 0 ? 0 : c.closed ? n : n - 1;
-}
-
+/// Segment j of a curve as core::toSpline makes it, without making the spline (whose segments each hold
+/// their own allocation).
 void segmentOf(const core::Curve& c, std::size_t j, core::Bezier2& out) {
   const core::Knot& a = c.knots[j];
   const core::Knot& b = c.knots[(j + 1) % c.knots.size()];
@@ -55,36 +51,6 @@ render::Polyline envelopeLine() {
   envelope.widthPx = kEnvelopeWidthPx;
   envelope.colour = kEnvelopeColour;
   return envelope;
-}
-
-render::SegmentSet segmentSet(float widthPx, render::Rgba colour) {
-  render::SegmentSet set;
-  set.widthPx = widthPx;
-  set.colour = colour;
-  return set;
-}
-
-render::CurveStroke curveStroke(const core::Curve& curve, const SceneOptions& o) {
-  render::CurveStroke stroke;
-  stroke.closed = curve.closed;
-  const std::size_t n = segmentCount(curve);
-  stroke.bezier.reserve(3 * n + 1);
-  for (std::size_t j = 0; j < n; ++j) {
-    const core::Knot& a = curve.knots[j];
-    const core::Knot& b = curve.knots[(j + 1) % curve.knots.size()];
-    stroke.bezier.push_back(a.p);
-    stroke.bezier.push_back(a.out);
-    stroke.bezier.push_back(b.in);
-  }
-  stroke.bezier.push_back(curve.knots[n % curve.knots.size()].p);
-  if (o.editorStyle) {
-    stroke.widthPx = static_cast<float>(curve.style.width);
-    stroke.colour = render::parseHexColour(curve.style.color.c_str());
-  } else {
-    stroke.widthPx = o.strokeWidthPx;
-    stroke.colour = rgb(26, 26, 26);
-  }
-  return stroke;
 }
 
 render::Glyph knotGlyph(const core::Knot& k, const SceneOptions& o) {
@@ -149,8 +115,27 @@ double distance2(Vec2 a, Vec2 b) {
   return glm::dot(d, d);
 }
 
+}  // namespace
+
+ModeStyle modeStyle(core::KnotMode mode) {
+  using render::GlyphShape;
+  switch (mode) {
+    case core::KnotMode::C0:
+      return {"C\u2070", "C\u2070 corner", GlyphShape::Square, rgb(232, 89, 12)};
+    case core::KnotMode::G1:
+      return {"G\u00b9", "G\u00b9 smooth", GlyphShape::Diamond, rgb(12, 140, 110)};
+    case core::KnotMode::C1:
+      return {"C\u00b9", "C\u00b9 symmetric", GlyphShape::Circle, rgb(28, 110, 214)};
+    case core::KnotMode::G2:
+      return {"G\u00b2", "G\u00b2", GlyphShape::Triangle, rgb(150, 50, 180)};
+    case core::KnotMode::C2:
+      return {"C\u00b2", "C\u00b2 auto", GlyphShape::Ring, rgb(30, 140, 50)};
+  }
+  return {"?", "?", GlyphShape::Circle, rgb(0, 0, 0)};
+}
+
 /// The pixels (whole cells) of a rectangle that hold something already: one bit each, allocated on first use.
-class CellSet {
+class PartEmitter::CellSet {
  public:
   explicit CellSet(const render::ScreenRect& area)
       : x0_(std::floor(area.x)),
@@ -177,50 +162,56 @@ class CellSet {
   std::vector<std::uint64_t> bits_;
 };
 
+namespace {
+
+SegmentCurvature curvatureOf(const core::Bezier2& seg, int density) {
+  const core::ToothCurvatures c = core::combToothCurvatures(seg, density);
+  return {c.min,
+          c.max,
+          static_cast<float>(c.first),
+          static_cast<float>(c.last),
+          static_cast<std::uint16_t>(c.argMin),
+          static_cast<std::uint16_t>(c.argMax)};
+}
+
 }  // namespace
 
-ModeStyle modeStyle(core::KnotMode mode) {
-  using render::GlyphShape;
-  switch (mode) {
-    case core::KnotMode::C0:
-      return {"C\u2070", "C\u2070 corner", GlyphShape::Square, rgb(232, 89, 12)};
-    case core::KnotMode::G1:
-      return {"G\u00b9", "G\u00b9 smooth", GlyphShape::Diamond, rgb(12, 140, 110)};
-    case core::KnotMode::C1:
-      return {"C\u00b9", "C\u00b9 symmetric", GlyphShape::Circle, rgb(28, 110, 214)};
-    case core::KnotMode::G2:
-      return {"G\u00b2", "G\u00b2", GlyphShape::Triangle, rgb(150, 50, 180)};
-    case core::KnotMode::C2:
-      return {"C\u00b2", "C\u00b2 auto", GlyphShape::Ring, rgb(30, 140, 50)};
+std::size_t segmentCount(const core::Curve& c) {
+  const std::size_t n = c.knots.size();
+  return n == 0 ? 0 : c.closed ? n : n - 1;
+}
+
+SegmentCurvature segmentCurvature(const core::Curve& curve, std::size_t j, int density) {
+  core::Bezier2 seg;
+  segmentOf(curve, j, seg);
+  return curvatureOf(seg, density);
+}
+
+CurveComb curveComb(const core::Curve& curve, const SceneOptions& options) {
+  CurveComb comb;
+  const std::size_t n = segmentCount(curve);
+  if (n == 0 || !(options.comb || (options.editorStyle && curve.comb.on))) return comb;
+  comb.on = true;
+  comb.density = curve.comb.density;
+  comb.segments.reserve(n);
+  core::Bezier2 seg;
+  core::Box<2> control;  // Of the spline, as autoCombScale measures its extent.
+  double maxKappa = 0.0;
+  for (std::size_t j = 0; j < n; ++j) {
+    segmentOf(curve, j, seg);
+    for (const Vec2& q : seg.p) control.add(q);
+    comb.segments.push_back(curvatureOf(seg, comb.density));
+    maxKappa = std::max({maxKappa, comb.segments.back().max, -comb.segments.back().min});
   }
-  return {"?", "?", GlyphShape::Circle, rgb(0, 0, 0)};
+  comb.scale = options.combScale  ? *options.combScale
+               : curve.comb.scale ? *curve.comb.scale
+                                  : core::autoCombScaleOf(control.extent(), maxKappa, kCombAutoFraction);
+  return comb;
 }
 
 SceneBuilder::SceneBuilder(const core::Document& doc, const SceneOptions& options) : doc_(doc), options_(options) {
-  combs_.resize(doc.curves.size());
-  core::Bezier2 seg;
-  for (std::size_t i = 0; i < doc.curves.size(); ++i) {
-    const core::Curve& curve = doc.curves[i];
-    const std::size_t n = segmentCount(curve);
-    if (n == 0 || !(options.comb || (options.editorStyle && curve.comb.on))) continue;
-    CurveComb& comb = combs_[i];
-    comb.on = true;
-    comb.density = curve.comb.density;
-    comb.segments.reserve(n);
-    core::Box<2> control;  // Of the spline, as autoCombScale measures its extent.
-    double maxKappa = 0.0;
-    for (std::size_t j = 0; j < n; ++j) {
-      segmentOf(curve, j, seg);
-      for (const Vec2& q : seg.p) control.add(q);
-      const core::ToothCurvatures c = core::combToothCurvatures(seg, comb.density);
-      maxKappa = std::max({maxKappa, c.max, -c.min});
-      comb.segments.push_back({c.min, c.max, static_cast<float>(c.first), static_cast<float>(c.last),
-                               static_cast<std::uint16_t>(c.argMin), static_cast<std::uint16_t>(c.argMax)});
-    }
-    comb.scale = options.combScale  ? *options.combScale
-                 : curve.comb.scale ? *curve.comb.scale
-                                    : core::autoCombScaleOf(control.extent(), maxKappa, kCombAutoFraction);
-  }
+  combs_.reserve(doc.curves.size());
+  for (const core::Curve& curve : doc.curves) combs_.push_back(curveComb(curve, options));
 }
 
 core::Box<2> SceneBuilder::bounds() const {
@@ -257,7 +248,7 @@ core::Box<2> SceneBuilder::bounds() const {
     for (std::size_t j = 0; j < comb.segments.size(); ++j) {
       segmentOf(curve, j, seg);
       const core::Box<2> control = core::controlBounds(seg);
-      const double longest = comb.scale * std::max(comb.segments[j].max, -comb.segments[j].min);
+      const double longest = comb.longestTooth(j);
       if (inside(grown(control, longest * (1.0 + 1e-9) + roundingSlack(control)), box)) continue;
       teeth.clear();
       core::appendCombTeeth(seg, comb.scale, comb.density, teeth);
@@ -270,18 +261,20 @@ core::Box<2> SceneBuilder::bounds() const {
   return box;
 }
 
-/// Emits the comb of one curve through a view: teeth, ticks and tip envelopes of the segments that reach
-/// the canvas, merged where they are finer than a pixel (SceneOptions::view).
+namespace {
+
+/// Emits the comb of a run of one curve's segments through a view: teeth, ticks and tip envelopes of the
+/// segments that reach the canvas, merged where they are finer than a pixel (SceneOptions::view).
 class CombEmitter {
  public:
-  CombEmitter(const core::Curve& curve, const SceneBuilder::CurveComb& comb, const render::PixelMap& map,
-              const render::ScreenRect& clip, double pixelRatio, render::Scene& scene)
+  CombEmitter(const core::Curve& curve, const CurveComb& comb, const render::PixelMap& map,
+              const render::ScreenRect& clip, double pixelRatio, CurvePart& out)
       : curve_(curve),
         comb_(comb),
         map_(map),
-        scene_(scene),
-        teeth_(segmentSet(kToothWidthPx, kToothColour)),
-        ticks_(segmentSet(kTickWidthPx, kTickColour)),
+        out_(out),
+        teeth_(out.teeth),
+        ticks_(out.ticks),
         toothThinner_(map, kToothWidthPx * pixelRatio, clip),
         tickThinner_(map, kTickWidthPx * pixelRatio, clip),
         tickClip_(grow(clip, render::strokeReach(kTickWidthPx * pixelRatio))),
@@ -289,12 +282,18 @@ class CombEmitter {
             grow(clip, render::strokeReach(std::max({kToothWidthPx, kEnvelopeWidthPx, kTickWidthPx}) * pixelRatio))),
         envelope_(envelopeLine()) {}
 
-  void emit() {
-    const std::size_t n = comb_.segments.size();
+  /// Segments [first, last).
+  void emit(std::size_t first, std::size_t last) {
+    // The thinner goes on from the last tooth before the run, as in a build from segment 0 where that tooth
+    // was drawn (at a C² joint the next tooth is the same one again and is skipped).
+    if (first > 0 && first < last) {
+      const core::CombTooth<2> before = tooth(first - 1, comb_.density);
+      (void)toothThinner_.take(before.base, before.tip);
+    }
     // The last tooth's tip of segment s - 1 when it was computed.
     bool haveLastTip = false;
     Vec2 lastTip{0.0};
-    for (std::size_t s = 0; s < n; ++s) {
+    for (std::size_t s = first; s < last; ++s) {
       segmentOf(curve_, s, seg_);
       Vec2 px[4];
       for (int k = 0; k < 4; ++k) px[k] = map_.toPixels(seg_.p[k]);
@@ -332,9 +331,8 @@ class CombEmitter {
       haveLastTip = true;
     }
     flush();
+    if (!envelope_.points.empty()) out_.tail = {true, envelopeExact_, envelope_.points.back()};
     breakEnvelope();
-    if (!teeth_.a.empty()) scene_.combTeeth.push_back(std::move(teeth_));
-    if (!ticks_.a.empty()) scene_.ticks.push_back(std::move(ticks_));
   }
 
  private:
@@ -485,20 +483,23 @@ class CombEmitter {
   /// through the kept tips across joints where teeth are merged.
   void addToEnvelope(std::size_t segment, Vec2 tip, bool exact) {
     if (!envelope_.points.empty() && segment != envelopeSegment_ && exact && envelopeExact_) breakEnvelope();
+    if (headOpen_) out_.head = {true, exact, tip};
+    headOpen_ = false;
     envelope_.points.push_back(tip);
     envelopeSegment_ = segment;
     envelopeExact_ = exact;
   }
   void breakEnvelope() {
-    if (envelope_.points.size() >= 2) scene_.polylines.push_back(envelope_);
+    if (envelope_.points.size() >= 2) out_.polylines.push_back(envelope_);
     envelope_.points.clear();
+    headOpen_ = false;
   }
 
   const core::Curve& curve_;
-  const SceneBuilder::CurveComb& comb_;
+  const CurveComb& comb_;
   const render::PixelMap& map_;
-  render::Scene& scene_;
-  render::SegmentSet teeth_, ticks_;
+  CurvePart& out_;
+  render::SegmentSet &teeth_, &ticks_;
   render::SegmentThinner toothThinner_, tickThinner_;
   render::ScreenRect tickClip_, reachClip_;
   core::Bezier2 seg_, other_;
@@ -515,128 +516,274 @@ class CombEmitter {
   render::Polyline envelope_;
   std::size_t envelopeSegment_ = 0;
   bool envelopeExact_ = true;
+  bool headOpen_ = true;  ///< Nothing broke the envelope yet, and it has no point.
 };
 
-render::Scene SceneBuilder::build(const std::optional<SceneView>& view) const {
-  const SceneOptions& o = options_;
-  render::Scene scene;
-  scene.background = rgb(255, 255, 255);
-  scene.grid.on = o.grid || (o.editorStyle && o.editorGrid);
-  const bool knots = o.knots || o.editorStyle, polygon = o.polygon || o.editorStyle;
+}  // namespace
 
-  std::optional<render::PixelMap> map;
-  render::ScreenRect clip;
-  double ratio = 1.0;
+// ---- PartEmitter ----
+
+PartEmitter::PartEmitter(const SceneOptions& options, const std::optional<SceneView>& view,
+                         const std::optional<render::ScreenRect>& cellArea)
+    : options_(options) {
   if (view) {
-    ratio = view->pixelRatio > 0.0 ? view->pixelRatio : 1.0;
-    map.emplace(view->view, ratio);
-    clip = map->canvas();
+    ratio_ = view->pixelRatio > 0.0 ? view->pixelRatio : 1.0;
+    map_.emplace(view->view, ratio_);
+    clip_ = map_->canvas();
   }
   // Glyph centres land on pixel centres (render::buildSceneGeometry): one glyph of a kind per pixel.
-  const double glyphMargin = render::glyphReach(0.5 * kKnotGlyphSizePx * o.glyphScale * ratio, ratio) +
-                             render::glyphReach(0.5 * kHandleDotSizePx * o.glyphScale * ratio, ratio);
-  CellSet knotCells(grow(clip, glyphMargin)), dotCells(grow(clip, glyphMargin)), lineCells(grow(clip, glyphMargin));
-  const auto glyphVisible = [&](const render::Glyph& g, Vec2& p) {
-    p = map->toPixels(g.position);
-    const double r = render::glyphReach(0.5 * g.sizePx * ratio, ratio);
-    return !(p.x < clip.x - r || p.x > clip.x + clip.width + r || p.y < clip.y - r || p.y > clip.y + clip.height + r);
-  };
+  const double glyphMargin = render::glyphReach(0.5 * kKnotGlyphSizePx * options.glyphScale * ratio_, ratio_) +
+                             render::glyphReach(0.5 * kHandleDotSizePx * options.glyphScale * ratio_, ratio_);
+  render::ScreenRect area = grow(clip_, glyphMargin);
+  if (cellArea) {
+    const double x0 = std::max(area.x, cellArea->x), y0 = std::max(area.y, cellArea->y);
+    const double x1 = std::min(area.x + area.width, cellArea->x + cellArea->width);
+    const double y1 = std::min(area.y + area.height, cellArea->y + cellArea->height);
+    area = {x0, y0, std::max(0.0, x1 - x0), std::max(0.0, y1 - y0)};
+  }
+  knotCells_ = std::make_unique<CellSet>(area);
+  dotCells_ = std::make_unique<CellSet>(area);
+  lineCells_ = std::make_unique<CellSet>(area);
+}
 
+PartEmitter::~PartEmitter() = default;
+
+render::Scene PartEmitter::emptyScene() const {
+  render::Scene scene;
+  scene.background = rgb(255, 255, 255);
+  scene.grid.on = options_.grid || (options_.editorStyle && options_.editorGrid);
+  return scene;
+}
+
+namespace {
+
+/// Appends `from` to `to`, taking its storage when `to` is empty.
+template <class T>
+void appendMoved(std::vector<T>& to, std::vector<T>& from) {
+  if (to.empty()) {
+    to = std::move(from);
+  } else {
+    to.insert(to.end(), std::make_move_iterator(from.begin()), std::make_move_iterator(from.end()));
+  }
+}
+
+}  // namespace
+
+void PartEmitter::append(CurvePart&& part, render::Scene& scene) {
+  appendMoved(scene.polylines, part.polylines);
+  if (!part.teeth.a.empty()) scene.combTeeth.push_back(std::move(part.teeth));
+  if (!part.ticks.a.empty()) scene.ticks.push_back(std::move(part.ticks));
+  appendMoved(scene.glyphs, part.glyphs);
+}
+
+void PartEmitter::dropHiddenEnvelopes(CurvePart& part) const {
+  if (!map_) return;
+  const render::ScreenRect reach = grow(clip_, render::strokeReach(kEnvelopeWidthPx * ratio_) + 1.0);
+  const auto envelopes = part.polylines.begin() + static_cast<std::ptrdiff_t>(part.handleLinesFrom);
+  const auto kept = std::remove_if(part.polylines.begin(), envelopes, [&](const render::Polyline& line) {
+    Vec2 a = map_->toPixels(line.points.front());
+    for (std::size_t i = 1; i < line.points.size(); ++i) {
+      const Vec2 b = map_->toPixels(line.points[i]);
+      core::Box<2> piece;
+      piece.add(a), piece.add(b);
+      if (!misses(piece, reach)) return false;
+      a = b;
+    }
+    return true;
+  });
+  part.handleLinesFrom -= static_cast<std::size_t>(envelopes - kept);
+  part.polylines.erase(kept, envelopes);
+}
+
+std::optional<render::Polyline> PartEmitter::envelopeJoin(const CurvePart& before, const CurvePart& after) {
+  if (!before.tail.open || !after.head.open || (before.tail.exact && after.head.exact)) return std::nullopt;
+  render::Polyline join = envelopeLine();
+  join.points = {before.tail.tip, after.head.tip};
+  return join;
+}
+
+float PartEmitter::strokeWidthOf(const core::Curve& curve) const {
+  return options_.editorStyle ? static_cast<float>(curve.style.width) : options_.strokeWidthPx;
+}
+
+double PartEmitter::marksReachPx(float strokeWidthPx) const {
+  const double glyphScale = options_.glyphScale;
+  return std::max({render::strokeReach(strokeWidthPx * ratio_) + render::kFlattenTolerancePx,
+                   render::strokeReach(kHandleLineWidthPx * ratio_),
+                   render::glyphReach(0.5 * kKnotGlyphSizePx * glyphScale * ratio_, ratio_),
+                   render::glyphReach(0.5 * kHandleDotSizePx * glyphScale * ratio_, ratio_)});
+}
+
+double PartEmitter::combReachPx() const {
+  return render::strokeReach(std::max({kToothWidthPx, kEnvelopeWidthPx, kTickWidthPx}) * ratio_);
+}
+
+void PartEmitter::comb(const core::Curve& curve, const CurveComb& comb, std::size_t first, std::size_t last,
+                       CurvePart& out) {
+  if (!comb.on || first >= last) return;
+  out.teeth.widthPx = kToothWidthPx;
+  out.teeth.colour = kToothColour;
+  out.ticks.widthPx = kTickWidthPx;
+  out.ticks.colour = kTickColour;
+  if (map_) {
+    CombEmitter(curve, comb, *map_, clip_, ratio_, out).emit(first, last);
+    out.handleLinesFrom = out.polylines.size();
+    return;
+  }
+  // Without a view, every tooth of the whole curve.
+  const std::size_t n = comb.segments.size();
+  assert(first == 0 && last == n);
+  render::SegmentSet& teethSet = out.teeth;
+  render::SegmentSet& ticks = out.ticks;
+  teethSet.a.reserve(n * (comb.density + 1));
+  teethSet.b.reserve(n * (comb.density + 1));
   std::vector<core::CombTooth<2>> teeth;
   core::Bezier2 seg;
+  Vec2 lastTip{0.0};  // Of the segment before.
+  for (std::size_t s = 0; s < n; ++s) {
+    segmentOf(curve, s, seg);
+    teeth.clear();
+    core::appendCombTeeth(seg, comb.scale, comb.density, teeth);
+    // The tip envelope, per segment (a G¹ joint shows as a jump between two envelopes).
+    render::Polyline envelope = envelopeLine();
+    envelope.points.reserve(teeth.size());
+    for (const auto& t : teeth) {
+      envelope.points.push_back(t.tip);
+      teethSet.a.push_back(t.base);
+      teethSet.b.push_back(t.tip);
+    }
+    out.polylines.push_back(std::move(envelope));
+    // A tick across the curve at every joint: from the base to the tips on both sides.
+    if (s > 0) {
+      ticks.a.push_back(lastTip);
+      ticks.b.push_back(teeth.front().tip);
+    }
+    lastTip = teeth.back().tip;
+  }
+  if (curve.closed) {  // The closing joint's tick comes first.
+    ticks.a.insert(ticks.a.begin(), lastTip);
+    ticks.b.insert(ticks.b.begin(), teethSet.b.front());
+  }
+  out.handleLinesFrom = out.polylines.size();
+}
+
+bool PartEmitter::keepKnotGlyph(const render::Glyph& g) {
+  if (!map_) return true;
+  const Vec2 p = map_->toPixels(g.position);
+  const double r = render::glyphReach(0.5 * g.sizePx * ratio_, ratio_);
+  if (p.x < clip_.x - r || p.x > clip_.x + clip_.width + r || p.y < clip_.y - r || p.y > clip_.y + clip_.height + r)
+    return false;
+  // Selected and hovered knots are always drawn; of the others, one per pixel.
+  if (g.selected || g.hovered) {
+    knotCells_->insert(p);
+    return true;
+  }
+  return knotCells_->insert(p);
+}
+
+bool PartEmitter::keepHandleDot(const render::Glyph& dot) {
+  if (!map_) return true;
+  const Vec2 p = map_->toPixels(dot.position);
+  const double r = render::glyphReach(0.5 * dot.sizePx * ratio_, ratio_);
+  if (p.x < clip_.x - r || p.x > clip_.x + clip_.width + r || p.y < clip_.y - r || p.y > clip_.y + clip_.height + r)
+    return false;
+  return dotCells_->insert(p);
+}
+
+bool PartEmitter::keepHandleLine(const render::Polyline& line, Vec2 knot) {
+  if (!map_) return true;
+  core::Box<2> box;
+  for (const Vec2& q : line.points) box.add(map_->toPixels(q));
+  return !misses(box, grow(clip_, render::strokeReach(kHandleLineWidthPx * ratio_))) &&
+         (box.hi.x - box.lo.x >= kMergePx || box.hi.y - box.lo.y >= kMergePx ||
+          lineCells_->insert(map_->toPixels(knot)));
+}
+
+void PartEmitter::marks(const core::Curve& curve, std::size_t first, std::size_t last, CurvePart& out) {
+  const SceneOptions& o = options_;
+  out.handleLinesFrom = out.polylines.size();
+  if (o.polygon || o.editorStyle) {
+    // Handle lines from each knot to its handles (the control polygon of a cubic spline).
+    for (std::size_t i = first; i < last; ++i) {
+      const core::Knot& k = curve.knots[i];
+      render::Polyline handle;
+      handle.widthPx = kHandleLineWidthPx;
+      handle.colour = kHandleLineColour;
+      if (hasIn(curve, i)) handle.points.push_back(k.in);
+      handle.points.push_back(k.p);
+      if (hasOut(curve, i)) handle.points.push_back(k.out);
+      if (handle.points.size() > 1 && keepHandleLine(handle, k.p)) {
+        out.polylines.push_back(std::move(handle));
+        out.handleLineKnots.push_back(i);
+      }
+      for (const bool in : {true, false}) {
+        if (in ? !hasIn(curve, i) : !hasOut(curve, i)) continue;
+        const render::Glyph dot = handleDot(in ? k.in : k.out, o);
+        if (keepHandleDot(dot)) out.glyphs.push_back(dot);
+      }
+    }
+  }
+  out.knotGlyphsFrom = out.glyphs.size();
+  if (o.knots || o.editorStyle) {
+    for (std::size_t i = first; i < last; ++i) {
+      const render::Glyph g = knotGlyph(curve.knots[i], o);
+      if (keepKnotGlyph(g)) out.glyphs.push_back(g);
+    }
+  }
+}
+
+std::optional<render::CurveStroke> PartEmitter::stroke(const core::Curve& curve, std::size_t first,
+                                                       std::size_t count) const {
+  std::optional<render::CurveStroke> out(std::in_place);
+  if (!stroke(curve, first, count, *out)) out.reset();
+  return out;
+}
+
+bool PartEmitter::stroke(const core::Curve& curve, std::size_t first, std::size_t count,
+                         render::CurveStroke& stroke) const {
+  const std::size_t n = segmentCount(curve), size = curve.knots.size();
+  stroke.closed = curve.closed && count == n;
+  stroke.bezier.clear();
+  stroke.bezier.reserve(3 * count + 1);
+  for (std::size_t j = 0; j < count; ++j) {
+    const std::size_t s = (first + j) % n;
+    const core::Knot& a = curve.knots[s];
+    const core::Knot& b = curve.knots[(s + 1) % size];
+    stroke.bezier.push_back(a.p);
+    stroke.bezier.push_back(a.out);
+    stroke.bezier.push_back(b.in);
+  }
+  stroke.bezier.push_back(curve.knots[(first + count) % size].p);
+  stroke.widthPx = strokeWidthOf(curve);
+  stroke.colour = options_.editorStyle ? render::parseHexColour(curve.style.color.c_str()) : rgb(26, 26, 26);
+  if (map_) {  // A curve entirely off the canvas is left out (render::flattenCubics would drop every piece).
+    core::Box<2> box;
+    for (const Vec2& q : stroke.bezier) box.add(map_->toPixels(q));
+    if (misses(box, grow(clip_, render::strokeReach(stroke.widthPx * ratio_) + render::kFlattenTolerancePx)))
+      return false;
+  }
+  return true;
+}
+
+// ---- SceneBuilder::build ----
+
+render::Scene SceneBuilder::build(const std::optional<SceneView>& view) const {
+  PartEmitter emitter(options_, view);
+  render::Scene scene = emitter.emptyScene();
   for (std::size_t ci = 0; ci < doc_.curves.size(); ++ci) {
     const core::Curve& curve = doc_.curves[ci];
     const std::size_t n = segmentCount(curve);
     if (n == 0) continue;
-
-    const CurveComb& comb = combs_[ci];
-    if (comb.on && map) {
-      CombEmitter(curve, comb, *map, clip, ratio, scene).emit();
-    } else if (comb.on) {
-      render::SegmentSet teethSet = segmentSet(kToothWidthPx, kToothColour);
-      render::SegmentSet ticks = segmentSet(kTickWidthPx, kTickColour);
-      teethSet.a.reserve(n * (comb.density + 1));
-      teethSet.b.reserve(n * (comb.density + 1));
-      Vec2 lastTip{0.0};  // Of the segment before.
-      for (std::size_t s = 0; s < n; ++s) {
-        segmentOf(curve, s, seg);
-        teeth.clear();
-        core::appendCombTeeth(seg, comb.scale, comb.density, teeth);
-        // The tip envelope, per segment (a G¹ joint shows as a jump between two envelopes).
-        render::Polyline envelope = envelopeLine();
-        envelope.points.reserve(teeth.size());
-        for (const auto& t : teeth) {
-          envelope.points.push_back(t.tip);
-          teethSet.a.push_back(t.base);
-          teethSet.b.push_back(t.tip);
-        }
-        scene.polylines.push_back(std::move(envelope));
-        // A tick across the curve at every joint: from the base to the tips on both sides.
-        if (s > 0) {
-          ticks.a.push_back(lastTip);
-          ticks.b.push_back(teeth.front().tip);
-        }
-        lastTip = teeth.back().tip;
-      }
-      if (curve.closed) {  // The closing joint's tick comes first.
-        ticks.a.insert(ticks.a.begin(), lastTip);
-        ticks.b.insert(ticks.b.begin(), teethSet.b.front());
-      }
-      if (!ticks.a.empty()) scene.ticks.push_back(std::move(ticks));
-      scene.combTeeth.push_back(std::move(teethSet));
-    }
-
-    if (polygon) {
-      // Handle lines from each knot to its handles (the control polygon of a cubic spline).
-      const double lineReach = render::strokeReach(kHandleLineWidthPx * ratio);
-      for (std::size_t i = 0; i < curve.knots.size(); ++i) {
-        const core::Knot& k = curve.knots[i];
-        render::Polyline handle;
-        handle.widthPx = kHandleLineWidthPx;
-        handle.colour = kHandleLineColour;
-        if (hasIn(curve, i)) handle.points.push_back(k.in);
-        handle.points.push_back(k.p);
-        if (hasOut(curve, i)) handle.points.push_back(k.out);
-        bool keep = handle.points.size() > 1;
-        if (keep && map) {
-          core::Box<2> box;
-          for (const Vec2& q : handle.points) box.add(map->toPixels(q));
-          keep = !misses(box, grow(clip, lineReach)) &&
-                 (box.hi.x - box.lo.x >= kMergePx || box.hi.y - box.lo.y >= kMergePx ||
-                  lineCells.insert(map->toPixels(k.p)));
-        }
-        if (keep) scene.polylines.push_back(std::move(handle));
-        for (const bool in : {true, false}) {
-          if (in ? !hasIn(curve, i) : !hasOut(curve, i)) continue;
-          const render::Glyph dot = handleDot(in ? k.in : k.out, o);
-          Vec2 p;
-          if (map && (!glyphVisible(dot, p) || !dotCells.insert(p))) continue;
-          scene.glyphs.push_back(dot);
-        }
-      }
-    }
-
-    render::CurveStroke stroke = curveStroke(curve, o);
-    if (map) {  // A curve entirely off the canvas is left out (render::flattenCubics would drop every piece).
-      core::Box<2> box;
-      for (const Vec2& q : stroke.bezier) box.add(map->toPixels(q));
-      if (!misses(box, grow(clip, render::strokeReach(stroke.widthPx * ratio) + render::kFlattenTolerancePx)))
-        scene.curves.push_back(std::move(stroke));
-    } else {
-      scene.curves.push_back(std::move(stroke));
-    }
-
-    if (knots) {
-      for (const core::Knot& k : curve.knots) {
-        const render::Glyph g = knotGlyph(k, o);
-        Vec2 p;
-        if (map && !glyphVisible(g, p)) continue;
-        // Selected and hovered knots are always drawn; of the others, one per pixel.
-        if (map && !g.selected && !g.hovered && !knotCells.insert(p)) continue;
-        if (map && (g.selected || g.hovered)) knotCells.insert(p);
-        scene.glyphs.push_back(g);
-      }
-    }
+    // The part goes on from what the scene holds (its polylines and glyphs come after the scene's), so that
+    // every piece is written once.
+    CurvePart part;
+    part.polylines = std::move(scene.polylines);
+    part.glyphs = std::move(scene.glyphs);
+    part.handleLinesFrom = part.polylines.size();
+    emitter.comb(curve, combs_[ci], 0, n, part);
+    emitter.marks(curve, 0, curve.knots.size(), part);
+    PartEmitter::append(std::move(part), scene);
+    if (auto stroke = emitter.stroke(curve, 0, n)) scene.curves.push_back(std::move(*stroke));
   }
   return scene;
 }

@@ -3,13 +3,16 @@
 // verb. CPU only: includes no GL, GLFW or ImGui header, and tests check its output directly.
 #pragma once
 
+#include <algorithm>
+#include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <set>
-
 #include <vector>
 
 #include "core/document.hpp"
+#include "render/flatten.hpp"
 #include "render/scene.hpp"
 #include "render/view.hpp"
 
@@ -74,6 +77,124 @@ inline constexpr double kMergePx = 1.0;
 /// More teeth than this in one place (kMergePx) are merged; so are ticks.
 inline constexpr int kTeethPerPixel = 8;
 
+// ---- The parts of a scene, shared by SceneBuilder (a whole document) and SceneCache (chunks of curves) ----
+
+/// One segment's comb curvature, compactly: the extremes at its teeth with the index of the first tooth
+/// that has each, and the curvature at its ends (what merging teeth needs without computing them).
+struct SegmentCurvature {
+  double min = 0.0, max = 0.0;
+  float first = 0.0f, last = 0.0f;
+  std::uint16_t argMin = 0, argMax = 0;
+};
+/// core::combToothCurvatures of segment j of `curve` (from knot j to knot j + 1), compactly.
+SegmentCurvature segmentCurvature(const core::Curve& curve, std::size_t j, int density);
+
+/// What a picture of one curve's comb needs, whatever the view: whether it is drawn, its scale and density,
+/// and the curvature of every segment.
+struct CurveComb {
+  bool on = false;
+  double scale = 0.0;  ///< World units² (a tooth is scale x curvature long).
+  int density = 16;
+  std::vector<SegmentCurvature> segments;
+
+  /// World units: the longest tooth of segment s.
+  double longestTooth(std::size_t s) const { return scale * std::max(segments[s].max, -segments[s].min); }
+};
+/// The comb of `curve` under `options`: drawn with SceneOptions::comb or, in editor style, when the curve
+/// turns it on (and the curve has a segment); scale options.combScale, else the curve's, else the automatic
+/// scale of the whole curve (its longest tooth 15 % of its control extent).
+CurveComb curveComb(const core::Curve& curve, const SceneOptions& options);
+
+/// Segments of a curve: knots - 1, or knots when closed (none without knots). Segment j runs from knot j to
+/// knot j + 1 (the last of a closed curve back to knot 0).
+std::size_t segmentCount(const core::Curve& curve);
+
+/// What a run of one curve draws, kind by kind, each in the order a scene holds it: among the polylines the
+/// tip envelopes, then the handle lines; among the glyphs the handle dots, then the knot glyphs.
+struct CurvePart {
+  std::vector<render::Polyline> polylines;
+  std::size_t handleLinesFrom = 0;           ///< polylines[handleLinesFrom ...] are handle lines.
+  std::vector<std::size_t> handleLineKnots;  ///< The knot (index in the curve) of each handle line.
+  render::SegmentSet teeth, ticks;
+  std::vector<render::Glyph> glyphs;
+  std::size_t knotGlyphsFrom = 0;  ///< glyphs[knotGlyphsFrom ...] are knot glyphs.
+  /// Through a view, where the tip envelope meets the run's ends: `open` when it reaches the run's first
+  /// (head) or last (tail) segment unbroken, `tip` its point there, `exact` whether that tip is a tooth kept
+  /// as it is (not one merged into a place). A whole build would join the tail of one run to the head of the
+  /// next unless both are exact.
+  struct EnvelopeEnd {
+    bool open = false, exact = true;
+    core::Vec2 tip{0.0};
+  };
+  EnvelopeEnd head, tail;
+};
+
+/// Emits the parts of curves for a scene through a view (SceneOptions::view) or without one, with the
+/// culling and merging that SceneOptions::view describes. Knot glyphs, handle dots and sub-pixel handle lines
+/// are merged across everything one emitter emits (one per pixel: the first one it is given); comb teeth and
+/// ticks are merged within one call of comb(). Holds a reference to `options`.
+class PartEmitter {
+ public:
+  /// `cellArea` (framebuffer pixels), if given, bounds the pixels that glyph merging tracks: an emitter of a
+  /// small part of a curve whose glyphs all lie within it keeps its memory small.
+  PartEmitter(const SceneOptions& options, const std::optional<SceneView>& view,
+              const std::optional<render::ScreenRect>& cellArea = std::nullopt);
+  ~PartEmitter();
+  PartEmitter(const PartEmitter&) = delete;
+  PartEmitter& operator=(const PartEmitter&) = delete;
+
+  /// The view's pixel map, or null without a view.
+  const render::PixelMap* map() const { return map_ ? &*map_ : nullptr; }
+  /// The comb of segments [first, last) of `curve` (teeth, ticks at the joints where they start, tip
+  /// envelopes), before marks(). Without a view only the whole curve (0, segmentCount).
+  void comb(const core::Curve& curve, const CurveComb& comb, std::size_t first, std::size_t last, CurvePart& out);
+  /// Handle lines and dots (with the control polygon) and knot glyphs (with knots) of knots [first, last).
+  void marks(const core::Curve& curve, std::size_t first, std::size_t last, CurvePart& out);
+  /// The stroke of `count` segments from segment `first` on (wrapping past the end of a closed curve),
+  /// closed when it is a whole closed curve; none through a view it does not reach.
+  std::optional<render::CurveStroke> stroke(const core::Curve& curve, std::size_t first, std::size_t count) const;
+  /// The same into `out` (whose storage it reuses); false, with `out` unspecified, when there is none.
+  bool stroke(const core::Curve& curve, std::size_t first, std::size_t count, render::CurveStroke& out) const;
+
+  /// Whether a knot glyph, a handle dot or a handle line (of the knot at `knot`) that marks() emitted is kept
+  /// among what this emitter has kept: marks() asks these of everything it emits, and an emitter that merges
+  /// the output of several others asks them again of theirs, in the scene's order.
+  bool keepKnotGlyph(const render::Glyph& g);
+  bool keepHandleDot(const render::Glyph& dot);
+  bool keepHandleLine(const render::Polyline& line, core::Vec2 knot);
+
+  /// Framebuffer pixels beyond the canvas within which a curve's marks (its stroke, handle lines and glyphs;
+  /// not its comb) may still ink the canvas, for a curve whose stroke is `strokeWidthPx` wide.
+  double marksReachPx(float strokeWidthPx) const;
+  /// The same for comb teeth, ticks and envelopes beyond their segments' control points grown by their
+  /// longest tooth.
+  double combReachPx() const;
+  /// The stroke width of a curve in this scene (the document's in editor style).
+  float strokeWidthOf(const core::Curve& curve) const;
+
+  /// Removes from `part` the tip envelopes of which no piece reaches the canvas, which the renderer would
+  /// not draw and a whole build keeps: what keeps parts for one view (SceneCache) need not hold them.
+  void dropHiddenEnvelopes(CurvePart& part) const;
+  /// The piece of tip envelope a whole build draws between two runs of one curve's segments, `after` right
+  /// after `before`: from the tail of one to the head of the other when both reach the joint between them
+  /// and not both tips there are kept exactly (CurvePart::EnvelopeEnd).
+  static std::optional<render::Polyline> envelopeJoin(const CurvePart& before, const CurvePart& after);
+  /// The scene without parts (background, grid).
+  render::Scene emptyScene() const;
+  /// Appends a whole curve's part to `scene`, each kind after what is there. (A part whose polylines and
+  /// glyphs were the scene's, moved in before emitting, gives them back.)
+  static void append(CurvePart&& part, render::Scene& scene);
+
+ private:
+  class CellSet;
+
+  const SceneOptions& options_;
+  std::optional<render::PixelMap> map_;
+  render::ScreenRect clip_;
+  double ratio_ = 1.0;
+  std::unique_ptr<CellSet> knotCells_, dotCells_, lineCells_;
+};
+
 /// Builds scenes of one document, in two steps for a caller whose view depends on what is drawn (render's
 /// automatic view): the construction computes what every picture of the document needs once (each comb's
 /// scale and the curvature at its teeth, segment by segment), bounds() the extent of the scene, build() the
@@ -89,27 +210,13 @@ class SceneBuilder {
   /// The scene through `view` (SceneOptions::view); without a view, everything.
   render::Scene build(const std::optional<SceneView>& view) const;
   render::Scene build() const { return build(options_.view); }
+  /// The comb of each curve (CurveComb::on false where none is drawn).
+  const std::vector<CurveComb>& combs() const { return combs_; }
 
  private:
-  /// A comb's per-segment curvature, compactly (the index of the extreme teeth and the ends' curvature
-  /// as the merging needs them).
-  struct SegmentCurvature {
-    double min = 0.0, max = 0.0;
-    float first = 0.0f, last = 0.0f;
-    std::uint16_t argMin = 0, argMax = 0;
-  };
-  struct CurveComb {
-    bool on = false;
-    double scale = 0.0;
-    int density = 16;
-    std::vector<SegmentCurvature> segments;
-  };
-
   const core::Document& doc_;
   SceneOptions options_;
   std::vector<CurveComb> combs_;  ///< One per curve of the document.
-
-  friend class CombEmitter;
 };
 
 /// The scene of a document (SceneBuilder(doc, options).build()). Every number is in world units or pixels

@@ -28,7 +28,8 @@ constexpr const char* kBenchEditUsage =
     "the canvas's scene up to date for the view (default: the document's view on a --size canvas, default\n"
     "1200x800); and, in the same run, the naive path: a full re-solve and a full rebuild of the scene.\n"
     "  --comb   curvature combs on every curve\n"
-    "Prints: edit n=<knots> median_s=<seconds> naive_s=<seconds>, then a line of per-stage medians.\n"
+    "Prints: edit n=<knots> median_s=<seconds> naive_s=<seconds>, then two lines of per-stage medians and\n"
+    "counts (docs/cli.md).\n"
     "Exit codes: 0 success, 2 usage or input error, 1 internal failure (including a failed check).\n";
 
 /// The median of `times` (which it reorders).
@@ -73,9 +74,10 @@ int benchEdit(const std::vector<std::string>& args, std::istream& in, std::ostre
   box.add({r.x1, r.y1});
   const render::View view =
       render::View::fitting(box, render::ScreenRect{0, 0, double(size.width), double(size.height)});
-  SceneOptions options;
+  SceneOptions options;  // As the editor's canvas (at UI scale 1 on a pixel ratio of 1).
   options.editorStyle = true;
   options.comb = parsed->flag("comb");
+  options.view = SceneView{view, 1.0};
 
   const core::Curve& curve = doc.curves[0];
   const int n = static_cast<int>(curve.knots.size());
@@ -89,28 +91,41 @@ int benchEdit(const std::vector<std::string>& args, std::istream& in, std::ostre
   Controller controller;
   controller.setDocument(doc);
   SceneCache cache;
-  (void)cache.update(controller.document(), options, view, controller.takeSceneChanges());
+  (void)cache.update(controller.document(), options, controller.takeSceneChanges());
   controller.pointerDown(view, view.toScreen(home), Button::Left, {}, 0.0);
   if (controller.selection().count(curve.knots[j].id) == 0)
     return verb.fail("the pointer does not reach knot " + std::to_string(j) + " in this view (another is nearer)");
   // A first move beyond the click slop starts the drag.
   controller.pointerMove(view, view.toScreen(home) + core::Vec2{2 * Controller::kClickSlopPx, 0.0}, {});
+  // The selection and hover the editor would draw: the pressed knot.
+  options.selected = controller.selection();
+  options.hovered = controller.hoveredKnot();
   int parity = 0;
-  std::vector<double> model, scene, total;
+  std::vector<double> model, scene, total, data, emit, assemble;
+  std::size_t emitted = 0, tested = 0;
+  bool rebuilt = false;
   auto moveOnce = [&] {
     parity ^= 1;
     const core::Vec2 to = view.toScreen(parity ? home + offset : home - offset);
     const auto t0 = cli::Clock::now();
     controller.pointerMove(view, to, {});
     const auto t1 = cli::Clock::now();
-    (void)cache.update(controller.document(), options, view, controller.takeSceneChanges());
+    options.selected = controller.selection();
+    options.hovered = controller.hoveredKnot();
+    (void)cache.update(controller.document(), options, controller.takeSceneChanges());
     const auto t2 = cli::Clock::now();
     model.push_back(cli::seconds(t1 - t0));
     scene.push_back(cli::seconds(t2 - t1));
     total.push_back(cli::seconds(t2 - t0));
+    const SceneCache::Stats& st = cache.stats();
+    data.push_back(st.dataSeconds), emit.push_back(st.emitSeconds), assemble.push_back(st.assembleSeconds);
+    emitted = std::max(emitted, st.emittedSegments), tested = std::max(tested, st.testedChunks);
+    rebuilt = rebuilt || st.rebuilt;
   };
   for (int warm = 0; warm < 4; ++warm) moveOnce();
-  model.clear(), scene.clear(), total.clear();
+  model.clear(), scene.clear(), total.clear(), data.clear(), emit.clear(), assemble.clear();
+  emitted = tested = 0;
+  rebuilt = false;
   const auto begin = cli::Clock::now();
   while (total.size() < 5 || cli::seconds(cli::Clock::now() - begin) < 0.5) moveOnce();
   for (const StatusLine& line : controller.takeStatus())
@@ -136,7 +151,8 @@ int benchEdit(const std::vector<std::string>& args, std::istream& in, std::ostre
     }
   }
 
-  // The naive path: a full re-solve of the moved curve and a full rebuild of the scene.
+  // The naive path: a full re-solve of the moved curve and a full rebuild of the scene (what the editor did
+  // before the cache).
   core::Document naiveDoc = controller.document();
   std::vector<double> naiveSolve, naiveScene, naive;
   parity = 0;
@@ -147,9 +163,7 @@ int benchEdit(const std::vector<std::string>& args, std::istream& in, std::ostre
     const auto t0 = cli::Clock::now();
     (void)resolveFully(c);
     const auto t1 = cli::Clock::now();
-    SceneOptions viewed = options;
-    viewed.view = SceneView{view, 1.0};
-    const render::Scene built = buildScene(naiveDoc, viewed);
+    const render::Scene built = buildScene(naiveDoc, options);  // For the same view, selection and hover.
     const auto t2 = cli::Clock::now();
     naiveSolve.push_back(cli::seconds(t1 - t0));
     naiveScene.push_back(cli::seconds(t2 - t1));
@@ -166,7 +180,15 @@ int benchEdit(const std::vector<std::string>& args, std::istream& in, std::ostre
   out << line;
   std::snprintf(line, sizeof line,
                 "stages model_s=%.6e scene_s=%.6e naive_solve_s=%.6e naive_scene_s=%.6e visible_segments=%zu\n",
-                median(model), median(scene), median(naiveSolve), median(naiveScene), cache.visibleSegments());
+                median(model), median(scene), median(naiveSolve), median(naiveScene), cache.stats().markedSegments);
+  out << line;
+  // The scene stage's parts (SceneCache::Stats), the most work one move did, and the segments of the chunks
+  // assembled (those whose comb alone may reach the canvas too).
+  std::snprintf(line, sizeof line,
+                "scene data_s=%.6e emit_s=%.6e assemble_s=%.6e emitted_segments=%zu tested_chunks=%zu "
+                "assembled_segments=%zu rebuilt=%d\n",
+                median(data), median(emit), median(assemble), emitted, tested, cache.stats().visibleSegments,
+                rebuilt ? 1 : 0);
   out << line;
   return out.good() ? 0 : 1;
 }

@@ -1,5 +1,5 @@
-# App tests (label app): the editor's pure pieces (command line, layout, palette and scene builder, also
-# through a view), the
+# App tests (label app): the editor's pure pieces (command line, layout, palette, scene builder, also
+# through a view, and the scene cache), the
 # editor rendered offscreen (OSMesa) through the executable and in-process, and a window smoke test under Xvfb
 # (these two labelled gl too). Without a GL context or Xvfb the offscreen and window tests skip loudly
 # (exit 77), or fail when CI=true. Rendered PNGs and the screenshot go to ${CMAKE_CURRENT_BINARY_DIR}/output.
@@ -11,7 +11,7 @@ set(CONTINUUM_APP_TEST_DEFINITIONS
     CONTINUUM_APP_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data/app"
     CONTINUUM_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/assets/examples")
 
-add_executable(app_unit_tests editor_unit_tests.cpp controller_tests.cpp scene_builder_tests.cpp)
+add_executable(app_unit_tests editor_unit_tests.cpp controller_tests.cpp scene_builder_tests.cpp scene_cache_tests.cpp)
 target_link_libraries(app_unit_tests PRIVATE continuum_editor GTest::gtest_main continuum_warnings)
 target_compile_definitions(app_unit_tests PRIVATE CONTINUUM_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/assets/examples")
 continuum_gtest(app_unit_tests LABELS app)
