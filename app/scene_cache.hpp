@@ -15,9 +15,10 @@
 //    depends on the segment before it too), and emits those chunks again if they reach the canvas;
 //  - on a change of view or of what only the marks depend on (selection, hover, glyph scale, layers) emits
 //    every chunk that reaches the canvas again, keeping the curvature;
-// then assembles the scene from the chunks that reach the canvas. Which chunks reach it is tested on the
-// chunk bounds: over every chunk when the view changed, else over the chunks that changed, so that a move
-// costs what changed and what is visible, not the length of the curve.
+// then assembles the scene from the chunks that reach the canvas (their strokes, handles and glyphs only
+// of the chunks whose marks reach it, not just their comb), over the last scene's storage. Which chunks
+// reach it is tested on the chunk bounds: over every chunk when the view changed, else over the chunks that
+// changed, so that a move costs what changed and what is visible, not the length of the curve.
 //
 // While ranges arrive (a drag), each curve's automatic comb scale stays the one of the last full build: it
 // depends on the greatest curvature of the whole curve, and it holding still is what makes an update
@@ -68,7 +69,7 @@ class SceneCache {
     std::size_t recomputedSegments = 0;  ///< Segments whose comb curvature was computed.
     std::size_t testedChunks = 0;        ///< Chunk boxes tested against the canvas.
     std::size_t emittedSegments = 0;     ///< Segments of the chunks whose parts were emitted.
-    std::size_t visibleChunks = 0;       ///< Chunks in the scene (reaching the canvas).
+    std::size_t visibleChunks = 0;       ///< Chunks in the scene (their comb or their marks reach the canvas).
     std::size_t visibleSegments = 0;     ///< Their segments.
     std::size_t markedSegments = 0;      ///< Segments of the chunks whose stroke and marks reach the canvas.
     /// Seconds spent on the data (curvature, bounds, which chunks reach the canvas), on emitting chunks, on

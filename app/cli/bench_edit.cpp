@@ -156,6 +156,7 @@ int benchEdit(const std::vector<std::string>& args, std::istream& in, std::ostre
   core::Document naiveDoc = controller.document();
   std::vector<double> naiveSolve, naiveScene, naive;
   parity = 0;
+  render::Scene built;  // As the editor held its scene: the last one is replaced by the new one.
   auto naiveOnce = [&] {
     parity ^= 1;
     core::Curve& c = naiveDoc.curves[0];
@@ -163,12 +164,11 @@ int benchEdit(const std::vector<std::string>& args, std::istream& in, std::ostre
     const auto t0 = cli::Clock::now();
     (void)resolveFully(c);
     const auto t1 = cli::Clock::now();
-    const render::Scene built = buildScene(naiveDoc, options);  // For the same view, selection and hover.
+    built = buildScene(naiveDoc, options);  // For the same view, selection and hover.
     const auto t2 = cli::Clock::now();
     naiveSolve.push_back(cli::seconds(t1 - t0));
     naiveScene.push_back(cli::seconds(t2 - t1));
     naive.push_back(cli::seconds(t2 - t0));
-    return built.curves.size();
   };
   naiveOnce();
   naiveSolve.clear(), naiveScene.clear(), naive.clear();
