@@ -765,6 +765,100 @@ bool PartEmitter::stroke(const core::Curve& curve, std::size_t first, std::size_
   return true;
 }
 
+/// Emits one curve through a view: its segments as they are, but for runs of segments smaller than a pixel
+/// (kMergePx both ways), which are flattened here with half the renderer's tolerance and kept as the
+/// straight pieces between the points that come out; the renderer, flattening those again, spends the other
+/// half merging them (render/flatten.hpp), so the stroke stays within kFlattenTolerancePx of the curve. Where
+/// such a run leaves the canvas the stroke ends, and the next part on the canvas starts another.
+class CurveEmitter {
+ public:
+  CurveEmitter(const core::Curve& curve, const render::CurveStroke& style, const render::PixelMap& map,
+               const render::ScreenRect& clip, double pixelRatio)
+      : curve_(curve),
+        style_(style),
+        map_(map),
+        options_{0.5 * render::kFlattenTolerancePx, clip,
+                 render::strokeReach(style.widthPx * pixelRatio) + render::kFlattenTolerancePx} {
+    current_.closed = false;  // Until the end shows that nothing was cut.
+  }
+
+  /// The strokes, in order along the curve; one (closed if the curve is) where nothing was cut.
+  std::vector<render::CurveStroke> emit() {
+    const std::size_t n = segmentCount(curve_), count = curve_.knots.size();
+    for (std::size_t s = 0; s < n; ++s) {
+      const core::Knot& a = curve_.knots[s];
+      const core::Knot& b = curve_.knots[(s + 1) % count];
+      core::Box<2> box;
+      for (const Vec2& q : {a.p, a.out, b.in, b.p}) box.add(map_.toPixels(q));
+      if (box.hi.x - box.lo.x < kMergePx && box.hi.y - box.lo.y < kMergePx) {
+        if (chunk_.empty()) chunk_.push_back(a.p);
+        chunk_.insert(chunk_.end(), {a.out, b.in, b.p});
+        if (chunk_.size() >= 3 * kChunkSegments + 1) flushChunk();
+        continue;
+      }
+      flushChunk();
+      if (current_.bezier.empty()) current_.bezier.push_back(a.p);
+      current_.bezier.insert(current_.bezier.end(), {a.out, b.in, b.p});
+    }
+    flushChunk();
+    current_.closed = curve_.closed && !cut_;
+    endStroke();
+    return std::move(strokes_);
+  }
+
+ private:
+  static constexpr std::size_t kChunkSegments = 4096;  // Tiny segments flattened at a time.
+
+  void flushChunk() {
+    if (chunk_.empty()) return;
+    flat_.clear();
+    render::flattenCubics(chunk_, false, map_, options_, flat_);
+    const Vec2 startPx = map_.toPixels(chunk_.front()), endPx = map_.toPixels(chunk_.back());
+    bool endKept = false;
+    for (std::size_t r = 0; r < flat_.runs.size(); ++r) {
+      const render::FlatPath::Run& run = flat_.runs[r];
+      const Vec2* points = flat_.points.data() + run.first;
+      const bool last = r + 1 == flat_.runs.size();
+      if (r == 0 && points[0] == startPx) {  // Goes on from where the curve is.
+        if (current_.bezier.empty()) current_.bezier.push_back(chunk_.front());
+      } else {  // Comes back onto the canvas.
+        cut();
+        current_.bezier.push_back(map_.toWorld(points[0]));
+      }
+      if (run.count == 1) lineTo(current_.bezier.back());  // A dot.
+      for (std::uint32_t k = 1; k < run.count; ++k) {
+        const bool end = last && k + 1 == run.count && points[k] == endPx;
+        lineTo(end ? chunk_.back() : map_.toWorld(points[k]));
+        endKept = end;
+      }
+    }
+    if (!endKept) cut();  // Leaves the canvas: what follows starts a stroke of its own.
+    chunk_.clear();
+  }
+  void lineTo(Vec2 w) {
+    const Vec2 from = current_.bezier.back();
+    current_.bezier.insert(current_.bezier.end(), {from + (w - from) / 3.0, from + 2.0 * (w - from) / 3.0, w});
+  }
+  void cut() {
+    cut_ = true;
+    endStroke();
+  }
+  void endStroke() {
+    if (current_.bezier.size() >= 4) strokes_.push_back(current_);
+    current_.bezier.clear();
+  }
+
+  const core::Curve& curve_;
+  const render::CurveStroke& style_;
+  const render::PixelMap& map_;
+  render::FlattenOptions options_;
+  render::CurveStroke current_ = style_;
+  std::vector<render::CurveStroke> strokes_;
+  std::vector<Vec2> chunk_;
+  render::FlatPath flat_;
+  bool cut_ = false;
+};
+
 // ---- SceneBuilder::build ----
 
 render::Scene SceneBuilder::build(const std::optional<SceneView>& view) const {
@@ -783,7 +877,22 @@ render::Scene SceneBuilder::build(const std::optional<SceneView>& view) const {
     emitter.comb(curve, combs_[ci], 0, n, part);
     emitter.marks(curve, 0, curve.knots.size(), part);
     PartEmitter::append(std::move(part), scene);
-    if (auto stroke = emitter.stroke(curve, 0, n)) scene.curves.push_back(std::move(*stroke));
+    if (const render::PixelMap* map = emitter.map()) {
+      // Through a view, runs of segments finer than a pixel are flattened (CurveEmitter): memory follows the
+      // pixels. The canvas's scene cache keeps Bezier strokes, chunk by chunk, so that a drag can patch them.
+      render::CurveStroke style;
+      if (!emitter.stroke(curve, 0, n, style)) continue;  // Off the canvas.
+      style.bezier.clear();
+      const render::ScreenRect reach =
+          grow(emitter.clip(), render::strokeReach(style.widthPx * emitter.ratio()) + render::kFlattenTolerancePx);
+      for (render::CurveStroke& stroke : CurveEmitter(curve, style, *map, emitter.clip(), emitter.ratio()).emit()) {
+        core::Box<2> box;
+        for (const Vec2& q : stroke.bezier) box.add(map->toPixels(q));
+        if (!misses(box, reach)) scene.curves.push_back(std::move(stroke));
+      }
+    } else if (auto stroke = emitter.stroke(curve, 0, n)) {
+      scene.curves.push_back(std::move(*stroke));
+    }
   }
   return scene;
 }

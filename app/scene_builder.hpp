@@ -148,6 +148,9 @@ class PartEmitter {
 
   /// The view's pixel map, or null without a view.
   const render::PixelMap* map() const { return map_ ? &*map_ : nullptr; }
+  /// The canvas in framebuffer pixels, and framebuffer pixels per screen coordinate (with a view).
+  const render::ScreenRect& clip() const { return clip_; }
+  double ratio() const { return ratio_; }
   /// The comb of segments [first, last) of `curve` (teeth, ticks at the joints where they start, tip
   /// envelopes), before marks(). Without a view only the whole curve (0, segmentCount).
   void comb(const core::Curve& curve, const CurveComb& comb, std::size_t first, std::size_t last, CurvePart& out);

@@ -41,6 +41,9 @@
 //    pixel of the extremes kept and are no longer, so they ink (nearly) the same pixels, darker where they
 //    overlap. The tip envelope is joined across chunk ends as a whole build joins it
 //    (PartEmitter::envelopeJoin), through tips that may differ;
+//  - strokes keep the curve's own Bezier points, where a whole build through a view flattens runs of
+//    segments smaller than a pixel into straight pieces (memory follows the pixels for `render`); both stay
+//    within the renderer's flattening tolerance of the curve;
 //  - tip envelopes of which no piece reaches the canvas are left out (the renderer draws nothing of them);
 //  - nothing else: knot glyphs, handle dots and sub-pixel handle lines are merged per pixel over the whole
 //    scene, in its order, as a whole build merges them.

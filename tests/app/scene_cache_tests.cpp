@@ -452,8 +452,13 @@ TEST(SceneCache, WhereTeethMergeOnlyChunkEndsDiffer) {
     const auto a = handleLines(got), b = handleLines(want);
     ASSERT_EQ(a.size(), b.size());
     for (std::size_t i = 0; i < a.size(); ++i) EXPECT_TRUE(samePolyline(a[i], b[i]));
+    // The cache keeps the curve's own Bezier points (a drag patches them chunk by chunk); a whole build
+    // through a view flattens runs of sub-pixel segments into far fewer straight pieces (render's memory).
     ASSERT_EQ(got.curves.size(), 1u);
-    EXPECT_EQ(got.curves[0].bezier, want.curves[0].bezier);
+    EXPECT_EQ(got.curves[0].bezier.size(), 3u * 100000u + 1u);
+    std::size_t wholePoints = 0;
+    for (const auto& c : want.curves) wholePoints += c.bezier.size();
+    EXPECT_LT(wholePoints, got.curves[0].bezier.size() / 10);
     // Teeth and ticks: a place split at a chunk end keeps at most kTeethPerPixel on either side where the
     // whole build keeps two, and the thinner starting afresh there draws one more or one fewer; here the
     // chunks are finer than a pixel (~0.44 px), so each keeps its own extremes: about 2 teeth and a tick each.
