@@ -82,6 +82,15 @@ Status restore(Curve& c, const EnforceRequest& request, EditReport& report) {
   return Ok{};
 }
 
+/// The end of an operation on one curve: its modes restored after `request`, then the edited copy `c` put in
+/// place of curve `index` of `d` (nothing in `d` changes on an error).
+Result<EditReport> commitCurve(Document& d, int index, Curve c, const EnforceRequest& request, EditReport report) {
+  if (auto st = restore(c, request, report); !st) return st.error();
+  touch(report, c.id);
+  d.curves[index] = std::move(c);
+  return report;
+}
+
 Result<KnotLocation> locate(const Document& d, std::int64_t knotId) {
   auto loc = findKnot(d, knotId);
   if (!loc) return Error{knotName(knotId) + " does not exist"};
@@ -280,10 +289,7 @@ Result<EditReport> appendKnot(Document& d, std::int64_t curveId, bool atStart, V
     request.pinned.push_back({e, KnotPart::In});
     request.changedSegments.push_back(e);
   }
-  if (auto st = restore(c, request, report); !st) return st.error();
-  touch(report, curveId);
-  d.curves[*ci] = std::move(c);
-  return report;
+  return commitCurve(d, *ci, std::move(c), request, std::move(report));
 }
 
 Result<EditReport> insertKnot(Document& d, std::int64_t curveId, int segment, double u) {
@@ -681,10 +687,7 @@ Result<EditReport> setKnotT(Document& d, std::int64_t knotId, double t) {
     request.changedSegments.push_back(j);
   }
   EditReport report;
-  if (auto st = restore(c, request, report); !st) return st.error();
-  touch(report, c.id);
-  d.curves[loc->curve] = std::move(c);
-  return report;
+  return commitCurve(d, loc->curve, std::move(c), request, std::move(report));
 }
 
 Result<EditReport> setInterval(Document& d, std::int64_t knotId, double delta) {
@@ -707,10 +710,7 @@ Result<EditReport> setInterval(Document& d, std::int64_t knotId, double delta) {
   EnforceRequest request;
   request.changedSegments.push_back(j);
   EditReport report;
-  if (auto st = restore(c, request, report); !st) return st.error();
-  touch(report, c.id);
-  d.curves[loc->curve] = std::move(c);
-  return report;
+  return commitCurve(d, loc->curve, std::move(c), request, std::move(report));
 }
 
 Result<EditReport> setKind(Document& d, std::int64_t curveId, CurveKind kind) {
@@ -750,10 +750,7 @@ Result<EditReport> setInterpolation(Document& d, std::int64_t curveId, const Int
     if (c.knots.front().mode == KnotMode::C2) request.changedSegments.push_back(0);
     if (c.knots.back().mode == KnotMode::C2) request.changedSegments.push_back(segmentCount(c) - 1);
   }
-  if (auto st = restore(c, request, report); !st) return st.error();
-  touch(report, c.id);
-  d.curves[*ci] = std::move(c);
-  return report;
+  return commitCurve(d, *ci, std::move(c), request, std::move(report));
 }
 
 }  // namespace continuum::core
