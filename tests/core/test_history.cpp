@@ -69,7 +69,8 @@ std::vector<double> doublesOf(const std::vector<Curve>& curves) {
 bool sameCurves(const std::vector<Curve>& a, const std::vector<Curve>& b) {
   if (a != b) return false;
   const std::vector<double> x = doublesOf(a), y = doublesOf(b);
-  return x.size() == y.size() && std::memcmp(x.data(), y.data(), x.size() * sizeof(double)) == 0;
+  // memcmp must not be given the null data() of an empty vector.
+  return x.size() == y.size() && (x.empty() || std::memcmp(x.data(), y.data(), x.size() * sizeof(double)) == 0);
 }
 
 bool sameView(const WorldRect& a, const WorldRect& b) {
