@@ -129,6 +129,7 @@ Editor::Editor(UiMetrics metrics, KeyCodes keys) : metrics_(metrics), keys_(keys
 void Editor::setDocument(core::Document document, std::string path, bool imported) {
   controller_.setDocument(std::move(document));
   pointerCaptured_ = false;
+  importedFrom_ = imported ? path : std::string();
   path_ = std::move(path);
   imported_ = imported;
 }
@@ -222,6 +223,7 @@ void Editor::buildFrame() {
     drawStatusBar();
   }
   if (showHelp_) drawHelp();
+  drawSaveAs();
 }
 
 void Editor::handleCanvasInput() {
@@ -323,6 +325,8 @@ void Editor::handleKeys() {
     } else if (noCommand && m.shift && press.key == keys_.digit0) {
       view_.setScaleAt(zoomAnchor(), render::View::kPixelsPerUnitAt100);
       digitShortcut = true;
+    } else if (m.ctrl && !m.alt && !m.super && keyName == "S") {
+      m.shift ? requestSaveAs() : save();
     } else if (press.key == keys_.escape && noCommand && showHelp_) {
       showHelp_ = false;
     } else if (!keyName.empty() && press.key != keys_.space) {  // Space is the pan modifier, never a tool key.
@@ -377,6 +381,74 @@ void Editor::drawEditingOverlay() {
     list.AddCircleFilled(screen(mirror), r, ink);
   }
   list.PopClipRect();
+}
+
+bool Editor::saveTo(const std::string& path) {
+  if (imported_ && path == importedFrom_) {
+    post("That is the file this document was imported from: choose another name", Severity::Error);
+    return false;
+  }
+  if (auto saved = core::saveDocument(controller_.document(), path); !saved) {
+    post(saved.error().message, Severity::Error);
+    return false;
+  }
+  path_ = path;
+  imported_ = false;
+  controller_.markSaved();
+  post("Saved " + fileName(path), Severity::Info);
+  return true;
+}
+
+void Editor::save() {
+  if (path_.empty() || imported_) {
+    requestSaveAs();
+    return;
+  }
+  saveTo(path_);
+}
+
+void Editor::requestSaveAs() {
+  saveAsRequested_ = true;
+  // An import is offered beside its input, as a document: "points.json" -> "points.continuum.json".
+  std::string suggestion = path_.empty() ? std::string("untitled.continuum.json") : path_;
+  if (imported_ && !path_.empty()) {
+    const auto dot = suggestion.find_last_of('.');
+    const auto slash = suggestion.find_last_of('/');
+    if (dot != std::string::npos && (slash == std::string::npos || dot > slash)) suggestion.erase(dot);
+    suggestion += ".continuum.json";
+  }
+  saveAsPath_ = suggestion;
+}
+
+void Editor::drawSaveAs() {
+  constexpr const char* kTitle = "Save as";
+  if (saveAsRequested_) {
+    ImGui::OpenPopup(kTitle);
+    saveAsRequested_ = false;
+  }
+  ImGuiIO& io = ImGui::GetIO();
+  ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.5f), ImGuiCond_Appearing,
+                          ImVec2(0.5f, 0.5f));
+  if (!ImGui::BeginPopupModal(kTitle, nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings))
+    return;
+  ImGui::TextUnformatted("File name (a .continuum.json document):");
+  if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+  char buffer[4096];
+  const std::size_t n = std::min(saveAsPath_.size(), sizeof buffer - 1);
+  saveAsPath_.copy(buffer, n);
+  buffer[n] = '\0';
+  ImGui::SetNextItemWidth(480.0f * metrics_.scale);
+  const bool entered = ImGui::InputText("##path", buffer, sizeof buffer, ImGuiInputTextFlags_EnterReturnsTrue);
+  saveAsPath_ = buffer;
+  const bool clicked = ImGui::Button("Save");
+  ImGui::SameLine();
+  const bool cancelled = ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape));
+  if ((entered || clicked) && !saveAsPath_.empty()) {
+    if (saveTo(saveAsPath_)) ImGui::CloseCurrentPopup();
+  } else if (cancelled) {
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::EndPopup();
 }
 
 void Editor::drawModeMenu() {
@@ -629,6 +701,7 @@ void Editor::drawHelp() {
         {"Curvature comb", "Ctrl+K"},
         {"Grid / snapping", "# / %"},
         {"Undo / redo", "Ctrl+Z / Ctrl+Shift+Z, Ctrl+Y"},
+        {"Save / save as", "Ctrl+S / Ctrl+Shift+S"},
         {"Zoom at the cursor", "wheel, Ctrl+wheel, = / -"},
         {"Pan", "middle-drag, Space+left-drag"},
         {"Fit all", "Home, Shift+1"},

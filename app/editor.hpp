@@ -43,6 +43,9 @@ class Editor {
 
   Editor(UiMetrics metrics, KeyCodes keys);
 
+  /// Writes the document to `path` (atomically, core::saveDocument): then that is its file and it is clean.
+  /// A failure leaves everything as it was and says why on the message line. False on failure.
+  bool saveTo(const std::string& path);
   /// Replaces the document. `path` is "" for an untitled document; `imported` makes Save behave as Save As.
   void setDocument(core::Document document, std::string path, bool imported);
   /// Shows `rect` exactly, filling the canvas, from the next frame on (when the canvas size is known).
@@ -93,6 +96,11 @@ class Editor {
   void handleCanvasInput();
   void drawEditingOverlay();
   void drawModeMenu();
+  /// Ctrl+S: saves to the document's file, or asks for a name (untitled, or imported: an import is never
+  /// saved over the file it came from).
+  void save();
+  void requestSaveAs();
+  void drawSaveAs();
   void takeControllerStatus();
   void handleKeys();
   void keepViewStorable();
@@ -120,6 +128,9 @@ class Editor {
   Layout layout_;
   bool presentation_ = false;
   bool showHelp_ = false;
+  bool saveAsRequested_ = false;
+  std::string saveAsPath_;    ///< The Save As field's text.
+  std::string importedFrom_;  ///< The file an imported document came from (never saved over).
   bool quit_ = false;
   double time_ = 0.0;
   Message message_;

@@ -101,11 +101,16 @@ int replay(const std::vector<std::string>& args, std::istream& in, std::ostream&
   window.frame();  // Lays the window out and applies the view before the first event.
   editor.takeStatusLog();
 
+  int heldKey = -1;
   for (std::size_t i = 0; i < script->events.size(); ++i) {
     const core::ScriptEvent& e = script->events[i];
     using Kind = core::ScriptEvent::Kind;
     if (e.kind == Kind::Key) editor.keyPressed(*parseChord(keys, e.text));
     window.frame([&](ImGuiIO& io) {
+      // A key is down for the frame of its event (ImGui's own widgets, such as a text field, read
+      // io.KeysDown), and up again from the next one.
+      if (heldKey >= 0) io.KeysDown[heldKey] = false;
+      heldKey = -1;
       io.KeyShift = e.shift;
       io.KeyCtrl = e.ctrl;
       io.KeyAlt = e.alt;
@@ -125,6 +130,10 @@ int replay(const std::vector<std::string>& args, std::istream& in, std::ostream&
           break;
         case Kind::Key:
           if (const auto press = parseChord(keys, e.text)) {
+            if (press->key >= 0 && press->key < static_cast<int>(IM_ARRAYSIZE(io.KeysDown))) {
+              io.KeysDown[press->key] = true;
+              heldKey = press->key;
+            }
             io.KeyShift = io.KeyShift || press->mods.shift;
             io.KeyCtrl = io.KeyCtrl || press->mods.ctrl;
             io.KeyAlt = io.KeyAlt || press->mods.alt;

@@ -270,4 +270,42 @@ TEST_F(ReplayTest, ZoomingOutAsFarAsItGoesStillSavesAndATinyWaitRuns) {
   ASSERT_EQ(wide.exitCode, 0) << wide.err;
 }
 
+TEST_F(ReplayTest, CtrlSSavesTheEditedDocumentOverItsOwnFile) {
+  const ProcessResult r = replay(script(R"({"down": [500.5, 250.5]}, {"move": [540.5, 230.5]},
+      {"up": [540.5, 230.5]}, {"key": "Ctrl+S"})"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.err.find("Saved doc.continuum.json"), std::string::npos) << r.err;
+  std::ifstream in(path("doc.continuum.json"));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const json saved = json::parse(ss.str());
+  EXPECT_NEAR(knotOf(saved, 11)["p"][0].get<double>(), worldX(540.5), 1e-12);
+}
+
+TEST_F(ReplayTest, AnImportIsSavedAsANewDocumentNeverOverItsInput) {
+  const std::string points = R"({"points": [[0, 0], [0.5, 0.3], [1, 0], [1.5, 0.3]]})";
+  write("points.json", points);
+  auto run = [&](const std::string& name) {
+    // Ctrl+S on an import asks for a name; its field takes the keyboard one frame after the dialog opens
+    // (the wait), starts selected, so typing replaces it; Enter saves.
+    write("events.json", R"({"format": "continuum-events", "version": 1, "events": [{"key": "Ctrl+S"},
+        {"wait": 0.1}, {"text": ")" + name + R"("}, {"key": "Enter"}, {"key": "Escape"}]})");
+    return runProcess(kExe, {"replay", path("points.json"), path("events.json"), "-o", path("out.json")});
+  };
+  ProcessResult r = run(path("points.json"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.err.find("imported from"), std::string::npos) << r.err;
+  std::ifstream original(path("points.json"));
+  std::stringstream ss;
+  ss << original.rdbuf();
+  EXPECT_EQ(ss.str(), points);  // The input is never written over.
+  r = run(path("mine.continuum.json"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.err.find("Saved mine.continuum.json"), std::string::npos) << r.err;
+  auto saved = continuum::core::loadDocument(path("mine.continuum.json"));
+  ASSERT_TRUE(saved.ok()) << saved.error().message;
+  EXPECT_EQ(saved->curves.size(), 1u);
+  EXPECT_EQ(saved->curves[0].knots.size(), 4u);
+}
+
 }  // namespace
