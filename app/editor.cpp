@@ -224,6 +224,7 @@ void Editor::buildFrame() {
   }
   if (showHelp_) drawHelp();
   drawSaveAs();
+  drawQuitQuestion();
 }
 
 void Editor::handleCanvasInput() {
@@ -309,7 +310,7 @@ void Editor::handleKeys() {
   for (const KeyPress& press : presses) {
     const KeyMods& m = press.mods;
     // Quitting works even while a text field has focus.
-    if (press.key == keys_.q && m.ctrl && !m.alt && !press.repeat) quit_ = true;
+    if (press.key == keys_.q && m.ctrl && !m.alt && !press.repeat) requestQuit();
     if (io.WantCaptureKeyboard) continue;
     // Held keys repeat only where repeating makes sense: the arrows nudge again, Tab steps on.
     const std::string_view keyName = keys_.name(press.key);
@@ -446,6 +447,49 @@ void Editor::drawSaveAs() {
   if ((entered || clicked) && !saveAsPath_.empty()) {
     if (saveTo(saveAsPath_)) ImGui::CloseCurrentPopup();
   } else if (cancelled) {
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::EndPopup();
+}
+
+void Editor::requestQuit() {
+  if (controller_.dirty()) {
+    askQuit_ = true;
+  } else {
+    quit_ = true;
+  }
+}
+
+void Editor::drawQuitQuestion() {
+  constexpr const char* kTitle = "Unsaved changes";
+  if (askQuit_ && !askQuitOpened_) {
+    ImGui::OpenPopup(kTitle);
+    askQuitOpened_ = true;
+  }
+  ImGuiIO& io = ImGui::GetIO();
+  ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.5f), ImGuiCond_Appearing,
+                          ImVec2(0.5f, 0.5f));
+  if (!ImGui::BeginPopupModal(kTitle, nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings)) {
+    askQuit_ = askQuitOpened_ = false;
+    return;
+  }
+  ImGui::Text("%s has changes that are not saved.", path_.empty() ? "The document" : fileName(path_).c_str());
+  const bool hasFile = !path_.empty() && !imported_;
+  bool close = false;
+  if (ImGui::Button(hasFile ? "Save and quit" : "Save as\u2026")) {
+    close = true;
+    if (hasFile) {
+      if (saveTo(path_)) quit_ = true;
+    } else {
+      requestSaveAs();
+    }
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Quit without saving")) close = quit_ = true;
+  ImGui::SameLine();
+  if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) close = true;
+  if (close) {
+    askQuit_ = askQuitOpened_ = false;
     ImGui::CloseCurrentPopup();
   }
   ImGui::EndPopup();

@@ -86,6 +86,11 @@ class Editor {
   const KeyCodes& keys() const { return keys_; }
   bool presentation() const { return presentation_; }
   bool quitRequested() const { return quit_; }
+  /// Ctrl+Q or the window's close button: quits at once when the document has no unsaved changes, else asks
+  /// (save, quit without saving, or cancel).
+  void requestQuit();
+  /// The unsaved-changes question is open.
+  bool askingToQuit() const { return askQuit_; }
   const Message& message() const { return message_; }
   /// "Continuum — <file name>" for the window title, with "*" after the name when there are unsaved changes.
   std::string title() const;
@@ -101,6 +106,7 @@ class Editor {
   void save();
   void requestSaveAs();
   void drawSaveAs();
+  void drawQuitQuestion();
   void takeControllerStatus();
   void handleKeys();
   void keepViewStorable();
@@ -132,6 +138,8 @@ class Editor {
   std::string saveAsPath_;    ///< The Save As field's text.
   std::string importedFrom_;  ///< The file an imported document came from (never saved over).
   bool quit_ = false;
+  bool askQuit_ = false;  ///< The question is to be shown (or is open).
+  bool askQuitOpened_ = false;
   double time_ = 0.0;
   Message message_;
   std::vector<KeyPress> pendingKeys_;

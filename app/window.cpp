@@ -101,7 +101,13 @@ int runWindow(const EditorOptions& options, std::istream& in, std::ostream& err)
     startEditor(editor, options, in, err);
     std::string title;
 
-    while (!glfwWindowShouldClose(window.window()) && !editor.quitRequested()) {
+    while (!editor.quitRequested()) {
+      // The window's close button asks as Ctrl+Q does when there are unsaved changes.
+      if (glfwWindowShouldClose(window.window())) {
+        glfwSetWindowShouldClose(window.window(), GLFW_FALSE);
+        editor.requestQuit();
+        if (editor.quitRequested()) break;
+      }
       if (input.activeFrames > 0 || editor.interacting()) {
         glfwPollEvents();
       } else {

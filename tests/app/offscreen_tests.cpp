@@ -502,6 +502,36 @@ TEST_F(OffscreenEditorTest, KeysToggleZoomFitAndQuit) {
   EXPECT_TRUE(editor().quitRequested());
 }
 
+TEST_F(OffscreenEditorTest, QuittingWithUnsavedChangesAsksAndUndoingBackMakesItClean) {
+  const app::KeyCodes& k = editor().keys();
+  const core::Knot first = editor().document().curves[0].knots[0];
+  const Vec2 at = editor().view().toScreen(first.p);
+  // A drag of the first knot: the document has unsaved changes, and the title says so.
+  offscreen_->frame([&](ImGuiIO& io) { io.MousePos = ImVec2(float(at.x), float(at.y)); });
+  offscreen_->frame([&](ImGuiIO& io) { io.MouseDown[ImGuiMouseButton_Left] = true; });
+  offscreen_->frame([&](ImGuiIO& io) { io.MousePos = ImVec2(float(at.x + 30), float(at.y + 20)); });
+  offscreen_->frame([&](ImGuiIO& io) { io.MouseDown[ImGuiMouseButton_Left] = false; });
+  ASSERT_NE(editor().document().curves[0].knots[0].p, first.p);
+  EXPECT_NE(editor().title().find('*'), std::string::npos) << editor().title();
+  // Ctrl+Q asks instead of quitting.
+  editor().keyPressed({k.q, {.ctrl = true}, false});
+  offscreen_->frame();
+  EXPECT_FALSE(editor().quitRequested());
+  EXPECT_TRUE(editor().askingToQuit());
+  offscreen_->frame([&](ImGuiIO& io) { io.KeysDown[k.escape] = true; });  // Cancel.
+  offscreen_->frame([&](ImGuiIO& io) { io.KeysDown[k.escape] = false; });
+  EXPECT_FALSE(editor().askingToQuit());
+  EXPECT_FALSE(editor().quitRequested());
+  // Undo back to the opened state: clean again, so Ctrl+Q quits at once.
+  editor().keyPressed({*k.code("Z"), {.ctrl = true}, false});
+  offscreen_->frame();
+  EXPECT_EQ(editor().document().curves[0].knots[0].p, first.p);
+  EXPECT_EQ(editor().title().find('*'), std::string::npos) << editor().title();
+  editor().keyPressed({k.q, {.ctrl = true}, false});
+  offscreen_->frame();
+  EXPECT_TRUE(editor().quitRequested());
+}
+
 TEST_F(OffscreenEditorTest, TheCanvasIsDrawnByTheSceneRenderer) {
   // The editor-style scene of the document, drawn in the renderer's two draw calls: every curve, and every
   // knot and handle glyph (all inside the document's view).

@@ -289,7 +289,8 @@ TEST_F(ReplayTest, AnImportIsSavedAsANewDocumentNeverOverItsInput) {
     // Ctrl+S on an import asks for a name; its field takes the keyboard one frame after the dialog opens
     // (the wait), starts selected, so typing replaces it; Enter saves.
     write("events.json", R"({"format": "continuum-events", "version": 1, "events": [{"key": "Ctrl+S"},
-        {"wait": 0.1}, {"text": ")" + name + R"("}, {"key": "Enter"}, {"key": "Escape"}]})");
+        {"wait": 0.1}, {"text": ")" +
+                             name + R"("}, {"key": "Enter"}, {"key": "Escape"}]})");
     return runProcess(kExe, {"replay", path("points.json"), path("events.json"), "-o", path("out.json")});
   };
   ProcessResult r = run(path("points.json"));

@@ -3,7 +3,8 @@
 # 800x600 with the view [-4, 4] x [-3, 3] (100 px per unit, world origin at window pixel (400, 300)), drags
 # knot 11 from world (1, 0.5) = pixel (500, 250) to pixel (600, 150) with xdotool's mouse, and checks on
 # screenshots that the knot's glyph left (500, 250) and is at (600, 150); then Ctrl+Z puts it back, Shift+C
-# makes it a C⁰ square (orange), and Ctrl+Q quits with exit 0. Screenshots go to OUT_DIR/window_edit-*.png.
+# makes it a C⁰ square (orange); Ctrl+Q then asks (unsaved changes) and does not quit; after Escape and
+# Ctrl+Z (clean again) Ctrl+Q quits with exit 0. Screenshots go to OUT_DIR/window_edit-*.png.
 #   window_edit.sh CONTINUUM_EXE DOC OUT_DIR
 # Missing Xvfb, xdotool, ImageMagick or PIL, or no GL context: exit 77 (skip_or_fail.sh decides).
 set -u
@@ -67,6 +68,15 @@ PY
   expect undone "500,250,blue,yes 600,150,blue,no"
   xdotool key --clearmodifiers shift+c
   expect corner "500,250,orange,yes"
+  # Unsaved changes: Ctrl+Q asks instead of quitting; Escape cancels the question.
+  xdotool key --clearmodifiers ctrl+q
+  sleep 1
+  kill -0 "$pid" 2>/dev/null || fail "Ctrl+Q with unsaved changes quit without asking"
+  xdotool key --clearmodifiers Escape
+  sleep 0.3
+  # Undo the mode change: back at the opened state, clean, so Ctrl+Q quits at once.
+  xdotool key --clearmodifiers ctrl+z
+  expect clean "500,250,blue,yes"
   xdotool key --clearmodifiers ctrl+q
   for _ in $(seq 1 50); do
     kill -0 "$pid" 2>/dev/null || break
