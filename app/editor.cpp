@@ -4,6 +4,7 @@
 #include <cinttypes>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <iterator>
 #include <set>
@@ -385,7 +386,9 @@ void Editor::drawEditingOverlay() {
 }
 
 bool Editor::saveTo(const std::string& path) {
-  if (imported_ && path == importedFrom_) {
+  std::error_code sameFileError;
+  if (imported_ && !importedFrom_.empty() &&
+      (path == importedFrom_ || std::filesystem::equivalent(path, importedFrom_, sameFileError))) {
     post("That is the file this document was imported from: choose another name", Severity::Error);
     return false;
   }

@@ -300,6 +300,14 @@ TEST_F(ReplayTest, AnImportIsSavedAsANewDocumentNeverOverItsInput) {
   std::stringstream ss;
   ss << original.rdbuf();
   EXPECT_EQ(ss.str(), points);  // The input is never written over.
+  // The same file by another spelling is refused too.
+  r = run(dir_.path().string() + "/./points.json");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.err.find("imported from"), std::string::npos) << r.err;
+  std::ifstream again(path("points.json"));
+  std::stringstream ss2;
+  ss2 << again.rdbuf();
+  EXPECT_EQ(ss2.str(), points);
   r = run(path("mine.continuum.json"));
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.err.find("Saved mine.continuum.json"), std::string::npos) << r.err;
