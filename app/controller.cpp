@@ -6,6 +6,7 @@
 #include <map>
 #include <numbers>
 
+#include "app/scene_builder.hpp"
 #include "core/bezier.hpp"
 #include "core/incremental_spline.hpp"
 
@@ -17,20 +18,9 @@ using core::KnotMode;
 using core::KnotPart;
 using core::Vec2;
 
+/// The maths' name of a mode ("G²"), as the legend and the glyphs show it.
 const char* modeSymbol(KnotMode m) {
-  switch (m) {
-    case KnotMode::C0:
-      return "C\u2070";
-    case KnotMode::G1:
-      return "G\u00b9";
-    case KnotMode::C1:
-      return "C\u00b9";
-    case KnotMode::G2:
-      return "G\u00b2";
-    case KnotMode::C2:
-      return "C\u00b2";
-  }
-  return "?";
+  return modeStyle(m).symbol;
 }
 
 std::string knotsLabel(std::size_t n) {
@@ -93,6 +83,15 @@ std::pair<double, double> nearestOnCubic(const core::Bezier2& b, Vec2 q) {
   const double u = 0.5 * (lo + hi);
   const double du = dist2(u);
   return du < bestD ? std::pair{u, du} : std::pair{static_cast<double>(best) / kSamples, bestD};
+}
+
+/// The world direction of an arrow key (y up); none for any other key.
+std::optional<Vec2> arrowDirection(std::string_view key) {
+  if (key == "Left") return Vec2{-1, 0};
+  if (key == "Right") return Vec2{1, 0};
+  if (key == "Up") return Vec2{0, 1};
+  if (key == "Down") return Vec2{0, -1};
+  return std::nullopt;
 }
 
 /// `v` turned to the nearest multiple of `degrees`, keeping its length.
@@ -165,14 +164,20 @@ std::vector<StatusLine> Controller::takeStatus() {
   return out;
 }
 
-void Controller::report(const core::EditReport& r) {
-  for (const core::Degradation& d : r.degradations) {
+void Controller::report(const std::vector<core::Degradation>& degradations) {
+  for (const core::Degradation& d : degradations) {
     std::string text = "Knot " + std::to_string(d.knot) + ": ";
     text += modeSymbol(d.asked);
     text += " cannot hold, kept ";
     text += modeSymbol(d.reached);
     post(text + " (" + d.why + ")", Severity::Warning);
   }
+}
+
+void Controller::pruneSelection() {
+  // Knots that no longer exist (deleted, merged, undone) leave the selection.
+  for (auto it = selection_.begin(); it != selection_.end();)
+    it = core::findKnot(doc_, *it) ? std::next(it) : selection_.erase(it);
 }
 
 template <class Op>
@@ -185,10 +190,8 @@ bool Controller::apply(const std::string& label, Op&& op) {
   }
   history_.record(label, before, doc_, r->curvesTouched);
   changedAll();
-  report(*r);
-  // Knots that no longer exist leave the selection.
-  for (auto it = selection_.begin(); it != selection_.end();)
-    it = core::findKnot(doc_, *it) ? std::next(it) : selection_.erase(it);
+  report(r->degradations);
+  pruneSelection();
   if (r->degradations.empty()) post(label);
   return true;
 }
@@ -229,16 +232,16 @@ Hit Controller::hitTest(const render::View& view, Vec2 screen) const {
   }
   for (int ci = static_cast<int>(doc_.curves.size()) - 1; ci >= 0; --ci) {
     const core::Curve& c = doc_.curves[ci];
-    const core::BezierSpline2 s = core::toSpline(c);
-    for (int si = 0; si < static_cast<int>(s.segments.size()); ++si) {
-      const core::Bezier2& b = s.segments[si];
-      // The convex hull lies inside the control points' box: reject segments whose box is out of reach.
-      double lx = b.p[0].x, hx = lx, ly = b.p[0].y, hy = ly;
-      for (const Vec2& p : b.p) {
-        lx = std::min(lx, p.x), hx = std::max(hx, p.x), ly = std::min(ly, p.y), hy = std::max(hy, p.y);
-      }
-      if (q.x < lx - r || q.x > hx + r || q.y < ly - r || q.y > hy + r) continue;
-      const auto [u, d] = nearestOnCubic(b, q);
+    // Segment si runs knot si, its out handle, the next knot's in handle, the next knot (core::toSpline's
+    // segments, without copying the spline on every pointer move).
+    const int n = static_cast<int>(c.knots.size()), segments = n < 2 ? 0 : c.closed ? n : n - 1;
+    for (int si = 0; si < segments; ++si) {
+      const core::Knot &a = c.knots[si], &e = c.knots[(si + 1) % n];
+      // The curve lies inside its control points' box: reject segments whose box is out of reach.
+      core::Box<2> box;
+      for (const Vec2& p : {a.p, a.out, e.in, e.p}) box.add(p);
+      if (q.x < box.lo.x - r || q.x > box.hi.x + r || q.y < box.lo.y - r || q.y > box.hi.y + r) continue;
+      const auto [u, d] = nearestOnCubic(core::Bezier2{{a.p, a.out, e.in, e.p}}, q);
       if (d <= bestD) {
         bestD = d;
         best = {Hit::Kind::Curve, c.id, 0, KnotPart::Point, si, u};
@@ -564,13 +567,7 @@ void Controller::endDrag() {
   std::vector<std::int64_t> touched(d.touched.begin(), d.touched.end());
   history_.record(d.label, d.before, doc_, touched);
   changedAll();
-  for (const core::Degradation& g : d.degradations) {
-    std::string text = "Knot " + std::to_string(g.knot) + ": ";
-    text += modeSymbol(g.asked);
-    text += " cannot hold, kept ";
-    text += modeSymbol(g.reached);
-    post(text + " (" + g.why + ")", Severity::Warning);
-  }
+  report(d.degradations);
   std::sort(d.modesChanged.begin(), d.modesChanged.end());
   d.modesChanged.erase(std::unique(d.modesChanged.begin(), d.modesChanged.end()), d.modesChanged.end());
   std::string text = d.label;
@@ -759,16 +756,12 @@ bool Controller::keyPressed(const render::View& view, std::string_view key, KeyM
     toggleClosed();
     return true;
   }
-  if (m.alt && !m.ctrl && !m.super) {
-    if (key == "Left" || key == "Right" || key == "Up" || key == "Down") {
-      const Vec2 dir = key == "Left"    ? Vec2{-1, 0}
-                       : key == "Right" ? Vec2{1, 0}
-                       : key == "Up"    ? Vec2{0, 1}
-                                        : Vec2{0, -1};
-      nudge(view, dir, m);
+  // Arrows nudge, with Shift (ten steps) or Alt (one pixel).
+  if (!m.ctrl && !m.super) {
+    if (const std::optional<Vec2> dir = arrowDirection(key)) {
+      nudge(view, *dir, m);
       return true;
     }
-    return false;
   }
   if (!plain) return false;
   if (m.shift) {
@@ -788,11 +781,6 @@ bool Controller::keyPressed(const render::View& view, std::string_view key, KeyM
     if (key == "Tab") return stepSelection(1), true;
     if (key == "Delete" || key == "Backspace") return deleteSelection(), true;
   }
-  if (key == "Left" || key == "Right" || key == "Up" || key == "Down") {
-    const Vec2 dir = key == "Left" ? Vec2{-1, 0} : key == "Right" ? Vec2{1, 0} : key == "Up" ? Vec2{0, 1} : Vec2{0, -1};
-    nudge(view, dir, m);
-    return true;
-  }
   return false;
 }
 
@@ -804,8 +792,7 @@ void Controller::undo() {
     return;
   }
   changedAll();
-  for (auto it = selection_.begin(); it != selection_.end();)
-    it = core::findKnot(doc_, *it) ? std::next(it) : selection_.erase(it);
+  pruneSelection();
   post("Undo: " + label);
 }
 
@@ -817,8 +804,7 @@ void Controller::redo() {
     return;
   }
   changedAll();
-  for (auto it = selection_.begin(); it != selection_.end();)
-    it = core::findKnot(doc_, *it) ? std::next(it) : selection_.erase(it);
+  pruneSelection();
   post("Redo: " + label);
 }
 

@@ -157,7 +157,9 @@ class Controller {
 
   double radius(const render::View& view) const { return kHitRadiusPx * uiScale_ / view.scale(); }
   void post(std::string text, Severity severity = Severity::Info);
-  void report(const core::EditReport& r);
+  /// Posts each mode that could not hold, with the level kept and why.
+  void report(const std::vector<core::Degradation>& degradations);
+  void pruneSelection();
   /// Runs an operation on the document as one undo entry labelled `label`; posts its error or degradations.
   template <class Op>
   bool apply(const std::string& label, Op&& op);

@@ -32,12 +32,6 @@ constexpr const char* kBenchEditUsage =
     "counts (docs/cli.md).\n"
     "Exit codes: 0 success, 2 usage or input error, 1 internal failure (including a failed check).\n";
 
-/// The median of `times` (which it reorders).
-double median(std::vector<double>& times) {
-  std::nth_element(times.begin(), times.begin() + static_cast<std::ptrdiff_t>(times.size() / 2), times.end());
-  return times[times.size() / 2];
-}
-
 /// The full re-solve of a curve: interpolate curves are re-interpolated, handles curves get every C² run solved.
 core::Status resolveFully(core::Curve& c) {
   if (c.kind == core::CurveKind::Interpolate) return core::deriveInterpolation(c);
@@ -176,19 +170,20 @@ int benchEdit(const std::vector<std::string>& args, std::istream& in, std::ostre
   while (naive.size() < 5 || cli::seconds(cli::Clock::now() - naiveBegin) < 0.5) naiveOnce();
 
   char line[256];
-  std::snprintf(line, sizeof line, "edit n=%d median_s=%.6e naive_s=%.6e\n", n, median(total), median(naive));
+  std::snprintf(line, sizeof line, "edit n=%d median_s=%.6e naive_s=%.6e\n", n, cli::median(total), cli::median(naive));
   out << line;
   std::snprintf(line, sizeof line,
                 "stages model_s=%.6e scene_s=%.6e naive_solve_s=%.6e naive_scene_s=%.6e visible_segments=%zu\n",
-                median(model), median(scene), median(naiveSolve), median(naiveScene), cache.stats().markedSegments);
+                cli::median(model), cli::median(scene), cli::median(naiveSolve), cli::median(naiveScene),
+                cache.stats().markedSegments);
   out << line;
   // The scene stage's parts (SceneCache::Stats), the most work one move did, and the segments of the chunks
   // assembled (those whose comb alone may reach the canvas too).
   std::snprintf(line, sizeof line,
                 "scene data_s=%.6e emit_s=%.6e assemble_s=%.6e emitted_segments=%zu tested_chunks=%zu "
                 "assembled_segments=%zu rebuilt=%d\n",
-                median(data), median(emit), median(assemble), emitted, tested, cache.stats().visibleSegments,
-                rebuilt ? 1 : 0);
+                cli::median(data), cli::median(emit), cli::median(assemble), emitted, tested,
+                cache.stats().visibleSegments, rebuilt ? 1 : 0);
   out << line;
   return out.good() ? 0 : 1;
 }

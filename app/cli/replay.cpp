@@ -105,7 +105,9 @@ int replay(const std::vector<std::string>& args, std::istream& in, std::ostream&
   for (std::size_t i = 0; i < script->events.size(); ++i) {
     const core::ScriptEvent& e = script->events[i];
     using Kind = core::ScriptEvent::Kind;
-    if (e.kind == Kind::Key) editor.keyPressed(*parseChord(keys, e.text));
+    // checkScript has parsed every key already: this cannot fail.
+    const std::optional<KeyPress> press = e.kind == Kind::Key ? parseChord(keys, e.text) : std::nullopt;
+    if (press) editor.keyPressed(*press);
     window.frame([&](ImGuiIO& io) {
       // A key is down for the frame of its event (ImGui's own widgets, such as a text field, read
       // io.KeysDown), and up again from the next one.
@@ -129,7 +131,7 @@ int replay(const std::vector<std::string>& args, std::istream& in, std::ostream&
           }
           break;
         case Kind::Key:
-          if (const auto press = parseChord(keys, e.text)) {
+          if (press) {
             if (press->key >= 0 && press->key < static_cast<int>(IM_ARRAYSIZE(io.KeysDown))) {
               io.KeysDown[press->key] = true;
               heldKey = press->key;

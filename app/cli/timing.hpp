@@ -14,6 +14,12 @@ inline double seconds(Clock::duration d) {
   return std::chrono::duration<double>(d).count();
 }
 
+/// The median of `times` (which it reorders; not empty).
+inline double median(std::vector<double>& times) {
+  std::nth_element(times.begin(), times.begin() + static_cast<std::ptrdiff_t>(times.size() / 2), times.end());
+  return times[times.size() / 2];
+}
+
 /// The median seconds per operation of `once` (which performs `perCall` operations), timed in samples of
 /// enough calls to last about a millisecond each (one call of a small input takes well under a microsecond,
 /// below what a clock reading resolves), until there are >= 5 samples and >= 0.5 s in all.
@@ -33,8 +39,7 @@ double medianSeconds(F&& once, int perCall = 1) {
     for (int i = 0; i < calls; ++i) once();
     times.push_back(seconds(Clock::now() - t0) / (static_cast<double>(calls) * perCall));
   }
-  std::nth_element(times.begin(), times.begin() + times.size() / 2, times.end());
-  return times[times.size() / 2];
+  return median(times);
 }
 
 }  // namespace continuum::cli
