@@ -26,11 +26,20 @@ add_library(continuum_editor STATIC
   cli/replay.cpp
   controller.cpp
   editor.cpp
+  editor_files.cpp
   editor_frame.cpp
+  editor_menus.cpp
+  editor_panels.cpp
+  editor_plot.cpp
+  editor_widgets.cpp
+  export_png.cpp
+  file_browser.cpp
+  file_listing.cpp
   imgui_session.cpp
   keys.cpp
   offscreen.cpp
   options.cpp
+  recent_files.cpp
   scene_builder.cpp
   scene_cache.cpp
   ui_style.cpp

@@ -8,6 +8,7 @@
 
 #include "app/scene_builder.hpp"
 #include "core/bezier.hpp"
+#include "core/curvature.hpp"
 #include "core/incremental_spline.hpp"
 
 namespace continuum::app {
@@ -166,6 +167,8 @@ std::vector<StatusLine> Controller::takeStatus() {
 
 void Controller::report(const std::vector<core::Degradation>& degradations) {
   for (const core::Degradation& d : degradations) {
+    std::erase_if(degradations_, [&](const core::Degradation& old) { return old.knot == d.knot; });
+    degradations_.push_back(d);
     std::string text = "Knot " + std::to_string(d.knot) + ": ";
     text += modeSymbol(d.asked);
     text += " cannot hold, kept ";
@@ -175,6 +178,7 @@ void Controller::report(const std::vector<core::Degradation>& degradations) {
 }
 
 void Controller::pruneSelection() {
+  std::erase_if(degradations_, [&](const core::Degradation& d) { return !core::findKnot(doc_, d.knot); });
   // Knots that no longer exist (deleted, merged, undone) leave the selection.
   for (auto it = selection_.begin(); it != selection_.end();)
     it = core::findKnot(doc_, *it) ? std::next(it) : selection_.erase(it);
@@ -911,6 +915,94 @@ void Controller::stepSelection(int direction) {
     if (auto it = std::find(all.begin(), all.end(), *selection_.begin()); it != all.end()) at = it - all.begin();
   const std::size_t next = (at + all.size() + (direction > 0 ? 1 : all.size() - 1)) % all.size();
   selection_ = {all[next]};
+}
+
+// ---- Curve settings and numeric entry ------------------------------------------------------------------------
+
+std::vector<std::int64_t> Controller::targetCurves() const {
+  std::set<std::int64_t> ids;
+  for (std::int64_t id : selection_)
+    if (const auto at = core::findKnot(doc_, id)) ids.insert(doc_.curves[at->curve].id);
+  std::vector<std::int64_t> out;
+  for (const core::Curve& c : doc_.curves)
+    if (ids.empty() || ids.count(c.id)) out.push_back(c.id);
+  return out;
+}
+
+void Controller::setCombScale(std::optional<double> scale) {
+  const std::vector<std::int64_t> ids = targetCurves();
+  if (ids.empty()) return;
+  apply(scale ? "Comb scale" : "Comb scale automatic", [&](core::Document& d) -> core::Result<core::EditReport> {
+    core::EditReport r;
+    for (core::Curve& c : d.curves) {
+      if (std::find(ids.begin(), ids.end(), c.id) == ids.end()) continue;
+      c.comb.scale = scale;
+      r.curvesTouched.push_back(c.id);
+    }
+    return r;
+  });
+}
+
+void Controller::lockCombScale() {
+  std::optional<double> shared;
+  for (const core::Curve& c : doc_.curves) {
+    const core::BezierSpline2 s = core::toSpline(c);
+    if (s.segments.empty()) continue;
+    const double scale = core::autoCombScale(s, c.comb.density);
+    if (std::isfinite(scale) && scale > 0.0) shared = shared ? std::min(*shared, scale) : scale;
+  }
+  if (!shared) {
+    post("No curve has a curvature to scale a comb by", Severity::Warning);
+    return;
+  }
+  apply("Comb scale locked for all curves", [&](core::Document& d) -> core::Result<core::EditReport> {
+    core::EditReport r;
+    for (core::Curve& c : d.curves) {
+      c.comb.scale = shared;
+      r.curvesTouched.push_back(c.id);
+    }
+    return r;
+  });
+}
+
+void Controller::setCombDensity(int density) {
+  const std::vector<std::int64_t> ids = targetCurves();
+  if (ids.empty() || density < 1) return;
+  apply("Comb density " + std::to_string(density), [&](core::Document& d) -> core::Result<core::EditReport> {
+    core::EditReport r;
+    for (core::Curve& c : d.curves) {
+      if (std::find(ids.begin(), ids.end(), c.id) == ids.end()) continue;
+      c.comb.density = density;
+      r.curvesTouched.push_back(c.id);
+    }
+    return r;
+  });
+}
+
+bool Controller::movePoints(std::vector<core::PointMove> moves, const std::string& label) {
+  if (moves.empty() || drag_) return false;
+  return apply(label, [&](core::Document& d) { return core::movePoints(d, moves); });
+}
+
+bool Controller::setKnotT(std::int64_t knot, double t) {
+  if (drag_) return false;
+  return apply("Set t", [&](core::Document& d) { return core::setKnotT(d, knot, t); });
+}
+
+bool Controller::setInterval(std::int64_t knot, double delta) {
+  if (drag_) return false;
+  return apply("Set \u0394", [&](core::Document& d) { return core::setInterval(d, knot, delta); });
+}
+
+bool Controller::setCurveKind(std::int64_t curve, core::CurveKind kind) {
+  if (drag_) return false;
+  return apply(kind == core::CurveKind::Interpolate ? "Interpolate" : "Edit handles",
+               [&](core::Document& d) { return core::setKind(d, curve, kind); });
+}
+
+bool Controller::setInterpolation(std::int64_t curve, const core::InterpolationSettings& settings) {
+  if (drag_) return false;
+  return apply("Interpolation settings", [&](core::Document& d) { return core::setInterpolation(d, curve, settings); });
 }
 
 }  // namespace continuum::app

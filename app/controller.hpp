@@ -104,6 +104,26 @@ class Controller {
   void joinSelection();
   void toggleClosed();
   void toggleComb();
+  /// The comb scale of the target curves: none = automatic (held still while a drag goes on, see
+  /// SceneCache). lockCombScale sets every curve of the document to one shared scale, the smallest of their
+  /// automatic scales, so that all combs are comparable and none grows past its automatic length.
+  void setCombScale(std::optional<double> scale);
+  void lockCombScale();
+  void setCombDensity(int density);
+  /// Numeric entry (the inspector), each one undo entry: points moved to exact positions, a knot's t, the
+  /// interval after a knot, a curve's kind and interpolation settings.
+  bool movePoints(std::vector<core::PointMove> moves, const std::string& label);
+  bool setKnotT(std::int64_t knot, double t);
+  bool setInterval(std::int64_t knot, double delta);
+  bool setCurveKind(std::int64_t curve, core::CurveKind kind);
+  bool setInterpolation(std::int64_t curve, const core::InterpolationSettings& settings);
+  /// The curves curve-wide actions act on: those of the selected knots, else every curve (ids, in order).
+  std::vector<std::int64_t> targetCurves() const;
+  /// The modes that could not hold in recent edits, by knot (the last report of each knot that still
+  /// exists); the continuity inspector lists those whose joint still falls short.
+  const std::vector<core::Degradation>& degradations() const { return degradations_; }
+  /// UI scale changed: hit radii follow.
+  void setUiScale(double scale) { uiScale_ = scale; }
   /// The mode menu was asked for (V, or a right-click on a knot, which selects it) since the last call.
   bool takeModeMenuRequest() {
     const bool asked = modeMenu_;
@@ -192,6 +212,7 @@ class Controller {
   bool modeMenu_ = false;
   std::uint64_t revision_ = 0;
   std::vector<StatusLine> status_;
+  std::vector<core::Degradation> degradations_;
 
   std::unique_ptr<Drag> drag_;
   // Last click (double-click detection).

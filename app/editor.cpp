@@ -11,6 +11,8 @@
 
 #include <imgui.h>
 
+#include "app/editor_widgets.hpp"
+#include "app/file_browser.hpp"
 #include "app/scene_builder.hpp"
 #include "core/bezier.hpp"
 #include "core/io/document_io.hpp"
@@ -20,111 +22,26 @@
 
 namespace continuum::app {
 
-namespace {
+using namespace widgets;
 
-ImU32 toImU32(render::Rgb c, float alpha = 1.0f) {
-  return IM_COL32(c[0], c[1], c[2], static_cast<int>(std::lround(alpha * 255.0f)));
-}
-
-ImU32 toImU32(render::Rgba c) {
-  return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, c.a));
-}
-
-ImVec4 toImVec4(render::Rgb c) {
-  return ImVec4(c[0] / 255.0f, c[1] / 255.0f, c[2] / 255.0f, 1.0f);
-}
-
-core::WorldRect toWorldRect(const core::Box<2>& b) {
-  return {b.lo.x, b.lo.y, b.hi.x, b.hi.y};
-}
-
-core::Box<2> toBox(const core::WorldRect& r) {
-  core::Box<2> box;
-  box.add(core::Vec2{r.x0, r.y0});
-  box.add(core::Vec2{r.x1, r.y1});
-  return box;
-}
-
-std::string fileName(const std::string& path) {
-  const auto slash = path.find_last_of('/');
-  return slash == std::string::npos ? path : path.substr(slash + 1);
-}
-
-std::string formatNumber(double v, int digits = 4) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*g", digits, v);
-  return buffer;
-}
-
-// `text` cut at a UTF-8 character boundary and ended with an ellipsis so that it is at most `width` wide.
-std::string fitText(const std::string& text, float width) {
-  if (ImGui::CalcTextSize(text.c_str()).x <= width) return text;
-  std::size_t keep = text.size();
-  while (keep > 0) {
-    --keep;
-    while (keep > 0 && (static_cast<unsigned char>(text[keep]) & 0xC0) == 0x80) --keep;
-    const std::string cut = text.substr(0, keep) + "\u2026";
-    if (ImGui::CalcTextSize(cut.c_str()).x <= width) return cut;
-  }
-  return {};
-}
-
-// A knot glyph as a small panel icon (legend, knot table), centred at `c` (screen pixels), `size` pixels
-// across as render::Glyph::sizePx: the shapes of assets/shaders/glyph.frag.glsl in the colours of
-// app::modeStyle, drawn with ImGui primitives. The canvas's glyphs are the renderer's; only these are ImGui's.
-void drawModeIcon(ImDrawList& list, ImVec2 c, core::KnotMode mode, float size) {
-  const ModeStyle style = modeStyle(mode);
-  const ImU32 fill = toImU32(style.fill);
-  const ImU32 outline = toImU32(kKnotGlyphOutline);
-  const float r = 0.5f * size;
-  switch (style.shape) {
-    case render::GlyphShape::Square: {
-      const float h = 0.82f * r;
-      list.AddRectFilled(ImVec2(c.x - h, c.y - h), ImVec2(c.x + h, c.y + h), fill);
-      list.AddRect(ImVec2(c.x - h, c.y - h), ImVec2(c.x + h, c.y + h), outline);
-      break;
-    }
-    case render::GlyphShape::Diamond: {
-      const float d = 1.2f * r;
-      const ImVec2 a(c.x, c.y - d), b(c.x + d, c.y), e(c.x, c.y + d), f(c.x - d, c.y);
-      list.AddQuadFilled(a, b, e, f, fill);
-      list.AddQuad(a, b, e, f, outline);
-      break;
-    }
-    case render::GlyphShape::Triangle: {  // Circumradius 1.3 r about the centroid, one vertex up.
-      const float d = 1.3f * r;
-      const ImVec2 a(c.x, c.y - d), b(c.x + 0.866f * d, c.y + 0.5f * d), e(c.x - 0.866f * d, c.y + 0.5f * d);
-      list.AddTriangleFilled(a, b, e, fill);
-      list.AddTriangle(a, b, e, outline);
-      break;
-    }
-    case render::GlyphShape::Ring:
-      list.AddCircleFilled(c, r, fill, 24);
-      list.AddCircleFilled(c, 0.45f * r, IM_COL32_WHITE, 16);
-      list.AddCircle(c, 0.45f * r, outline, 16);
-      list.AddCircle(c, r, outline, 24);
-      break;
-    case render::GlyphShape::Circle:
-    case render::GlyphShape::HandleDot:
-      list.AddCircleFilled(c, r, fill, 24);
-      list.AddCircle(c, r, outline, 24);
-      break;
-  }
-}
-
-// The icon of `mode` as an item one text line square, so it sits in line with the text after it.
-void modeIcon(core::KnotMode mode, float size) {
-  const float h = ImGui::GetTextLineHeight();
-  const ImVec2 at = ImGui::GetCursorScreenPos();
-  drawModeIcon(*ImGui::GetWindowDrawList(), ImVec2(at.x + 0.5f * h, at.y + 0.5f * h), mode, size);
-  ImGui::Dummy(ImVec2(h, h));
-}
-
-}  // namespace
-
-Editor::Editor(UiMetrics metrics, KeyCodes keys) : metrics_(metrics), keys_(keys), controller_(metrics.scale) {
+Editor::Editor(UiMetrics metrics, KeyCodes keys)
+    : metrics_(metrics), keys_(keys), controller_(metrics.scale), browser_(std::make_unique<FileBrowser>()) {
   message_ = {"Ready. Press ? for the keys.", Severity::Info, 0.0};
   pendingView_ = controller_.document().view;
+}
+
+Editor::~Editor() = default;
+
+std::optional<Editor::StyleRequest> Editor::takeStyleRequest() {
+  std::optional<StyleRequest> out;
+  out.swap(styleRequest_);
+  return out;
+}
+
+void Editor::setMetrics(UiMetrics metrics, Theme theme) {
+  metrics_ = metrics;
+  theme_ = theme;
+  controller_.setUiScale(metrics.scale);
 }
 
 void Editor::setDocument(core::Document document, std::string path, bool imported) {
@@ -146,6 +63,7 @@ void Editor::fitAll() {
 }
 
 void Editor::setPresentation(bool on) {
+  if (on != presentation_) post(on ? "Presentation mode (F5 shows the panels)" : "Panels shown", Severity::Info);
   presentation_ = on;
 }
 
@@ -172,7 +90,7 @@ std::string Editor::title() const {
 void Editor::buildFrame() {
   ImGuiIO& io = ImGui::GetIO();
   time_ += io.DeltaTime;
-  layout_ = computeLayout(io.DisplaySize.x, io.DisplaySize.y, presentation_, metrics_);
+  layout_ = computeLayout(io.DisplaySize.x, io.DisplaySize.y, presentation_, metrics_, showPlot_);
   if (pendingFitAll_) {
     core::Box<2> bounds;
     for (const core::Curve& curve : controller_.document().curves) {
@@ -199,7 +117,7 @@ void Editor::buildFrame() {
   handleKeys();
   keepViewStorable();
   // The layout may have changed by a key (F5); draw with the current one.
-  layout_ = computeLayout(io.DisplaySize.x, io.DisplaySize.y, presentation_, metrics_);
+  layout_ = computeLayout(io.DisplaySize.x, io.DisplaySize.y, presentation_, metrics_, showPlot_);
   if (!pendingFitAll_) view_.setCanvas(layout_.canvas);
 
   takeControllerStatus();
@@ -209,7 +127,7 @@ void Editor::buildFrame() {
   sceneOptions.editorStyle = true;
   sceneOptions.grid = controller_.gridOn();
   sceneOptions.editorGrid = controller_.gridOn();
-  sceneOptions.glyphScale = metrics_.scale;
+  sceneOptions.uiScale = metrics_.scale;
   sceneOptions.selected = controller_.selection();
   sceneOptions.hovered = controller_.hoveredKnot();
   // Built for the view it is drawn through: off-canvas and sub-pixel detail cost no memory.
@@ -220,12 +138,15 @@ void Editor::buildFrame() {
   drawModeMenu();
   drawCanvasOverlay();
   if (!presentation_) {
+    drawTopBar();
     drawSidePanel();
+    if (showPlot_) drawPlot();
     drawStatusBar();
   }
   if (showHelp_) drawHelp();
-  drawSaveAs();
-  drawQuitQuestion();
+  drawNameDialog();
+  drawFileBrowser();
+  drawUnsavedQuestion();
 }
 
 void Editor::handleCanvasInput() {
@@ -283,6 +204,35 @@ void Editor::handleCanvasInput() {
   cursorWorld_ = overCanvas ? std::optional<core::Vec2>(view_.toWorld(mouse)) : std::nullopt;
 }
 
+void Editor::togglePlot() {
+  showPlot_ = !showPlot_;
+  post(showPlot_ ? "Curvature plot shown" : "Curvature plot hidden", Severity::Info);
+}
+
+void Editor::zoomBy(double factor) {
+  view_.zoomAt(zoomAnchor(), factor);
+}
+
+void Editor::fitSelection() {
+  // The selected knots with their handles, framed as Fit all frames the curves; all of them when nothing is
+  // selected.
+  core::Box<2> bounds;
+  const core::Document& doc = controller_.document();
+  for (std::int64_t id : controller_.selection()) {
+    const auto at = core::findKnot(doc, id);
+    if (!at) continue;
+    const core::Knot& k = doc.curves[at->curve].knots[at->knot];
+    bounds.add(k.p);
+    bounds.add(k.in);
+    bounds.add(k.out);
+  }
+  if (bounds.empty()) {
+    fitAll();
+    return;
+  }
+  view_ = render::View::fitting(core::withViewMargin(bounds), layout_.canvas);
+}
+
 void Editor::keepViewStorable() {
   // A document stores its view with every coordinate within ±kMaxInputMagnitude: zooming out and panning stop
   // where the canvas would show more, so that Save always works.
@@ -327,8 +277,19 @@ void Editor::handleKeys() {
     } else if (noCommand && m.shift && press.key == keys_.digit0) {
       view_.setScaleAt(zoomAnchor(), render::View::kPixelsPerUnitAt100);
       digitShortcut = true;
+    } else if (noCommand && m.shift && keyName == "2") {
+      fitSelection();
+      digitShortcut = true;
     } else if (m.ctrl && !m.alt && !m.super && keyName == "S") {
       m.shift ? requestSaveAs() : save();
+    } else if (m.ctrl && !m.alt && !m.super && !m.shift && keyName == "N") {
+      requestNew();
+    } else if (m.ctrl && !m.alt && !m.super && !m.shift && keyName == "O") {
+      requestOpenDialog();
+    } else if (m.ctrl && !m.alt && !m.super && m.shift && keyName == "E") {
+      requestExport();
+    } else if (m.ctrl && !m.alt && !m.super && m.shift && keyName == "K") {
+      togglePlot();
     } else if (press.key == keys_.escape && noCommand && showHelp_) {
       showHelp_ = false;
     } else if (!keyName.empty() && press.key != keys_.space) {  // Space is the pan modifier, never a tool key.
@@ -385,119 +346,6 @@ void Editor::drawEditingOverlay() {
   list.PopClipRect();
 }
 
-bool Editor::saveTo(const std::string& path) {
-  std::error_code sameFileError;
-  if (imported_ && !importedFrom_.empty() &&
-      (path == importedFrom_ || std::filesystem::equivalent(path, importedFrom_, sameFileError))) {
-    post("That is the file this document was imported from: choose another name", Severity::Error);
-    return false;
-  }
-  if (auto saved = core::saveDocument(controller_.document(), path); !saved) {
-    post(saved.error().message, Severity::Error);
-    return false;
-  }
-  path_ = path;
-  imported_ = false;
-  controller_.markSaved();
-  post("Saved " + fileName(path), Severity::Info);
-  return true;
-}
-
-void Editor::save() {
-  if (path_.empty() || imported_) {
-    requestSaveAs();
-    return;
-  }
-  saveTo(path_);
-}
-
-void Editor::requestSaveAs() {
-  saveAsRequested_ = true;
-  // An import is offered beside its input, as a document: "points.json" -> "points.continuum.json".
-  std::string suggestion = path_.empty() ? std::string("untitled.continuum.json") : path_;
-  if (imported_ && !path_.empty()) {
-    const auto dot = suggestion.find_last_of('.');
-    const auto slash = suggestion.find_last_of('/');
-    if (dot != std::string::npos && (slash == std::string::npos || dot > slash)) suggestion.erase(dot);
-    suggestion += ".continuum.json";
-  }
-  saveAsPath_ = suggestion;
-}
-
-void Editor::drawSaveAs() {
-  constexpr const char* kTitle = "Save as";
-  if (saveAsRequested_) {
-    ImGui::OpenPopup(kTitle);
-    saveAsRequested_ = false;
-  }
-  ImGuiIO& io = ImGui::GetIO();
-  ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.5f), ImGuiCond_Appearing,
-                          ImVec2(0.5f, 0.5f));
-  if (!ImGui::BeginPopupModal(kTitle, nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings))
-    return;
-  ImGui::TextUnformatted("File name (a .continuum.json document):");
-  if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
-  char buffer[4096];
-  const std::size_t n = std::min(saveAsPath_.size(), sizeof buffer - 1);
-  saveAsPath_.copy(buffer, n);
-  buffer[n] = '\0';
-  ImGui::SetNextItemWidth(480.0f * metrics_.scale);
-  const bool entered = ImGui::InputText("##path", buffer, sizeof buffer, ImGuiInputTextFlags_EnterReturnsTrue);
-  saveAsPath_ = buffer;
-  const bool clicked = ImGui::Button("Save");
-  ImGui::SameLine();
-  const bool cancelled = ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape));
-  if ((entered || clicked) && !saveAsPath_.empty()) {
-    if (saveTo(saveAsPath_)) ImGui::CloseCurrentPopup();
-  } else if (cancelled) {
-    ImGui::CloseCurrentPopup();
-  }
-  ImGui::EndPopup();
-}
-
-void Editor::requestQuit() {
-  if (controller_.dirty()) {
-    askQuit_ = true;
-  } else {
-    quit_ = true;
-  }
-}
-
-void Editor::drawQuitQuestion() {
-  constexpr const char* kTitle = "Unsaved changes";
-  if (askQuit_ && !askQuitOpened_) {
-    ImGui::OpenPopup(kTitle);
-    askQuitOpened_ = true;
-  }
-  ImGuiIO& io = ImGui::GetIO();
-  ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.5f), ImGuiCond_Appearing,
-                          ImVec2(0.5f, 0.5f));
-  if (!ImGui::BeginPopupModal(kTitle, nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings)) {
-    askQuit_ = askQuitOpened_ = false;
-    return;
-  }
-  ImGui::Text("%s has changes that are not saved.", path_.empty() ? "The document" : fileName(path_).c_str());
-  const bool hasFile = !path_.empty() && !imported_;
-  bool close = false;
-  if (ImGui::Button(hasFile ? "Save and quit" : "Save as\u2026")) {
-    close = true;
-    if (hasFile) {
-      if (saveTo(path_)) quit_ = true;
-    } else {
-      requestSaveAs();
-    }
-  }
-  ImGui::SameLine();
-  if (ImGui::Button("Quit without saving")) close = quit_ = true;
-  ImGui::SameLine();
-  if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) close = true;
-  if (close) {
-    askQuit_ = askQuitOpened_ = false;
-    ImGui::CloseCurrentPopup();
-  }
-  ImGui::EndPopup();
-}
-
 void Editor::drawModeMenu() {
   if (controller_.takeModeMenuRequest()) ImGui::OpenPopup("##mode menu");
   if (!ImGui::BeginPopup("##mode menu")) return;
@@ -521,14 +369,28 @@ void Editor::drawModeMenu() {
 
 void Editor::drawCanvasOverlay() {
   // The canvas itself (grid, curves, handles, glyphs) is the scene, drawn by render::Renderer before ImGui's
-  // pass; ImGui adds only text over it, behind every window.
-  if (!presentation_) return;
+  // pass; ImGui adds only text over it, behind every window: the document's caption, and in presentation
+  // mode the last warning or error.
   ImDrawList& list = *ImGui::GetBackgroundDrawList();
   const render::ScreenRect& c = layout_.canvas;
   list.PushClipRect(ImVec2(static_cast<float>(c.x), static_cast<float>(c.y)),
                     ImVec2(static_cast<float>(c.x + c.width), static_cast<float>(c.y + c.height)), false);
-  drawPresentationMessage(list);
+  drawCaption(list);
+  if (presentation_) drawPresentationMessage(list);
   list.PopClipRect();
+}
+
+void Editor::drawCaption(ImDrawList& list) const {
+  const std::string& caption = controller_.document().caption;
+  if (caption.empty()) return;
+  const render::ScreenRect& c = layout_.canvas;
+  const float pad = 6.0f * metrics_.scale;
+  const float wrap = std::max(100.0f, static_cast<float>(c.width) - 4 * pad);
+  const ImVec2 size = ImGui::CalcTextSize(caption.c_str(), nullptr, false, wrap);
+  const ImVec2 at(static_cast<float>(c.x) + 2 * pad, static_cast<float>(c.y) + 2 * pad);
+  list.AddRectFilled(ImVec2(at.x - pad, at.y - pad), ImVec2(at.x + size.x + pad, at.y + size.y + pad),
+                     toImU32(colours::kCanvas, 0.85f));
+  list.AddText(ImGui::GetFont(), ImGui::GetFontSize(), at, toImU32(colours::kText), caption.c_str(), nullptr, wrap);
 }
 
 void Editor::drawPresentationMessage(ImDrawList& list) const {
@@ -543,146 +405,6 @@ void Editor::drawPresentationMessage(ImDrawList& list) const {
   list.AddText(ImGui::GetFont(), ImGui::GetFontSize(), at,
                toImU32(message_.severity == Severity::Error ? colours::kError : colours::kWarning),
                message_.text.c_str(), nullptr, wrap);
-}
-
-void Editor::drawSidePanel() {
-  const render::ScreenRect& p = layout_.panel;
-  ImGui::SetNextWindowPos(ImVec2(static_cast<float>(p.x), static_cast<float>(p.y)), ImGuiCond_Always);
-  ImGui::SetNextWindowSize(ImVec2(static_cast<float>(p.width), static_cast<float>(p.height)), ImGuiCond_Always);
-  constexpr ImGuiWindowFlags kFlags = ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize |
-                                      ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse |
-                                      ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus;
-  if (ImGui::Begin("##side panel", nullptr, kFlags)) {
-    ImGui::TextUnformatted(path_.empty() ? "untitled" : fileName(path_).c_str());
-    if (imported_) {
-      ImGui::SameLine();
-      ImGui::TextDisabled("(imported)");
-    }
-    std::size_t knotCount = 0;
-    for (const core::Curve& curve : controller_.document().curves) knotCount += curve.knots.size();
-    if (message_.severity == Severity::Error) {
-      ImGui::PushStyleColor(ImGuiCol_Text, toImVec4(colours::kError));
-      ImGui::TextWrapped("%s", message_.text.c_str());
-      ImGui::PopStyleColor();
-    }
-    ImGui::TextDisabled("%zu curve%s, %zu knot%s", controller_.document().curves.size(),
-                        controller_.document().curves.size() == 1 ? "" : "s", knotCount, knotCount == 1 ? "" : "s");
-    ImGui::TextDisabled("Tool: %s", controller_.tool() == Tool::Pen ? "pen (P)" : "select (S)");
-    drawSelection();
-    ImGui::Separator();
-
-    if (ImGui::CollapsingHeader("Knot modes", ImGuiTreeNodeFlags_DefaultOpen)) {
-      // The canvas's palette (app::modeStyle): the same shape and colour per mode, at the canvas's size.
-      const float icon = kKnotGlyphSizePx * metrics_.scale;
-      const float h = ImGui::GetTextLineHeight();
-      constexpr core::KnotMode kModes[] = {core::KnotMode::C0, core::KnotMode::G1, core::KnotMode::C1,
-                                           core::KnotMode::G2, core::KnotMode::C2};
-      float widest = 0.0f;
-      for (core::KnotMode mode : kModes) widest = std::max(widest, ImGui::CalcTextSize(modeStyle(mode).label).x);
-      const ImGuiStyle& style = ImGui::GetStyle();
-      const float entry = h + style.ItemSpacing.x + widest + 2.0f * style.ItemSpacing.x;
-      const float column = ImGui::GetCursorPosX() + entry;
-      const bool twoColumns = 2.0f * entry <= ImGui::GetContentRegionAvail().x;
-      int i = 0;
-      for (core::KnotMode mode : kModes) {
-        if (twoColumns && i++ % 2 == 1) ImGui::SameLine(column);
-        modeIcon(mode, icon);
-        ImGui::SameLine();
-        ImGui::TextUnformatted(modeStyle(mode).label);
-      }
-    }
-    if (ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen)) {
-      const core::Box<2> visible = view_.visibleWorld();
-      ImGui::Text("Zoom %s %%  (1 unit = %s px)", formatNumber(100.0 * view_.zoom()).c_str(),
-                  formatNumber(view_.scale()).c_str());
-      ImGui::Text("x %s \u2026 %s", formatNumber(visible.lo.x).c_str(), formatNumber(visible.hi.x).c_str());
-      ImGui::Text("y %s \u2026 %s", formatNumber(visible.lo.y).c_str(), formatNumber(visible.hi.y).c_str());
-    }
-
-    if (ImGui::CollapsingHeader("Curves", ImGuiTreeNodeFlags_DefaultOpen)) {
-      if (controller_.document().curves.empty()) ImGui::TextDisabled("No curves");
-      for (const core::Curve& curve : controller_.document().curves) {
-        ImGui::PushID(static_cast<int>(curve.id));
-        // The colour the canvas draws the curve in (render::parseHexColour, as buildScene reads it).
-        const render::Rgba rgba = render::parseHexColour(curve.style.color.c_str());
-        ImGui::ColorButton("##colour", ImVec4(rgba.r, rgba.g, rgba.b, rgba.a),
-                           ImGuiColorEditFlags_NoTooltip | ImGuiColorEditFlags_NoPicker,
-                           ImVec2(ImGui::GetFrameHeight() * 0.6f, ImGui::GetFrameHeight() * 0.6f));
-        ImGui::SameLine();
-        if (controller_.document().curves.size() <= 3) ImGui::SetNextItemOpen(true, ImGuiCond_Once);
-        const bool open = ImGui::TreeNode("curve", "Curve %" PRId64 " \u00b7 %s \u00b7 %zu knots", curve.id,
-                                          curve.closed ? "closed" : "open", curve.knots.size());
-        if (open) {
-          if (curve.kind == core::CurveKind::Interpolate) {
-            ImGui::TextDisabled("interpolated, %s", core::name(curve.interpolation.parameterization));
-          }
-          constexpr ImGuiTableFlags kTable =
-              ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingStretchProp;
-          if (ImGui::BeginTable("knots", 4, kTable)) {
-            ImGui::TableSetupColumn("id");
-            ImGui::TableSetupColumn("mode");
-            ImGui::TableSetupColumn("x");
-            ImGui::TableSetupColumn("y");
-            ImGui::TableHeadersRow();
-            ImGuiListClipper clipper;
-            clipper.Begin(static_cast<int>(curve.knots.size()));
-            while (clipper.Step()) {
-              for (int i = clipper.DisplayStart; i < clipper.DisplayEnd; ++i) {
-                const core::Knot& k = curve.knots[static_cast<std::size_t>(i)];
-                ImGui::TableNextRow();
-                ImGui::TableNextColumn();
-                ImGui::Text("%" PRId64, k.id);
-                ImGui::TableNextColumn();
-                modeIcon(k.mode, 0.8f * kKnotGlyphSizePx * metrics_.scale);
-                ImGui::SameLine();
-                ImGui::TextUnformatted(modeStyle(k.mode).symbol);
-                ImGui::TableNextColumn();
-                ImGui::TextUnformatted(formatNumber(k.p.x).c_str());
-                ImGui::TableNextColumn();
-                ImGui::TextUnformatted(formatNumber(k.p.y).c_str());
-              }
-            }
-            ImGui::EndTable();
-          }
-          ImGui::TreePop();
-        }
-        ImGui::PopID();
-      }
-    }
-  }
-  ImGui::End();
-}
-
-void Editor::drawSelection() {
-  const std::set<std::int64_t>& selected = controller_.selection();
-  if (selected.empty()) {
-    ImGui::TextDisabled("Nothing selected");
-    return;
-  }
-  const core::Document& doc = controller_.document();
-  if (selected.size() == 1) {
-    const auto at = core::findKnot(doc, *selected.begin());
-    if (!at) return;
-    const core::Curve& curve = doc.curves[at->curve];
-    const core::Knot& k = curve.knots[at->knot];
-    modeIcon(k.mode, kKnotGlyphSizePx * metrics_.scale);
-    ImGui::SameLine();
-    ImGui::Text("Knot %" PRId64 " of curve %" PRId64 ": %s", k.id, curve.id, modeStyle(k.mode).label);
-    ImGui::Text("x %s  y %s  t %s", formatNumber(k.p.x, 6).c_str(), formatNumber(k.p.y, 6).c_str(),
-                formatNumber(k.t, 6).c_str());
-    return;
-  }
-  // Several knots: how many, and the mode they share if any.
-  std::optional<core::KnotMode> shared;
-  bool mixed = false;
-  for (std::int64_t id : selected) {
-    const auto at = core::findKnot(doc, id);
-    if (!at) continue;
-    const core::KnotMode m = doc.curves[at->curve].knots[at->knot].mode;
-    if (shared && *shared != m) mixed = true;
-    shared = m;
-  }
-  ImGui::Text("%zu knots selected, %s", selected.size(), mixed || !shared ? "mixed modes" : modeStyle(*shared).label);
 }
 
 void Editor::drawStatusBar() {
@@ -769,40 +491,6 @@ void Editor::drawHelp() {
     }
   }
   ImGui::End();
-}
-
-bool openDocument(Editor& editor, const std::string& path, std::istream& standardInput) {
-  const core::Result<std::string> text =
-      path == "-" ? core::readStream(standardInput, "standard input") : core::readFile(path);
-  const std::string shown = path == "-" ? std::string("standard input") : path;
-  if (!text) {
-    editor.setDocument(core::Document{}, "", false);
-    editor.post("Could not open " + shown + ": " + text.error().message + " \u2014 started with an empty document",
-                Severity::Error);
-    return false;
-  }
-  core::Result<core::OpenedInput> opened = core::openInput(*text);
-  if (!opened) {
-    editor.setDocument(core::Document{}, "", false);
-    editor.post("Could not open " + shown + ": " + opened.error().message + " \u2014 started with an empty document",
-                Severity::Error);
-    return false;
-  }
-  // Standard input has no file to save back to: Save behaves as Save As, as for an import.
-  const bool imported = opened->imported || path == "-";
-  editor.setDocument(std::move(opened->document), path == "-" ? std::string() : path, imported);
-  const std::string name = path == "-" ? shown : fileName(path);
-  editor.post(opened->imported ? "Imported " + name + " (Save will ask for a document name)" : "Opened " + name,
-              Severity::Info);
-  return true;
-}
-
-void startEditor(Editor& editor, const EditorOptions& options, std::istream& standardInput, std::ostream& err) {
-  if (options.document && !openDocument(editor, *options.document, standardInput)) {
-    err << "continuum: " << editor.message().text << "\n";
-  }
-  editor.requestView(options.view.value_or(editor.document().view));
-  editor.setPresentation(options.presentation);
 }
 
 }  // namespace continuum::app

@@ -1,8 +1,10 @@
 // The editor's UI for one frame, shared by the window and the offscreen paths: the canvas's scene (grid,
-// axes, curves, handles, knot glyphs; drawn by render::Renderer, see app/editor_frame.hpp), the side panel
-// (legend, curves and knots), the status bar (the message line) and the help overlay, which ImGui draws
-// over the canvas. It reads input only through ImGui's io (mouse, wheel, typed characters) and the key
-// presses queued with keyPressed(), so it never includes GLFW or GL: tests drive it offscreen.
+// axes, curves, handles, knot glyphs; drawn by render::Renderer, see app/editor_frame.hpp), the top bar
+// (menus and toolbar, app/editor_menus.cpp), the side panel (legend, knot and continuity inspectors, curve
+// settings; app/editor_panels.cpp), the curvature plot, the status bar (the message line), the dialogs
+// (files: app/editor_files.cpp) and the help overlay, which ImGui draws over the canvas. It reads input only through
+// ImGui's io (mouse, wheel, typed characters) and the key presses queued with keyPressed(), so it never includes GLFW
+// or GL: tests drive it offscreen.
 //
 // Coordinates: ImGui's screen coordinates (pixels, y down) on the canvas; world units (y up) in the
 // document; render::View converts. The canvas takes the mouse only when ImGui does not want it
@@ -10,6 +12,7 @@
 #pragma once
 
 #include <iosfwd>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,6 +27,11 @@
 #include "render/view.hpp"
 
 struct ImDrawList;
+
+namespace continuum::app {
+class FileBrowser;
+class RecentFiles;
+}  // namespace continuum::app
 
 namespace continuum::app {
 
@@ -42,6 +50,9 @@ class Editor {
   static constexpr double kPresentationMessageSeconds = 6.0;
 
   Editor(UiMetrics metrics, KeyCodes keys);
+  ~Editor();
+  Editor(const Editor&) = delete;
+  Editor& operator=(const Editor&) = delete;
 
   /// Writes the document to `path` (atomically, core::saveDocument): then that is its file and it is clean.
   /// A failure leaves everything as it was and says why on the message line. False on failure.
@@ -55,6 +66,33 @@ class Editor {
   void fitAll();
   /// Presentation mode hides the panels only; the canvas stays editable. The view keeps its centre and scale.
   void setPresentation(bool on);
+  /// Opens `path` (Ctrl+O's browser, a file dropped on the window, the recent files): asks first when there
+  /// are unsaved changes. A file that cannot be opened changes nothing and says why.
+  void requestOpen(const std::string& path);
+  /// Ctrl+N: an empty untitled document (asks first when there are unsaved changes).
+  void requestNew();
+  /// Writes the canvas as `continuum render DOC --editor-style` draws it at the canvas's size and view
+  /// (app/export_png.hpp). False (and a message) on failure.
+  bool exportPng(const std::string& path);
+  /// The UI scale and theme asked for by the View menu since the last call; the frame loop applies them
+  /// (ImGuiSession::setStyle, between frames) and then calls setMetrics.
+  struct StyleRequest {
+    float scale = 1.0f;
+    Theme theme = Theme::Light;
+  };
+  std::optional<StyleRequest> takeStyleRequest();
+  void requestStyle(StyleRequest request) { styleRequest_ = request; }
+  /// The side panel's tabs; showPanelTab brings one to the front (the View menu, tests).
+  enum class PanelTab { Knot, Curve, Continuity, View };
+  void showPanelTab(PanelTab tab) { pendingTab_ = tab; }
+  void setMetrics(UiMetrics metrics, Theme theme);
+  Theme theme() const { return theme_; }
+  /// The recent files the File menu offers (none: not kept).
+  void setRecentFiles(RecentFiles* recent) { recent_ = recent; }
+  /// Adds `path` to the recent files (when they are kept).
+  void rememberFile(const std::string& path);
+  bool plotShown() const { return showPlot_; }
+  void setPlotShown(bool on) { showPlot_ = on; }
   /// Shows `text` on the message line.
   void post(std::string text, Severity severity);
   /// The pointer's position as the platform reported it for the next frame (ImGui floors io.MousePos to whole
@@ -90,7 +128,7 @@ class Editor {
   /// (save, quit without saving, or cancel).
   void requestQuit();
   /// The unsaved-changes question is open.
-  bool askingToQuit() const { return askQuit_; }
+  bool askingToQuit() const { return pending_.has_value(); }
   const Message& message() const { return message_; }
   /// "Continuum — <file name>" for the window title, with "*" after the name when there are unsaved changes.
   std::string title() const;
@@ -105,8 +143,26 @@ class Editor {
   /// saved over the file it came from).
   void save();
   void requestSaveAs();
-  void drawSaveAs();
-  void drawQuitQuestion();
+  void drawNameDialog();
+  void requestOpenDialog();
+  void drawUnsavedQuestion();
+  void openNow(const std::string& path);
+  void newNow();
+  void requestExport();
+  void drawFileBrowser();
+  void drawTopBar();
+  void drawMenus();
+  void drawToolbar();
+  void drawPlot();
+  void drawCaption(ImDrawList& list) const;
+  void drawKnotInspector();
+  void drawCurveSettings();
+  void drawContinuity();
+  void drawCurveList();
+  void fitSelection();
+  void toggleHelp() { showHelp_ = !showHelp_; }
+  void togglePlot();
+  void zoomBy(double factor);
   void takeControllerStatus();
   void handleKeys();
   void keepViewStorable();
@@ -114,7 +170,9 @@ class Editor {
   void drawCanvasOverlay();
   void drawPresentationMessage(ImDrawList& list) const;
   void drawSidePanel();
-  void drawSelection();
+  /// An inspector number field showing `value` (none: "mixed"); returns the number typed, once, when the
+  /// field is left after an edit.
+  std::optional<double> numberField(const char* label, std::optional<double> value, bool enabled = true);
   void drawStatusBar();
   void drawHelp();
 
@@ -134,12 +192,29 @@ class Editor {
   Layout layout_;
   bool presentation_ = false;
   bool showHelp_ = false;
-  bool saveAsRequested_ = false;
-  std::string saveAsPath_;    ///< The Save As field's text.
+  /// The file-name dialog of Save as or Export PNG, and its field's text.
+  enum class NameDialog { None, SaveAs, Export } nameDialog_ = NameDialog::None;
+  bool nameDialogOpened_ = false;
+  std::string nameField_;
   std::string importedFrom_;  ///< The file an imported document came from (never saved over).
   bool quit_ = false;
-  bool askQuit_ = false;  ///< The question is to be shown (or is open).
-  bool askQuitOpened_ = false;
+  /// What waits for the unsaved-changes question: quitting, a new document, or opening a file.
+  struct PendingAction {
+    enum class Kind { Quit, New, Open } kind = Kind::Quit;
+    std::string path;
+  };
+  std::optional<PendingAction> pending_;
+  bool pendingOpened_ = false;
+  std::unique_ptr<FileBrowser> browser_;
+  enum class BrowserPurpose { Open, SaveAs, Export } browserPurpose_ = BrowserPurpose::Open;
+  RecentFiles* recent_ = nullptr;
+  Theme theme_ = Theme::Light;
+  std::optional<StyleRequest> styleRequest_;
+  bool showPlot_ = false;
+  std::optional<PanelTab> pendingTab_;
+  bool plotByArcLength_ = false;
+  /// The inspector field being edited (its ImGui id) and the text typed so far, committed when it is left.
+  std::optional<std::pair<unsigned, std::string>> editing_;
   double time_ = 0.0;
   Message message_;
   std::vector<KeyPress> pendingKeys_;

@@ -24,4 +24,11 @@ core::Status runEditorFrame(Editor& editor, render::Renderer& renderer, render::
   return canvas;
 }
 
+void applyStyleRequest(Editor& editor, ImGuiSession& session) {
+  const std::optional<Editor::StyleRequest> request = editor.takeStyleRequest();
+  if (!request) return;
+  session.setStyle(request->scale, request->theme);
+  editor.setMetrics(session.metrics(), session.theme());
+}
+
 }  // namespace continuum::app

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "app/editor.hpp"
+#include "app/imgui_session.hpp"
 #include "render/context.hpp"
 #include "render/renderer.hpp"
 
@@ -17,5 +18,9 @@ namespace continuum::app {
 /// than GL can be given (render::Renderer::draw), the canvas shows its background, the panels are drawn,
 /// the message is posted to the editor and returned.
 core::Status runEditorFrame(Editor& editor, render::Renderer& renderer, render::Size framebuffer);
+
+/// Between frames: applies the UI scale and theme the editor asked for (View menu) to the ImGui session and
+/// tells the editor the new metrics.
+void applyStyleRequest(Editor& editor, ImGuiSession& session);
 
 }  // namespace continuum::app

@@ -20,8 +20,9 @@ ImVec4 colour(render::Rgb c, float alpha = 1.0f) {
   return ImVec4(c[0] / 255.0f, c[1] / 255.0f, c[2] / 255.0f, alpha);
 }
 
-void applyTheme(float styleScale) {
+void applyTheme(Theme theme, float styleScale) {
   ImGuiStyle& style = ImGui::GetStyle();
+  style = ImGuiStyle();
   ImGui::StyleColorsLight(&style);
   style.WindowRounding = 0.0f;
   style.ChildRounding = 0.0f;
@@ -48,6 +49,34 @@ void applyTheme(float styleScale) {
   c[ImGuiCol_Separator] = colour(colours::kPanelBorder, 0.6f);
   c[ImGuiCol_TableHeaderBg] = ImVec4(0.80f, 0.83f, 0.88f, 1.0f);
   c[ImGuiCol_TableRowBgAlt] = ImVec4(0.0f, 0.0f, 0.0f, 0.04f);
+  if (theme == Theme::HighContrast) {
+    // White panels, black text and borders, saturated highlights; thicker frames.
+    style.WindowBorderSize = 2.0f;
+    style.FrameBorderSize = 1.5f;
+    const ImVec4 black(0.0f, 0.0f, 0.0f, 1.0f), white(1.0f, 1.0f, 1.0f, 1.0f);
+    c[ImGuiCol_TextDisabled] = ImVec4(0.15f, 0.15f, 0.15f, 1.0f);
+    c[ImGuiCol_WindowBg] = white;
+    c[ImGuiCol_PopupBg] = white;
+    c[ImGuiCol_MenuBarBg] = ImVec4(0.92f, 0.92f, 0.92f, 1.0f);
+    c[ImGuiCol_Border] = black;
+    c[ImGuiCol_Separator] = black;
+    c[ImGuiCol_Button] = ImVec4(0.90f, 0.90f, 0.90f, 1.0f);
+    c[ImGuiCol_ButtonHovered] = ImVec4(1.0f, 0.85f, 0.2f, 1.0f);
+    c[ImGuiCol_ButtonActive] = ImVec4(1.0f, 0.75f, 0.0f, 1.0f);
+    c[ImGuiCol_FrameBgHovered] = ImVec4(1.0f, 0.93f, 0.6f, 1.0f);
+    c[ImGuiCol_FrameBgActive] = ImVec4(1.0f, 0.85f, 0.2f, 1.0f);
+    c[ImGuiCol_Header] = ImVec4(1.0f, 0.85f, 0.2f, 1.0f);
+    c[ImGuiCol_HeaderHovered] = ImVec4(1.0f, 0.78f, 0.1f, 1.0f);
+    c[ImGuiCol_HeaderActive] = ImVec4(1.0f, 0.70f, 0.0f, 1.0f);
+    c[ImGuiCol_CheckMark] = black;
+    c[ImGuiCol_TitleBg] = ImVec4(0.85f, 0.85f, 0.85f, 1.0f);
+    c[ImGuiCol_TitleBgActive] = ImVec4(0.75f, 0.75f, 0.75f, 1.0f);
+    c[ImGuiCol_TableHeaderBg] = ImVec4(0.85f, 0.85f, 0.85f, 1.0f);
+    c[ImGuiCol_TableRowBgAlt] = ImVec4(0.0f, 0.0f, 0.0f, 0.07f);
+    c[ImGuiCol_Tab] = ImVec4(0.85f, 0.85f, 0.85f, 1.0f);
+    c[ImGuiCol_TabActive] = ImVec4(1.0f, 0.85f, 0.2f, 1.0f);
+    c[ImGuiCol_TabHovered] = ImVec4(1.0f, 0.78f, 0.1f, 1.0f);
+  }
   style.ScaleAllSizes(styleScale);
 }
 
@@ -85,26 +114,46 @@ ImGuiSession::ImGuiSession(UiMetrics metrics, float framebufferScale) : metrics_
   ImGuiIO& io = ImGui::GetIO();
   io.IniFilename = nullptr;  // Runs and screenshots must not depend on the previous run.
   io.LogFilename = nullptr;
+  raster_ = framebufferScale > 0.0f ? framebufferScale : 1.0f;
+  loadFont();
+  applyTheme(theme_, kBaseStyleScale * metrics_.scale);
+}
 
-  const float raster = framebufferScale > 0.0f ? framebufferScale : 1.0f;
+void ImGuiSession::loadFont() {
+  ImGuiIO& io = ImGui::GetIO();
+  io.Fonts->Clear();
   fontPath_ = findUiFont();
   ImFont* font = nullptr;
   if (!fontPath_.empty()) {
     ImFontConfig config;
     config.OversampleH = 2;
     config.OversampleV = 2;
-    font = io.Fonts->AddFontFromFileTTF(fontPath_.c_str(), metrics_.fontPx() * raster, &config, kGlyphRanges);
+    font = io.Fonts->AddFontFromFileTTF(fontPath_.c_str(), metrics_.fontPx() * raster_, &config, kGlyphRanges);
   }
   if (font == nullptr) {
     std::cerr << "continuum: warning: no usable TTF font found (set CONTINUUM_FONT, or install fonts-dejavu-core);"
                  " using ImGui's small built-in font\n";
     fontPath_.clear();
     ImFontConfig config;
-    config.SizePixels = 13.0f * raster * metrics_.scale;
+    config.SizePixels = 13.0f * raster_ * metrics_.scale;
     io.Fonts->AddFontDefault(&config);
   }
-  io.FontGlobalScale = 1.0f / raster;
-  applyTheme(kBaseStyleScale * metrics_.scale);
+  io.FontGlobalScale = 1.0f / raster_;
+}
+
+void ImGuiSession::setStyle(float scale, Theme theme) {
+  ImGui::SetCurrentContext(context_);
+  const bool rescale = scale != metrics_.scale;
+  metrics_.scale = scale;
+  theme_ = theme;
+  if (rescale) {
+    loadFont();
+    if (rendererReady_) {
+      ImGui_ImplOpenGL3_DestroyFontsTexture();
+      ImGui_ImplOpenGL3_CreateFontsTexture();
+    }
+  }
+  applyTheme(theme_, kBaseStyleScale * metrics_.scale);
 }
 
 ImGuiSession::~ImGuiSession() {

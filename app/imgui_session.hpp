@@ -30,13 +30,22 @@ class ImGuiSession {
   /// Shuts the renderer backend down while its GL context is still current (the destructor does it too).
   void shutdownRenderer();
 
+  /// Between frames: the UI at another scale (the font rasterized again at its new size, paddings and
+  /// spacings rescaled) and theme. The renderer's font texture is made again when it is running.
+  void setStyle(float scale, Theme theme);
+
   const UiMetrics& metrics() const { return metrics_; }
+  Theme theme() const { return theme_; }
   /// The font file in use, or "" when ImGui's built-in (small) font is used.
   const std::string& fontPath() const { return fontPath_; }
 
  private:
+  void loadFont();
+
   ImGuiContext* context_ = nullptr;
   UiMetrics metrics_;
+  Theme theme_ = Theme::Light;
+  float raster_ = 1.0f;  ///< Framebuffer pixels per screen coordinate: the font is rasterized this much larger.
   std::string fontPath_;
   bool rendererReady_ = false;
 };

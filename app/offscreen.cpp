@@ -51,8 +51,15 @@ void OffscreenEditor::frame(const std::function<void(ImGuiIO&)>& input) {
   io.MouseWheel = 0.0f;
   io.MouseWheelH = 0.0f;
   if (input) input(io);
+  applyStyleRequest(*editor_, *session_);
   canvasStatus_ = runEditorFrame(*editor_, *renderer_, framebuffer_);
   context_->present();
+}
+
+void OffscreenEditor::applyStyle(const EditorOptions& options) {
+  if (!options.uiScale && !options.theme) return;
+  session_->setStyle(options.uiScale.value_or(session_->metrics().scale), options.theme.value_or(session_->theme()));
+  editor_->setMetrics(session_->metrics(), session_->theme());
 }
 
 render::Image OffscreenEditor::read() const {
@@ -67,6 +74,7 @@ int runOffscreen(const EditorOptions& options, std::istream& in, std::ostream& e
       return 1;
     }
     startEditor((*offscreen)->editor(), options, in, err);
+    (*offscreen)->applyStyle(options);
     for (int i = 0; i < options.offscreenFrames; ++i) (*offscreen)->frame();
     if (const core::Status& canvas = (*offscreen)->canvasStatus(); !canvas) {
       err << "continuum: " << canvas.error().message << "\n";

@@ -35,6 +35,8 @@ class OffscreenEditor {
   OffscreenEditor& operator=(const OffscreenEditor&) = delete;
 
   Editor& editor() { return *editor_; }
+  /// The command line's --ui-scale and --theme, from the next frame on.
+  void applyStyle(const EditorOptions& options);
   /// One frame. `input`, if given, sets this frame's input in ImGui's io (MousePos, MouseDown[], MouseWheel,
   /// KeysDown[], KeyCtrl..., AddInputCharacter) before ImGui::NewFrame. Input persists to later frames as
   /// ImGui's io does (buttons stay down until released); the wheel and characters are per frame.

@@ -84,7 +84,8 @@ core::Result<EditorOptions> parseEditorOptions(std::span<const std::string> args
       name = arg.substr(0, eq);
       inlineValue = arg.substr(eq + 1);
     }
-    const bool takesValue = name == "--size" || name == "--view" || name == "--offscreen" || name == "--frames";
+    const bool takesValue = name == "--size" || name == "--view" || name == "--offscreen" || name == "--frames" ||
+                            name == "--ui-scale" || name == "--theme";
     const bool isFlag = name == "--presentation" || name == "--help";
     if (!takesValue && !isFlag) return usage("unknown option " + core::excerpt(name));
     if (isFlag) {
@@ -108,6 +109,19 @@ core::Result<EditorOptions> parseEditorOptions(std::span<const std::string> args
       auto view = parseView(value);
       if (!view) return usage(view.error().message);
       options.view = *view;
+    } else if (name == "--ui-scale") {
+      const auto scale = cli::parseNumber(value);
+      if (!scale || !(*scale >= 0.5 && *scale <= 4.0))
+        return usage("--ui-scale wants a scale from 0.5 to 4, not '" + core::excerpt(value) + "'");
+      options.uiScale = static_cast<float>(*scale);
+    } else if (name == "--theme") {
+      if (value == "light") {
+        options.theme = Theme::Light;
+      } else if (value == "high-contrast") {
+        options.theme = Theme::HighContrast;
+      } else {
+        return usage("--theme wants light or high-contrast, not '" + core::excerpt(value) + "'");
+      }
     } else if (name == "--offscreen") {
       if (value.empty()) return usage("--offscreen needs a file name");
       options.offscreenPng = value;
@@ -123,7 +137,8 @@ core::Result<EditorOptions> parseEditorOptions(std::span<const std::string> args
 
 std::string editorUsage() {
   return "Editor:\n"
-         "  continuum [DOC] [--size WxH] [--view x0,y0,x1,y1] [--presentation]\n"
+         "  continuum [DOC] [--size WxH] [--view x0,y0,x1,y1] [--presentation] [--ui-scale S]\n"
+         "            [--theme light|high-contrast]\n"
          "    DOC             a document (*.continuum.json), or a spline or fit input (imported); - reads\n"
          "                    standard input; after -- every argument is a file name. A file that\n"
          "                    cannot be opened starts an empty document with a message.\n"
@@ -131,6 +146,9 @@ std::string editorUsage() {
          "    --view x0,y0,x1,y1\n"
          "                    world rectangle shown filling the canvas (overrides the document's view)\n"
          "    --presentation  start in presentation mode (panels hidden; F5 toggles)\n"
+         "    --ui-scale S    text, glyphs and strokes S times larger (0.5 to 4; default: the monitor's\n"
+         "                    content scale; 1.5 to 2 for a lecture hall; View > UI scale changes it)\n"
+         "    --theme T       light (default) or high-contrast panels (View > Theme)\n"
          "  Testing aid:\n"
          "    --offscreen OUT.png [--frames N]\n"
          "                    render N frames (default 3) of the editor offscreen at --size pixels,\n"

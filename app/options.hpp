@@ -8,6 +8,7 @@
 #include <span>
 #include <string>
 
+#include "app/ui_style.hpp"
 #include "core/document.hpp"
 #include "core/result.hpp"
 #include "render/context.hpp"
@@ -15,10 +16,12 @@
 namespace continuum::app {
 
 struct EditorOptions {
-  std::optional<std::string> document;      ///< DOC; "-" reads standard input.
-  render::Size size{1200, 800};             ///< Window client area (screen coordinates) or offscreen pixels.
-  std::optional<core::WorldRect> view;      ///< Overrides the document's stored view.
-  bool presentation = false;                ///< Start with the panels hidden.
+  std::optional<std::string> document;  ///< DOC; "-" reads standard input.
+  render::Size size{1200, 800};         ///< Window client area (screen coordinates) or offscreen pixels.
+  std::optional<core::WorldRect> view;  ///< Overrides the document's stored view.
+  bool presentation = false;            ///< Start with the panels hidden.
+  std::optional<float> uiScale;         ///< Overrides the monitor's content scale.
+  std::optional<Theme> theme;
   std::optional<std::string> offscreenPng;  ///< Testing aid: render frames offscreen, write this PNG, exit.
   int offscreenFrames = 3;                  ///< Frames rendered before the PNG is written (layout settles).
   bool help = false;

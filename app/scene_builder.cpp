@@ -46,9 +46,9 @@ void segmentOf(const core::Curve& c, std::size_t j, core::Bezier2& out) {
   out.p[3] = b.p;
 }
 
-render::Polyline envelopeLine() {
+render::Polyline envelopeLine(float widthScale) {
   render::Polyline envelope;
-  envelope.widthPx = kEnvelopeWidthPx;
+  envelope.widthPx = kEnvelopeWidthPx * widthScale;
   envelope.colour = kEnvelopeColour;
   return envelope;
 }
@@ -58,7 +58,7 @@ render::Glyph knotGlyph(const core::Knot& k, const SceneOptions& o) {
   render::Glyph g;
   g.position = k.p;
   g.shape = style.shape;
-  g.sizePx = kKnotGlyphSizePx * o.glyphScale;
+  g.sizePx = kKnotGlyphSizePx * o.uiScale;
   g.fill = style.fill;
   g.outline = kKnotGlyphOutline;
   g.selected = o.selected.count(k.id) != 0;
@@ -69,7 +69,7 @@ render::Glyph knotGlyph(const core::Knot& k, const SceneOptions& o) {
 render::Glyph handleDot(Vec2 position, const SceneOptions& o) {
   render::Glyph dot;
   dot.shape = render::GlyphShape::HandleDot;
-  dot.sizePx = kHandleDotSizePx * o.glyphScale;
+  dot.sizePx = kHandleDotSizePx * o.uiScale;
   dot.fill = rgb(255, 255, 255);
   dot.outline = rgb(90, 98, 110);
   dot.position = position;
@@ -268,19 +268,19 @@ namespace {
 class CombEmitter {
  public:
   CombEmitter(const core::Curve& curve, const CurveComb& comb, const render::PixelMap& map,
-              const render::ScreenRect& clip, double pixelRatio, CurvePart& out)
+              const render::ScreenRect& clip, double pixelRatio, float widthScale, CurvePart& out)
       : curve_(curve),
         comb_(comb),
         map_(map),
         out_(out),
         teeth_(out.teeth),
         ticks_(out.ticks),
-        toothThinner_(map, kToothWidthPx * pixelRatio, clip),
-        tickThinner_(map, kTickWidthPx * pixelRatio, clip),
-        tickClip_(grow(clip, render::strokeReach(kTickWidthPx * pixelRatio))),
-        reachClip_(
-            grow(clip, render::strokeReach(std::max({kToothWidthPx, kEnvelopeWidthPx, kTickWidthPx}) * pixelRatio))),
-        envelope_(envelopeLine()) {}
+        toothThinner_(map, kToothWidthPx * widthScale * pixelRatio, clip),
+        tickThinner_(map, kTickWidthPx * widthScale * pixelRatio, clip),
+        tickClip_(grow(clip, render::strokeReach(kTickWidthPx * widthScale * pixelRatio))),
+        reachClip_(grow(clip, render::strokeReach(std::max({kToothWidthPx, kEnvelopeWidthPx, kTickWidthPx}) *
+                                                  widthScale * pixelRatio))),
+        envelope_(envelopeLine(widthScale)) {}
 
   /// Segments [first, last).
   void emit(std::size_t first, std::size_t last) {
@@ -532,8 +532,8 @@ PartEmitter::PartEmitter(const SceneOptions& options, const std::optional<SceneV
     clip_ = map_->canvas();
   }
   // Glyph centres land on pixel centres (render::buildSceneGeometry): one glyph of a kind per pixel.
-  const double glyphMargin = render::glyphReach(0.5 * kKnotGlyphSizePx * options.glyphScale * ratio_, ratio_) +
-                             render::glyphReach(0.5 * kHandleDotSizePx * options.glyphScale * ratio_, ratio_);
+  const double glyphMargin = render::glyphReach(0.5 * kKnotGlyphSizePx * options.uiScale * ratio_, ratio_) +
+                             render::glyphReach(0.5 * kHandleDotSizePx * options.uiScale * ratio_, ratio_);
   render::ScreenRect area = grow(clip_, glyphMargin);
   if (cellArea) {
     const double x0 = std::max(area.x, cellArea->x), y0 = std::max(area.y, cellArea->y);
@@ -578,7 +578,8 @@ void PartEmitter::append(CurvePart&& part, render::Scene& scene) {
 
 void PartEmitter::dropHiddenEnvelopes(CurvePart& part) const {
   if (!map_) return;
-  const render::ScreenRect reach = grow(clip_, render::strokeReach(kEnvelopeWidthPx * ratio_) + 1.0);
+  const render::ScreenRect reach =
+      grow(clip_, render::strokeReach(kEnvelopeWidthPx * options_.widthScale() * ratio_) + 1.0);
   const auto envelopes = part.polylines.begin() + static_cast<std::ptrdiff_t>(part.handleLinesFrom);
   const auto kept = std::remove_if(part.polylines.begin(), envelopes, [&](const render::Polyline& line) {
     Vec2 a = map_->toPixels(line.points.front());
@@ -595,38 +596,40 @@ void PartEmitter::dropHiddenEnvelopes(CurvePart& part) const {
   part.polylines.erase(kept, envelopes);
 }
 
-std::optional<render::Polyline> PartEmitter::envelopeJoin(const CurvePart& before, const CurvePart& after) {
+std::optional<render::Polyline> PartEmitter::envelopeJoin(const CurvePart& before, const CurvePart& after,
+                                                          float widthScale) {
   if (!before.tail.open || !after.head.open || (before.tail.exact && after.head.exact)) return std::nullopt;
-  render::Polyline join = envelopeLine();
+  render::Polyline join = envelopeLine(widthScale);
   join.points = {before.tail.tip, after.head.tip};
   return join;
 }
 
 float PartEmitter::strokeWidthOf(const core::Curve& curve) const {
-  return options_.editorStyle ? static_cast<float>(curve.style.width) : options_.strokeWidthPx;
+  return options_.editorStyle ? static_cast<float>(curve.style.width) * options_.uiScale : options_.strokeWidthPx;
 }
 
 double PartEmitter::marksReachPx(float strokeWidthPx) const {
-  const double glyphScale = options_.glyphScale;
+  const double uiScale = options_.uiScale;
   return std::max({render::strokeReach(strokeWidthPx * ratio_) + render::kFlattenTolerancePx,
-                   render::strokeReach(kHandleLineWidthPx * ratio_),
-                   render::glyphReach(0.5 * kKnotGlyphSizePx * glyphScale * ratio_, ratio_),
-                   render::glyphReach(0.5 * kHandleDotSizePx * glyphScale * ratio_, ratio_)});
+                   render::strokeReach(kHandleLineWidthPx * options_.widthScale() * ratio_),
+                   render::glyphReach(0.5 * kKnotGlyphSizePx * uiScale * ratio_, ratio_),
+                   render::glyphReach(0.5 * kHandleDotSizePx * uiScale * ratio_, ratio_)});
 }
 
 double PartEmitter::combReachPx() const {
-  return render::strokeReach(std::max({kToothWidthPx, kEnvelopeWidthPx, kTickWidthPx}) * ratio_);
+  return render::strokeReach(std::max({kToothWidthPx, kEnvelopeWidthPx, kTickWidthPx}) * options_.widthScale() *
+                             ratio_);
 }
 
 void PartEmitter::comb(const core::Curve& curve, const CurveComb& comb, std::size_t first, std::size_t last,
                        CurvePart& out) {
   if (!comb.on || first >= last) return;
-  out.teeth.widthPx = kToothWidthPx;
+  out.teeth.widthPx = kToothWidthPx * options_.widthScale();
   out.teeth.colour = kToothColour;
-  out.ticks.widthPx = kTickWidthPx;
+  out.ticks.widthPx = kTickWidthPx * options_.widthScale();
   out.ticks.colour = kTickColour;
   if (map_) {
-    CombEmitter(curve, comb, *map_, clip_, ratio_, out).emit(first, last);
+    CombEmitter(curve, comb, *map_, clip_, ratio_, options_.widthScale(), out).emit(first, last);
     out.handleLinesFrom = out.polylines.size();
     return;
   }
@@ -645,7 +648,7 @@ void PartEmitter::comb(const core::Curve& curve, const CurveComb& comb, std::siz
     teeth.clear();
     core::appendCombTeeth(seg, comb.scale, comb.density, teeth);
     // The tip envelope, per segment (a G¹ joint shows as a jump between two envelopes).
-    render::Polyline envelope = envelopeLine();
+    render::Polyline envelope = envelopeLine(options_.widthScale());
     envelope.points.reserve(teeth.size());
     for (const auto& t : teeth) {
       envelope.points.push_back(t.tip);
@@ -694,7 +697,7 @@ bool PartEmitter::keepHandleLine(const render::Polyline& line, Vec2 knot) {
   if (!map_) return true;
   core::Box<2> box;
   for (const Vec2& q : line.points) box.add(map_->toPixels(q));
-  return !misses(box, grow(clip_, render::strokeReach(kHandleLineWidthPx * ratio_))) &&
+  return !misses(box, grow(clip_, render::strokeReach(kHandleLineWidthPx * options_.widthScale() * ratio_))) &&
          (box.hi.x - box.lo.x >= kMergePx || box.hi.y - box.lo.y >= kMergePx ||
           lineCells_->insert(map_->toPixels(knot)));
 }
@@ -707,7 +710,7 @@ void PartEmitter::marks(const core::Curve& curve, std::size_t first, std::size_t
     for (std::size_t i = first; i < last; ++i) {
       const core::Knot& k = curve.knots[i];
       render::Polyline handle;
-      handle.widthPx = kHandleLineWidthPx;
+      handle.widthPx = kHandleLineWidthPx * options_.widthScale();
       handle.colour = kHandleLineColour;
       if (hasIn(curve, i)) handle.points.push_back(k.in);
       handle.points.push_back(k.p);

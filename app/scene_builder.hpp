@@ -27,7 +27,7 @@ struct ModeStyle {
 };
 ModeStyle modeStyle(core::KnotMode mode);
 
-/// What every knot glyph shares: its size (render::Glyph::sizePx, times SceneOptions::glyphScale) and its
+/// What every knot glyph shares: its size (render::Glyph::sizePx, times SceneOptions::uiScale) and its
 /// outline. The editor's legend draws its icons with these too.
 inline constexpr float kKnotGlyphSizePx = 11.0f;
 inline constexpr render::Rgba kKnotGlyphOutline{20 / 255.0f, 20 / 255.0f, 20 / 255.0f, 1.0f};
@@ -51,9 +51,12 @@ struct SceneOptions {
   /// and grid. Without it only the flags above decide, with dark strokes on white (FORMAT.md `render`).
   bool editorStyle = false;
   bool editorGrid = true;  ///< In editor style, the grid (the editor's `#` turns it off).
-  /// Knot and handle glyph sizes are multiplied by this: the editor's UI scale, so that glyphs grow with its
-  /// text on a high-dpi screen or in a lecture hall. Stroke widths stay as the document says.
-  float glyphScale = 1.0f;
+  /// The editor's UI scale (a high-dpi screen, a lecture hall): knot and handle glyph sizes are multiplied by
+  /// it, and in editor style every stroke width too (curves, handle lines, combs), so that the canvas grows
+  /// with its text. Positions do not change.
+  float uiScale = 1.0f;
+  /// What stroke widths are multiplied by: the UI scale in editor style, else 1.
+  float widthScale() const { return editorStyle ? uiScale : 1.0f; }
   std::set<std::int64_t> selected;  ///< Knot ids drawn selected.
   std::optional<std::int64_t> hovered;
   /// The view the scene is going to be drawn through, if known. Then the scene costs memory in proportion to
@@ -183,8 +186,10 @@ class PartEmitter {
   void dropHiddenEnvelopes(CurvePart& part) const;
   /// The piece of tip envelope a whole build draws between two runs of one curve's segments, `after` right
   /// after `before`: from the tail of one to the head of the other when both reach the joint between them
-  /// and not both tips there are kept exactly (CurvePart::EnvelopeEnd).
-  static std::optional<render::Polyline> envelopeJoin(const CurvePart& before, const CurvePart& after);
+  /// and not both tips there are kept exactly (CurvePart::EnvelopeEnd). Its width is scaled by `widthScale`
+  /// (SceneOptions::widthScale).
+  static std::optional<render::Polyline> envelopeJoin(const CurvePart& before, const CurvePart& after,
+                                                      float widthScale);
   /// The scene without parts (background, grid).
   render::Scene emptyScene() const;
   /// Appends a whole curve's part to `scene`, each kind after what is there. (A part whose polylines and

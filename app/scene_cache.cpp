@@ -26,8 +26,8 @@ bool sameData(const SceneOptions& a, const SceneOptions& b) {
 
 /// Whether the parts of a chunk may differ for one view (besides the grid, which the scene draws alone).
 bool sameMarks(const SceneOptions& a, const SceneOptions& b) {
-  return a.knots == b.knots && a.polygon == b.polygon && a.strokeWidthPx == b.strokeWidthPx &&
-         a.glyphScale == b.glyphScale && a.selected == b.selected && a.hovered == b.hovered;
+  return a.knots == b.knots && a.polygon == b.polygon && a.strokeWidthPx == b.strokeWidthPx && a.uiScale == b.uiScale &&
+         a.selected == b.selected && a.hovered == b.hovered;
 }
 
 /// The box of a world box's corners in pixels (the map is monotone along each axis).
@@ -205,7 +205,8 @@ void SceneCache::assemble(const core::Document& doc) {
       const Chunk& chunk = state.chunks[c];
       stats_.visibleSegments += chunk.last - chunk.first;
       if (before && before + 1 == &chunk)
-        if (auto join = PartEmitter::envelopeJoin(before->part, chunk.part)) next(scene_.polylines, polylines) = *join;
+        if (auto join = PartEmitter::envelopeJoin(before->part, chunk.part, options_.widthScale()))
+          next(scene_.polylines, polylines) = *join;
       for (std::size_t i = 0; i < chunk.part.handleLinesFrom; ++i)
         next(scene_.polylines, polylines) = chunk.part.polylines[i];
       appendCopy(teeth.a, chunk.part.teeth.a), appendCopy(teeth.b, chunk.part.teeth.b);

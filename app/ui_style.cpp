@@ -5,19 +5,24 @@
 
 namespace continuum::app {
 
-Layout computeLayout(double width, double height, bool presentation, const UiMetrics& metrics) {
+Layout computeLayout(double width, double height, bool presentation, const UiMetrics& metrics, bool plot) {
   Layout layout;
   if (presentation) {
     layout.canvas = {0.0, 0.0, width, height};
     return layout;
   }
   // Panels never take more than about half of a small window.
-  const double status = std::round(std::min<double>(metrics.statusBarHeight(), 0.5 * height));
+  const double status = std::round(std::min<double>(metrics.statusBarHeight(), 0.25 * height));
+  const double top = std::round(std::min<double>(metrics.topBarHeight(), 0.25 * height));
   const double panel = std::round(std::min<double>(metrics.panelWidth(), 0.45 * width));
-  const double top = std::max(0.0, height - status);
-  layout.canvas = {0.0, 0.0, std::max(0.0, width - panel), top};
-  layout.panel = {width - panel, 0.0, panel, top};
-  layout.statusBar = {0.0, top, width, status};
+  const double bottom = std::max(top, height - status);
+  const double canvasWidth = std::max(0.0, width - panel);
+  const double plotHeight = plot ? std::round(std::min<double>(metrics.plotHeight(), 0.4 * (bottom - top))) : 0.0;
+  layout.topBar = {0.0, 0.0, width, top};
+  layout.canvas = {0.0, top, canvasWidth, std::max(0.0, bottom - top - plotHeight)};
+  if (plot) layout.plot = {0.0, bottom - plotHeight, canvasWidth, plotHeight};
+  layout.panel = {width - panel, top, panel, bottom - top};
+  layout.statusBar = {0.0, bottom, width, height - bottom};
   return layout;
 }
 

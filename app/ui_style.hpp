@@ -26,6 +26,17 @@ inline constexpr float kBaseFontPx = 20.0f;
 inline constexpr float kBaseStyleScale = 1.5f;  ///< ImGui's paddings and spacings scaled to match the font.
 inline constexpr float kBasePanelWidth = 360.0f;
 inline constexpr float kBaseStatusBarHeight = 34.0f;
+/// The top bar: the menu bar, then the toolbar's row of buttons.
+inline constexpr float kBaseMenuBarHeight = 30.0f;
+inline constexpr float kBaseToolbarHeight = 40.0f;
+/// The curvature plot under the canvas (when shown).
+inline constexpr float kBasePlotHeight = 230.0f;
+/// The UI scales the View menu offers (1 = a 96-dpi screen; 1.5 and 2 for a lecture hall).
+inline constexpr float kUiScales[] = {1.0f, 1.25f, 1.5f, 1.75f, 2.0f};
+
+/// The panels' theme: Light (soft greys beside the white canvas) or HighContrast (white panels, black text
+/// and borders, strong highlights: for a projector in a lit room).
+enum class Theme { Light, HighContrast };
 
 struct UiMetrics {
   float scale = 1.0f;  ///< UI scale: 1 on a 96-dpi screen, the monitor's content scale otherwise.
@@ -33,17 +44,23 @@ struct UiMetrics {
   float fontPx() const { return kBaseFontPx * scale; }
   float panelWidth() const { return kBasePanelWidth * scale; }
   float statusBarHeight() const { return kBaseStatusBarHeight * scale; }
+  float topBarHeight() const { return (kBaseMenuBarHeight + kBaseToolbarHeight) * scale; }
+  float menuBarHeight() const { return kBaseMenuBarHeight * scale; }
+  float plotHeight() const { return kBasePlotHeight * scale; }
 };
 
-/// Where things go on a display of width x height screen coordinates. With panels: the side panel on the
-/// right, the status bar (message line) along the bottom, the canvas the rest. In presentation mode the
-/// canvas is the whole display and the panel rectangles are empty.
+/// Where things go on a display of width x height screen coordinates. With panels: the top bar (menus and
+/// toolbar) along the top, the side panel on the right, the status bar (message line) along the bottom, the
+/// curvature plot (when shown) under the canvas, the canvas the rest. In presentation mode the canvas is
+/// the whole display and the other rectangles are empty.
 struct Layout {
   render::ScreenRect canvas;
+  render::ScreenRect topBar;
   render::ScreenRect panel;
+  render::ScreenRect plot;
   render::ScreenRect statusBar;
 };
 
-Layout computeLayout(double width, double height, bool presentation, const UiMetrics& metrics);
+Layout computeLayout(double width, double height, bool presentation, const UiMetrics& metrics, bool plot = false);
 
 }  // namespace continuum::app

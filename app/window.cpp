@@ -13,6 +13,7 @@
 #include "app/editor_frame.hpp"
 #include "app/imgui_session.hpp"
 #include "app/keys.hpp"
+#include "app/recent_files.hpp"
 #include "render/context.hpp"
 #include "render/renderer.hpp"
 
@@ -23,7 +24,8 @@ namespace {
 // Input seen by our GLFW callbacks. They are installed before ImGui's backend, which chains to them.
 struct WindowInput {
   std::vector<KeyPress> presses;
-  int activeFrames = 0;  // Frames still to render without waiting for events (ImGui settles hover etc.).
+  Editor* editor = nullptr;  // Files dropped on the window open in it.
+  int activeFrames = 0;      // Frames still to render without waiting for events (ImGui settles hover etc.).
 };
 
 constexpr int kFramesAfterInput = 3;
@@ -52,6 +54,12 @@ void installCallbacks(GLFWwindow* window) {
   glfwSetWindowFocusCallback(window, [](GLFWwindow* w, int) { markActive(w); });
   glfwSetWindowRefreshCallback(window, [](GLFWwindow* w) { markActive(w); });
   glfwSetFramebufferSizeCallback(window, [](GLFWwindow* w, int, int) { markActive(w); });
+  // A file dropped on the window opens (the first, when several are dropped), asking first about unsaved
+  // changes.
+  glfwSetDropCallback(window, [](GLFWwindow* w, int count, const char** paths) {
+    if (count > 0 && inputOf(w).editor) inputOf(w).editor->requestOpen(paths[0]);
+    markActive(w);
+  });
 }
 
 }  // namespace
@@ -71,7 +79,7 @@ int runWindow(const EditorOptions& options, std::istream& in, std::ostream& err)
   const render::Size fb = window.framebufferSize();
   const render::Size ws = window.windowSize();
   const float framebufferScale = ws.width > 0 ? std::max(1.0f, static_cast<float>(fb.width) / ws.width) : 1.0f;
-  const float uiScale = std::max(1.0f, window.contentScale() / framebufferScale);
+  const float uiScale = options.uiScale.value_or(std::max(1.0f, window.contentScale() / framebufferScale));
 
   WindowInput input;
   glfwSetWindowUserPointer(window.window(), &input);
@@ -97,6 +105,13 @@ int runWindow(const EditorOptions& options, std::istream& in, std::ostream& err)
       return 1;
     }
     Editor editor(session.metrics(), glfwKeyCodes());
+    if (options.theme) {
+      session.setStyle(session.metrics().scale, *options.theme);
+      editor.setMetrics(session.metrics(), session.theme());
+    }
+    RecentFiles recent = RecentFiles::fromEnvironment();
+    editor.setRecentFiles(&recent);
+    input.editor = &editor;
     if (session.fontPath().empty()) editor.post("No TTF font found: text uses ImGui's small font", Severity::Warning);
     startEditor(editor, options, in, err);
     std::string title;
@@ -119,6 +134,7 @@ int runWindow(const EditorOptions& options, std::istream& in, std::ostream& err)
 
       // ImGui's GLFW backend sets io.DisplaySize (screen coordinates) and io.DisplayFramebufferScale
       // (framebuffer pixels per screen coordinate, > 1 on a high-dpi framebuffer), read by runEditorFrame.
+      applyStyleRequest(editor, session);
       ImGui_ImplGlfw_NewFrame();
       (void)runEditorFrame(editor, **renderer, window.framebufferSize());  // A failure is posted to the editor.
       window.present();
@@ -131,6 +147,7 @@ int runWindow(const EditorOptions& options, std::istream& in, std::ostream& err)
     session.shutdownRenderer();
     ImGui_ImplGlfw_Shutdown();
   }
+  input.editor = nullptr;
   glfwSetWindowUserPointer(window.window(), nullptr);
   return 0;
 }

@@ -55,14 +55,18 @@ constexpr const char* kRenderUsage =
     "  --select ID,...        draw these knots (ids) selected; --hover ID draws one hovered (screenshot tests)\n"
     "  --editor-style         draw as the editor's canvas does (the document's colours, widths, combs, knots,\n"
     "                         handles, grid, and its stored view unless --view is given)\n"
+    "  --ui-scale S           with --editor-style: glyphs and stroke widths S times larger, as the editor\n"
+    "                         draws them at UI scale S (0.5 to 4; default 1)\n"
+    "  --no-grid              with --editor-style: no grid (the editor's '#' turned it off)\n"
     "All pictures share one GL context. A job that fails writes nothing and is reported as\n"
     "'render: job K (INPUT): message'; the others still run.\n"
     "Exit codes: 0 success, 2 usage or input error (in any job), 1 no GL context, unwritable output, or a\n"
     "picture or geometry too large for the memory there is.\n";
 
 /// The options a picture is drawn with (every one but -o and --jobs).
-const std::set<std::string> kPictureOptions = {"size", "view", "stroke-width", "comb-scale", "select", "hover"};
-const std::set<std::string> kLayerFlags = {"grid", "knots", "polygon", "comb", "editor-style"};
+const std::set<std::string> kPictureOptions = {"size",   "view",  "stroke-width", "comb-scale",
+                                               "select", "hover", "ui-scale"};
+const std::set<std::string> kLayerFlags = {"grid", "knots", "polygon", "comb", "editor-style", "no-grid"};
 
 /// How one picture is drawn, from its options.
 struct PictureSettings {
@@ -85,6 +89,13 @@ core::Result<PictureSettings> pictureSettings(const cli::ParsedArgs& args) {
   s.scene.polygon = args.flag("polygon");
   s.scene.comb = args.flag("comb");
   s.scene.editorStyle = args.flag("editor-style");
+  s.scene.editorGrid = !args.flag("no-grid");
+  if (auto u = args.value("ui-scale")) {
+    auto v = cli::parseNumber(*u);
+    if (!v || !(*v >= 0.5 && *v <= 4.0))
+      return core::Error{"--ui-scale wants a scale from 0.5 to 4, not '" + core::excerpt(*u) + "'"};
+    s.scene.uiScale = static_cast<float>(*v);
+  }
   if (auto text = args.value("size")) {
     auto size = parseSize(*text);
     if (!size) return size.error();

@@ -137,7 +137,7 @@ TEST(EditorScene, KnotGlyphsUseThePaletteAndGrowWithTheUiScale) {
   app::SceneOptions o;
   o.editorStyle = true;
   const render::Scene at1 = app::buildScene(d, o);
-  o.glyphScale = 2.0f;
+  o.uiScale = 2.0f;
   const render::Scene at2 = app::buildScene(d, o);
   EXPECT_TRUE(at1.grid.on);
   ASSERT_EQ(at1.curves.size(), 1u);

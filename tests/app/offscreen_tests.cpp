@@ -583,6 +583,92 @@ TEST(OffscreenEditorHighDpi, PixelRatioTwoDrawsCanvasAndPanelsAtDoubleResolution
 }  // namespace continuum
 
 // Probes for an offscreen context before any test: none means skipped (exit 77), or failed under CI=true.
+// Issue 12: every panel, menu and dialog once, in a tiny window and in a 4K one (no crash, no ImGui error),
+// with the UI at 2x and the high-contrast theme too.
+TEST(OffscreenEditorEverything, EveryPanelMenuAndDialogAtTinyAndHugeSizes) {
+  for (const render::Size size : {render::Size{320, 240}, render::Size{3840, 2160}, render::Size{1200, 800}}) {
+    SCOPED_TRACE(std::to_string(size.width) + "x" + std::to_string(size.height));
+    auto created = app::OffscreenEditor::create(size);
+    ASSERT_TRUE(created.ok()) << created.error().message;
+    app::OffscreenEditor& offscreen = **created;
+    app::Editor& editor = offscreen.editor();
+    std::istringstream noInput;
+    ASSERT_TRUE(app::openDocument(editor, kExample, noInput)) << editor.message().text;
+    editor.requestView(editor.document().view);
+    editor.setPlotShown(true);
+    offscreen.frame();
+    offscreen.frame();
+    const app::KeyCodes& k = editor.keys();
+    auto press = [&](const std::string& key, app::KeyMods mods = {}) {
+      editor.keyPressed({*k.code(key), mods, false});
+      offscreen.frame();
+      offscreen.frame();
+    };
+    auto click = [&](float x, float y) {
+      offscreen.frame([&](ImGuiIO& io) { io.MousePos = ImVec2(x, y); });
+      offscreen.frame([&](ImGuiIO& io) { io.MouseDown[ImGuiMouseButton_Left] = true; });
+      offscreen.frame([&](ImGuiIO& io) { io.MouseDown[ImGuiMouseButton_Left] = false; });
+    };
+    // A knot selected, so the inspectors show their fields.
+    editor.controller().select({editor.document().curves[0].knots[1].id});
+    for (int styleRound = 0; styleRound < 2; ++styleRound) {
+      if (styleRound == 1) editor.requestStyle({2.0f, app::Theme::HighContrast});
+      offscreen.frame();
+      // Each tab of the side panel.
+      for (app::Editor::PanelTab tab : {app::Editor::PanelTab::Knot, app::Editor::PanelTab::Curve,
+                                        app::Editor::PanelTab::Continuity, app::Editor::PanelTab::View}) {
+        editor.showPanelTab(tab);
+        offscreen.frame();
+        offscreen.frame();
+      }
+      // Each menu of the menu bar: clicked open along the bar, then the pointer runs down it (opening its
+      // submenus by hovering); Escape closes it.
+      const render::ScreenRect bar = editor.layout().topBar;
+      const float barY = static_cast<float>(bar.y) + 0.5f * editor.metrics().menuBarHeight();
+      for (float x = 4.0f; x < std::min<float>(static_cast<float>(bar.width), 900.0f); x += 30.0f) {
+        click(x, barY);
+        for (float y = barY; y < std::min<float>(static_cast<float>(size.height), 1000.0f); y += 14.0f) {
+          offscreen.frame([&](ImGuiIO& io) { io.MousePos = ImVec2(x + 20.0f, y); });
+        }
+        press("Escape");
+      }
+      // Every dialog, each closed by Escape: open, save as, export, help, the mode menu, and the
+      // unsaved-changes question of quitting and of New.
+      for (const auto& [key, mods] :
+           std::vector<std::pair<std::string, app::KeyMods>>{{"O", {.ctrl = true}},
+                                                             {"S", {.shift = true, .ctrl = true}},
+                                                             {"E", {.shift = true, .ctrl = true}},
+                                                             {"V", {}}}) {
+        press(key, mods);
+        offscreen.frame();
+        press("Escape");
+      }
+      offscreen.frame([](ImGuiIO& io) { io.AddInputCharacter('?'); });
+      offscreen.frame([](ImGuiIO& io) { io.AddInputCharacter('?'); });
+      press("C", {.shift = true});  // An edit: the document has unsaved changes.
+      press("Q", {.ctrl = true});
+      EXPECT_TRUE(editor.askingToQuit());
+      press("Escape");
+      press("N", {.ctrl = true});
+      EXPECT_TRUE(editor.askingToQuit());
+      press("Escape");
+      EXPECT_FALSE(editor.quitRequested());
+      EXPECT_EQ(editor.document().curves.size(), 2u);
+      // The plot hidden and shown again, presentation on and off.
+      press("K", {.shift = true, .ctrl = true});
+      press("K", {.shift = true, .ctrl = true});
+      press("F5");
+      press("F5");
+      EXPECT_TRUE(offscreen.canvasStatus().ok());
+    }
+    EXPECT_EQ(editor.metrics().scale, 2.0f);
+    EXPECT_EQ(editor.theme(), app::Theme::HighContrast);
+    const Image last = offscreen.read();
+    EXPECT_EQ(last.width, size.width);
+    if (size.width == 1200) EXPECT_TRUE(render::writePng(last, kOutputDir + "/everything_1200x800.png").ok());
+  }
+}
+
 int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
   auto context = continuum::render::createOffscreenContext({16, 16});

@@ -317,4 +317,129 @@ TEST_F(ReplayTest, AnImportIsSavedAsANewDocumentNeverOverItsInput) {
   EXPECT_EQ(saved->curves[0].knots.size(), 4u);
 }
 
+// ---- Every menu action that has a shortcut, by its key (the menus call the same actions) ----
+
+TEST_F(ReplayTest, EditMenuKeysUndoRedoSelectAllAndDelete) {
+  // Click knot 11, Delete; Ctrl+Z brings it back, Ctrl+Shift+Z deletes it again, Ctrl+Z, Ctrl+Y again.
+  ProcessResult r = replay(script(R"({"down": [500.5, 250.5]}, {"up": [500.5, 250.5]}, {"key": "Delete"},
+      {"key": "Ctrl+Z"}, {"key": "Ctrl+Shift+Z"}, {"key": "Ctrl+Z"}, {"key": "Ctrl+Y"})"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  json doc = written();
+  ASSERT_EQ(doc["curves"][0]["knots"].size(), 2u) << r.err;
+  EXPECT_EQ(doc["curves"][0]["knots"][1]["id"], 12);
+  // Ctrl+A selects every knot: Shift+C then makes all of them C⁰; Escape deselects, so Shift+S does nothing.
+  r = replay(script(R"({"key": "Ctrl+A"}, {"key": "Shift+C"}, {"key": "Escape"}, {"key": "Shift+S"})"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  doc = written();
+  for (const json& c : doc["curves"])
+    for (const json& k : c["knots"]) EXPECT_EQ(k["mode"], "c0") << "knot " << k["id"];
+}
+
+TEST_F(ReplayTest, KnotMenuKeysStepTheSelectionBreakJoinAndClose) {
+  // Tab steps from knot 10 to 11, Shift+Tab back to 10 and Tab again to 11: Shift+S makes 11 G¹.
+  ProcessResult r = replay(script(R"({"down": [200.5, 300.5]}, {"up": [200.5, 300.5]}, {"key": "Tab"},
+      {"key": "Shift+Tab"}, {"key": "Tab"}, {"key": "Shift+S"})"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  json doc = written();
+  EXPECT_EQ(knotOf(doc, 11)["mode"], "g1");
+  EXPECT_EQ(knotOf(doc, 10)["mode"], "c1");
+  // Shift+B at knot 11 cuts curve 1 in two: three curves.
+  r = replay(script(R"({"down": [500.5, 250.5]}, {"up": [500.5, 250.5]}, {"key": "Shift+B"})"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(written()["curves"].size(), 3u) << r.err;
+  // Knot 12 (end of curve 1) and knot 20 (start of curve 2) selected, Shift+J joins them: one curve.
+  r = replay(script(R"({"down": [600.5, 400.5]}, {"up": [600.5, 400.5]},
+      {"down": [100.5, 50.5], "mods": "shift"}, {"up": [100.5, 50.5], "mods": "shift"}, {"key": "Shift+J"})"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  doc = written();
+  ASSERT_EQ(doc["curves"].size(), 1u) << r.err;
+  EXPECT_EQ(doc["curves"][0]["knots"].size(), 5u);
+  // Alt+C closes the selected knot's curve.
+  r = replay(script(R"({"down": [500.5, 250.5]}, {"up": [500.5, 250.5]}, {"key": "Alt+C"})"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  doc = written();
+  EXPECT_EQ(doc["curves"][0]["closed"], true);
+  EXPECT_EQ(doc["curves"][1]["closed"], false);
+}
+
+TEST_F(ReplayTest, CurveAndViewMenuKeysCombZoomFitPlotAndPanels) {
+  // Ctrl+K turns every comb on (nothing selected). '=' zooms in by 1.25, '-' out again; the written view
+  // is the canvas's.
+  ProcessResult r = replay(script(R"({"move": [400.5, 300.5]}, {"key": "Ctrl+K"}, {"text": "="})"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  json doc = written();
+  for (const json& c : doc["curves"]) EXPECT_EQ(c["comb"]["on"], true);
+  auto width = [](const json& d) { return d["view"]["x1"].get<double>() - d["view"]["x0"].get<double>(); };
+  EXPECT_NEAR(width(doc), 8.0 / 1.25, 1e-9);
+  // Shift+0 is 100 %: 1 unit = 100 px, so the 800-pixel canvas shows 8 units.
+  r = replay(script(R"({"move": [400.5, 300.5]}, {"text": "="}, {"text": "="}, {"key": "Shift+0"})"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NEAR(width(written()), 8.0, 1e-9);
+  // Shift+1 (and Home) fit all: every knot inside the view, which is smaller than the starting one.
+  for (const char* key : {"Shift+1", "Home"}) {
+    r = replay(script(std::string(R"({"text": "-"}, {"text": "-"}, {"key": ")") + key + R"("})"));
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    doc = written();
+    const json& v = doc["view"];
+    EXPECT_LT(width(doc), 8.0) << key;
+    for (const json& c : doc["curves"]) {
+      for (const json& k : c["knots"]) {
+        EXPECT_GT(k["p"][0].get<double>(), v["x0"].get<double>()) << key;
+        EXPECT_LT(k["p"][0].get<double>(), v["x1"].get<double>()) << key;
+        EXPECT_GT(k["p"][1].get<double>(), v["y0"].get<double>()) << key;
+        EXPECT_LT(k["p"][1].get<double>(), v["y1"].get<double>()) << key;
+      }
+    }
+  }
+  // Shift+2 fits the selection: knot 20 at (-3, 2.5) with its handle, far smaller than the whole.
+  r = replay(script(R"({"down": [100.5, 50.5]}, {"up": [100.5, 50.5]}, {"key": "Shift+2"})"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  doc = written();
+  EXPECT_LT(width(doc), 2.0);
+  EXPECT_LT(doc["view"]["x0"].get<double>(), -3.0);
+  EXPECT_GT(doc["view"]["x1"].get<double>(), -2.8);
+  // Ctrl+Shift+K shows the curvature plot, F5 the panels, '#' turns the grid off and '%' snapping on.
+  r = replay(script(R"({"key": "Ctrl+Shift+K"}, {"key": "F5"}, {"text": "#"}, {"text": "%"})"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  for (const char* said : {"Curvature plot shown", "Panels shown", "Grid off", "Snapping to the grid on"})
+    EXPECT_NE(r.err.find(said), std::string::npos) << said << " in: " << r.err;
+}
+
+TEST_F(ReplayTest, FileMenuKeysNewAndExportPng) {
+  // Ctrl+N on a clean document: an empty one at once.
+  ProcessResult r = replay(script(R"({"key": "Ctrl+N"})"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(written()["curves"].size(), 0u) << r.err;
+  // With unsaved changes Ctrl+N asks; Escape keeps the document.
+  r = replay(script(R"({"key": "Ctrl+A"}, {"key": "Shift+C"}, {"key": "Ctrl+N"}, {"wait": 0.1}, {"key": "Escape"})"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(written()["curves"].size(), 2u) << r.err;
+  // Ctrl+Shift+E writes the canvas: the same pixels as the canvas itself (a shot in presentation mode, the
+  // view filling the window), which is what `render --editor-style` draws.
+  const std::string png = path("export.png");
+  r = replay(script(R"({"shot": "canvas.png"}, {"key": "Ctrl+Shift+E"}, {"wait": 0.1}, {"text": ")" + png +
+                    R"("}, {"key": "Enter"})"),
+             {"--shots", path("shots")});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.err.find("Exported export.png (800\u00d7600)"), std::string::npos) << r.err;
+  auto exported = continuum::render::readPng(png);
+  auto canvas = continuum::render::readPng(path("shots/canvas.png"));
+  ASSERT_TRUE(exported.ok() && canvas.ok()) << r.err;
+  ASSERT_EQ(exported->width, 800);
+  ASSERT_EQ(exported->height, 600);
+  // Same scene and renderer; the editor's frame and the render verb's differ only where a vertex rounds
+  // differently: a few levels on a small fraction of the pixels (issue 4's measurement).
+  long total = 0;
+  int worst = 0;
+  for (int y = 0; y < 600; ++y)
+    for (int x = 0; x < 800; ++x)
+      for (int ch = 0; ch < 3; ++ch) {
+        const int d = std::abs(exported->at(x, y)[ch] - canvas->at(x, y)[ch]);
+        worst = std::max(worst, d);
+        total += d;
+      }
+  EXPECT_LE(worst, 4);
+  EXPECT_LT(static_cast<double>(total) / (800.0 * 600 * 3), 0.05);
+}
+
 }  // namespace

@@ -1,0 +1,329 @@
+// The editor's files: open (the command line, Ctrl+O's browser, a file dropped on the window, the recent
+// files), new, save, save as, export PNG, and the unsaved-changes question that quitting, New and Open ask.
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+
+#include <imgui.h>
+
+#include "app/editor.hpp"
+#include "app/editor_widgets.hpp"
+#include "app/export_png.hpp"
+#include "app/file_browser.hpp"
+#include "app/recent_files.hpp"
+#include "core/io/document_io.hpp"
+#include "core/io/file.hpp"
+
+namespace continuum::app {
+
+using namespace widgets;
+
+namespace {
+
+constexpr ImGuiWindowFlags kDialogFlags = ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings;
+
+void centreNextWindow() {
+  const ImGuiIO& io = ImGui::GetIO();
+  ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.5f), ImGuiCond_Appearing,
+                          ImVec2(0.5f, 0.5f));
+}
+
+// `path` with its last extension replaced by `extension` ("doc.continuum.json" -> "doc.png").
+std::string replaceExtension(std::string path, const std::string& extension) {
+  const auto slash = path.find_last_of('/');
+  const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
+  auto cut = name.find(".continuum.json");
+  if (cut == std::string::npos) cut = name.find_last_of('.');
+  if (cut != std::string::npos && cut > 0) path.erase((slash == std::string::npos ? 0 : slash + 1) + cut);
+  return path + extension;
+}
+
+std::string folderOf(const std::string& path) {
+  if (path.empty()) return std::filesystem::current_path().string();
+  std::error_code error;
+  const std::filesystem::path absolute = std::filesystem::absolute(path, error);
+  return error ? std::string(".") : absolute.parent_path().string();
+}
+
+}  // namespace
+
+bool Editor::saveTo(const std::string& path) {
+  std::error_code sameFileError;
+  if (imported_ && !importedFrom_.empty() &&
+      (path == importedFrom_ || std::filesystem::equivalent(path, importedFrom_, sameFileError))) {
+    post("That is the file this document was imported from: choose another name", Severity::Error);
+    return false;
+  }
+  if (auto saved = core::saveDocument(controller_.document(), path); !saved) {
+    post(saved.error().message, Severity::Error);
+    return false;
+  }
+  path_ = path;
+  imported_ = false;
+  controller_.markSaved();
+  rememberFile(path);
+  post("Saved " + fileName(path), Severity::Info);
+  return true;
+}
+
+void Editor::save() {
+  if (path_.empty() || imported_) {
+    requestSaveAs();
+    return;
+  }
+  saveTo(path_);
+}
+
+void Editor::requestSaveAs() {
+  nameDialog_ = NameDialog::SaveAs;
+  // An import is offered beside its input, as a document: "points.json" -> "points.continuum.json".
+  std::string suggestion = path_.empty() ? std::string("untitled.continuum.json") : path_;
+  if (imported_ && !path_.empty()) suggestion = replaceExtension(suggestion, ".continuum.json");
+  nameField_ = suggestion;
+  nameDialogOpened_ = false;
+}
+
+void Editor::requestExport() {
+  nameDialog_ = NameDialog::Export;
+  nameField_ = replaceExtension(path_.empty() ? std::string("untitled") : path_, ".png");
+  nameDialogOpened_ = false;
+}
+
+bool Editor::exportPng(const std::string& path) {
+  ExportRequest request;
+  request.document = controller_.document();
+  request.document.view = toWorldRect(view_.visibleWorld());
+  request.size = render::Size{static_cast<int>(std::lround(layout_.canvas.width)),
+                              static_cast<int>(std::lround(layout_.canvas.height))};
+  request.uiScale = metrics_.scale;
+  request.grid = controller_.gridOn();
+  if (auto written = app::exportPng(request, path); !written) {
+    post("Export failed: " + written.error().message, Severity::Error);
+    return false;
+  }
+  post("Exported " + fileName(path) + " (" + std::to_string(request.size.width) + "\u00d7" +
+           std::to_string(request.size.height) + ")",
+       Severity::Info);
+  return true;
+}
+
+void Editor::drawNameDialog() {
+  // Save as and Export PNG: a file-name field (a script types into it), Browse… for the folder browser.
+  if (nameDialog_ == NameDialog::None) return;
+  const char* title = nameDialog_ == NameDialog::SaveAs ? "Save as" : "Export PNG";
+  if (!nameDialogOpened_) {
+    ImGui::OpenPopup(title);
+    nameDialogOpened_ = true;
+  }
+  centreNextWindow();
+  if (!ImGui::BeginPopupModal(title, nullptr, kDialogFlags)) {
+    if (!browser_ || !browser_->isOpen()) nameDialog_ = NameDialog::None;
+    return;
+  }
+  ImGui::TextUnformatted(nameDialog_ == NameDialog::SaveAs
+                             ? "File name (a .continuum.json document):"
+                             : "PNG file (the canvas as `continuum render --editor-style` draws it):");
+  if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+  char buffer[4096];
+  const std::size_t n = std::min(nameField_.size(), sizeof buffer - 1);
+  nameField_.copy(buffer, n);
+  buffer[n] = '\0';
+  ImGui::SetNextItemWidth(480.0f * metrics_.scale);
+  const bool entered = ImGui::InputText("##path", buffer, sizeof buffer, ImGuiInputTextFlags_EnterReturnsTrue);
+  nameField_ = buffer;
+  const bool clicked = ImGui::Button(nameDialog_ == NameDialog::SaveAs ? "Save" : "Export");
+  ImGui::SameLine();
+  const bool browse = ImGui::Button("Browse\u2026");
+  ImGui::SameLine();
+  const bool cancelled = ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape));
+  bool close = cancelled;
+  if ((entered || clicked) && !nameField_.empty()) {
+    close = nameDialog_ == NameDialog::SaveAs ? saveTo(nameField_) : exportPng(nameField_);
+  } else if (browse) {
+    const bool saveAs = nameDialog_ == NameDialog::SaveAs;
+    browserPurpose_ = saveAs ? BrowserPurpose::SaveAs : BrowserPurpose::Export;
+    FileBrowserRequest request;
+    request.mode = BrowseMode::Save;
+    request.title = saveAs ? "Save as" : "Export PNG";
+    request.folder = folderOf(nameField_);
+    request.name = fileName(nameField_);
+    request.extension = saveAs ? ".continuum.json" : ".png";
+    browser_->open(std::move(request));
+    close = true;
+  }
+  if (close) {
+    nameDialog_ = NameDialog::None;
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::EndPopup();
+}
+
+void Editor::drawFileBrowser() {
+  if (!browser_->isOpen()) return;
+  const std::optional<std::string> chosen = browser_->draw();
+  if (!chosen) return;
+  switch (browserPurpose_) {
+    case BrowserPurpose::Open:
+      requestOpen(*chosen);
+      break;
+    case BrowserPurpose::SaveAs:
+      saveTo(*chosen);
+      break;
+    case BrowserPurpose::Export:
+      exportPng(*chosen);
+      break;
+  }
+}
+
+void Editor::requestOpenDialog() {
+  browserPurpose_ = BrowserPurpose::Open;
+  FileBrowserRequest request;
+  request.mode = BrowseMode::Open;
+  request.title = "Open";
+  request.folder = folderOf(path_.empty() ? importedFrom_ : path_);
+  browser_->open(std::move(request));
+}
+
+void Editor::requestQuit() {
+  if (controller_.dirty()) {
+    pending_ = PendingAction{PendingAction::Kind::Quit, {}};
+    pendingOpened_ = false;
+  } else {
+    quit_ = true;
+  }
+}
+
+void Editor::requestNew() {
+  if (controller_.dirty()) {
+    pending_ = PendingAction{PendingAction::Kind::New, {}};
+    pendingOpened_ = false;
+  } else {
+    newNow();
+  }
+}
+
+void Editor::requestOpen(const std::string& path) {
+  if (controller_.dirty()) {
+    pending_ = PendingAction{PendingAction::Kind::Open, path};
+    pendingOpened_ = false;
+  } else {
+    openNow(path);
+  }
+}
+
+void Editor::rememberFile(const std::string& path) {
+  if (recent_) (void)recent_->add(path);  // Not kept is not an error.
+}
+
+void Editor::newNow() {
+  setDocument(core::Document{}, "", false);
+  requestView(core::Document{}.view);
+  post("New document", Severity::Info);
+}
+
+void Editor::openNow(const std::string& path) {
+  // A broken file changes nothing: the document stays as it was, and the message says why.
+  const core::Result<std::string> text = core::readFile(path);
+  core::Result<core::OpenedInput> opened =
+      text ? core::openInput(*text) : core::Result<core::OpenedInput>(core::Error{text.error().message});
+  if (!opened) {
+    post("Could not open " + path + ": " + opened.error().message, Severity::Error);
+    return;
+  }
+  const core::WorldRect view = opened->document.view;
+  setDocument(std::move(opened->document), path, opened->imported);
+  requestView(view);
+  rememberFile(path);
+  post(opened->imported ? "Imported " + fileName(path) + " (Save will ask for a document name)"
+                        : "Opened " + fileName(path),
+       Severity::Info);
+}
+
+void Editor::drawUnsavedQuestion() {
+  constexpr const char* kTitle = "Unsaved changes";
+  if (!pending_) return;
+  if (!pendingOpened_) {
+    ImGui::OpenPopup(kTitle);
+    pendingOpened_ = true;
+  }
+  centreNextWindow();
+  if (!ImGui::BeginPopupModal(kTitle, nullptr, kDialogFlags)) {
+    pending_.reset();
+    return;
+  }
+  const PendingAction action = *pending_;
+  ImGui::Text("%s has changes that are not saved.", path_.empty() ? "The document" : fileName(path_).c_str());
+  const bool hasFile = !path_.empty() && !imported_;
+  const char* verb = action.kind == PendingAction::Kind::Quit  ? "quit"
+                     : action.kind == PendingAction::Kind::New ? "start a new document"
+                                                               : "open";
+  bool close = false, proceed = false;
+  if (ImGui::Button(hasFile ? (std::string("Save and ") + verb).c_str() : "Save as\u2026")) {
+    close = true;
+    if (hasFile) {
+      proceed = saveTo(path_);
+    } else {
+      requestSaveAs();
+    }
+  }
+  ImGui::SameLine();
+  if (ImGui::Button(action.kind == PendingAction::Kind::Quit ? "Quit without saving" : "Discard changes"))
+    close = proceed = true;
+  ImGui::SameLine();
+  if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) close = true;
+  if (close) {
+    pending_.reset();
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::EndPopup();
+  if (!proceed) return;
+  switch (action.kind) {
+    case PendingAction::Kind::Quit:
+      quit_ = true;
+      break;
+    case PendingAction::Kind::New:
+      newNow();
+      break;
+    case PendingAction::Kind::Open:
+      openNow(action.path);
+      break;
+  }
+}
+
+bool openDocument(Editor& editor, const std::string& path, std::istream& standardInput) {
+  const core::Result<std::string> text =
+      path == "-" ? core::readStream(standardInput, "standard input") : core::readFile(path);
+  const std::string shown = path == "-" ? std::string("standard input") : path;
+  if (!text) {
+    editor.setDocument(core::Document{}, "", false);
+    editor.post("Could not open " + shown + ": " + text.error().message + " \u2014 started with an empty document",
+                Severity::Error);
+    return false;
+  }
+  core::Result<core::OpenedInput> opened = core::openInput(*text);
+  if (!opened) {
+    editor.setDocument(core::Document{}, "", false);
+    editor.post("Could not open " + shown + ": " + opened.error().message + " \u2014 started with an empty document",
+                Severity::Error);
+    return false;
+  }
+  // Standard input has no file to save back to: Save behaves as Save As, as for an import.
+  const bool imported = opened->imported || path == "-";
+  editor.setDocument(std::move(opened->document), path == "-" ? std::string() : path, imported);
+  if (path != "-") editor.rememberFile(path);
+  const std::string name = path == "-" ? shown : fileName(path);
+  editor.post(opened->imported ? "Imported " + name + " (Save will ask for a document name)" : "Opened " + name,
+              Severity::Info);
+  return true;
+}
+
+void startEditor(Editor& editor, const EditorOptions& options, std::istream& standardInput, std::ostream& err) {
+  if (options.document && !openDocument(editor, *options.document, standardInput)) {
+    err << "continuum: " << editor.message().text << "\n";
+  }
+  editor.requestView(options.view.value_or(editor.document().view));
+  editor.setPresentation(options.presentation);
+}
+
+}  // namespace continuum::app

@@ -1,0 +1,364 @@
+// The editor's top bar: the menus (every item with its shortcut, each the same action as the key) and the
+// toolbar (tools, the five modes with the selection's current one shown, break and join, close, comb and
+// plot, undo and redo with the history's labels).
+#include <cinttypes>
+#include <filesystem>
+
+#include <imgui.h>
+
+#include "app/editor.hpp"
+#include "app/editor_widgets.hpp"
+#include "app/recent_files.hpp"
+#include "app/scene_builder.hpp"
+#include "core/edit.hpp"
+
+namespace continuum::app {
+
+using namespace widgets;
+
+namespace {
+
+struct ModeKey {
+  core::KnotMode mode;
+  const char* shortcut;
+};
+constexpr ModeKey kModeKeys[] = {{core::KnotMode::C0, "Shift+C"},
+                                 {core::KnotMode::G1, "Shift+S"},
+                                 {core::KnotMode::C1, "Shift+Y"},
+                                 {core::KnotMode::G2, "Shift+G"},
+                                 {core::KnotMode::C2, "Shift+A"}};
+
+constexpr core::Parameterization kParameterizations[] = {
+    core::Parameterization::Uniform, core::Parameterization::Chordal, core::Parameterization::Centripetal,
+    core::Parameterization::Foley, core::Parameterization::Affine};
+constexpr core::EndCondition kEndConditions[] = {core::EndCondition::Natural, core::EndCondition::Bessel,
+                                                 core::EndCondition::Clamped, core::EndCondition::NotAKnot,
+                                                 core::EndCondition::Quadratic};
+constexpr int kCombDensities[] = {4, 8, 16, 32, 64};
+
+// The mode the selected knots share, if they share one.
+std::optional<core::KnotMode> sharedMode(const core::Document& doc, const std::set<std::int64_t>& selection) {
+  std::optional<core::KnotMode> shared;
+  for (std::int64_t id : selection) {
+    const auto at = core::findKnot(doc, id);
+    if (!at) continue;
+    const core::KnotMode m = doc.curves[at->curve].knots[at->knot].mode;
+    if (shared && *shared != m) return std::nullopt;
+    shared = m;
+  }
+  return shared;
+}
+
+// The folder of the bundled examples: beside the executable's build or install tree (../assets/examples,
+// ../share/continuum/examples), else the source tree's.
+std::filesystem::path examplesFolder() {
+  std::error_code error;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", error);
+  if (!error) {
+    for (const char* relative : {"../assets/examples", "../share/continuum/examples", "assets/examples"}) {
+      const std::filesystem::path candidate = self.parent_path() / relative;
+      if (std::filesystem::is_directory(candidate, error)) return candidate;
+    }
+  }
+#ifdef CONTINUUM_SOURCE_EXAMPLES_DIR
+  return CONTINUUM_SOURCE_EXAMPLES_DIR;
+#else
+  return {};
+#endif
+}
+
+std::vector<std::filesystem::path> examples() {
+  std::vector<std::filesystem::path> out;
+  std::error_code error;
+  const std::filesystem::path folder = examplesFolder();
+  if (folder.empty()) return out;
+  for (const auto& entry : std::filesystem::directory_iterator(folder, error)) {
+    const std::string name = entry.path().filename().string();
+    if (name.size() > 15 && name.ends_with(".continuum.json")) out.push_back(entry.path());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+}  // namespace
+
+void Editor::drawTopBar() {
+  const render::ScreenRect& r = layout_.topBar;
+  if (r.height <= 0.0) return;
+  ImGui::SetNextWindowPos(ImVec2(static_cast<float>(r.x), static_cast<float>(r.y)), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(static_cast<float>(r.width), static_cast<float>(r.height)), ImGuiCond_Always);
+  constexpr ImGuiWindowFlags kFlags = ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize |
+                                      ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse |
+                                      ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoScrollbar |
+                                      ImGuiWindowFlags_MenuBar | ImGuiWindowFlags_NoBringToFrontOnFocus;
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(6.0f * metrics_.scale, 4.0f * metrics_.scale));
+  if (ImGui::Begin("##top bar", nullptr, kFlags)) {
+    if (ImGui::BeginMenuBar()) {
+      drawMenus();
+      ImGui::EndMenuBar();
+    }
+    drawToolbar();
+  }
+  ImGui::End();
+  ImGui::PopStyleVar();
+}
+
+void Editor::drawMenus() {
+  Controller& c = controller_;
+  const core::Document& doc = c.document();
+  const bool hasSelection = !c.selection().empty();
+
+  if (ImGui::BeginMenu("File")) {
+    if (ImGui::MenuItem("New", "Ctrl+N")) requestNew();
+    if (ImGui::MenuItem("Open\u2026", "Ctrl+O")) requestOpenDialog();
+    if (ImGui::BeginMenu("Open recent", recent_ != nullptr)) {
+      const std::vector<std::string> paths = recent_ ? recent_->existingPaths() : std::vector<std::string>{};
+      if (paths.empty()) ImGui::TextDisabled("No recent files");
+      for (const std::string& path : paths)
+        if (ImGui::MenuItem(path.c_str())) requestOpen(path);
+      ImGui::EndMenu();
+    }
+    if (ImGui::BeginMenu("Open example")) {
+      const std::vector<std::filesystem::path> found = examples();
+      if (found.empty()) ImGui::TextDisabled("The examples folder was not found");
+      for (const std::filesystem::path& path : found)
+        if (ImGui::MenuItem(path.filename().string().c_str())) requestOpen(path.string());
+      ImGui::EndMenu();
+    }
+    ImGui::Separator();
+    if (ImGui::MenuItem("Save", "Ctrl+S")) save();
+    if (ImGui::MenuItem("Save as\u2026", "Ctrl+Shift+S")) requestSaveAs();
+    if (ImGui::MenuItem("Export PNG\u2026", "Ctrl+Shift+E")) requestExport();
+    ImGui::Separator();
+    if (ImGui::MenuItem("Quit", "Ctrl+Q")) requestQuit();
+    ImGui::EndMenu();
+  }
+
+  if (ImGui::BeginMenu("Edit")) {
+    const std::string undo = c.history().undoLabel(), redo = c.history().redoLabel();
+    if (ImGui::MenuItem(undo.empty() ? "Undo" : ("Undo " + undo).c_str(), "Ctrl+Z", false, !undo.empty())) c.undo();
+    if (ImGui::MenuItem(redo.empty() ? "Redo" : ("Redo " + redo).c_str(), "Ctrl+Shift+Z", false, !redo.empty()))
+      c.redo();
+    if (ImGui::BeginMenu("History", c.history().size() > 0)) {
+      const std::vector<std::string> labels = c.history().labels();
+      const std::size_t done = c.history().position();
+      // Newest first, as far back as a menu can usefully show.
+      for (std::size_t i = labels.size(); i-- > 0 && labels.size() - i <= 30;) {
+        ImGui::MenuItem(labels[i].c_str(), nullptr, false, false);
+        if (i + 1 == done) ImGui::Separator();
+      }
+      ImGui::EndMenu();
+    }
+    ImGui::Separator();
+    if (ImGui::MenuItem("Select all", "Ctrl+A")) c.selectAll();
+    if (ImGui::MenuItem("Deselect", "Escape", false, hasSelection)) c.select({});
+    if (ImGui::MenuItem("Delete knots", "Delete", false, hasSelection)) c.deleteSelection();
+    ImGui::EndMenu();
+  }
+
+  if (ImGui::BeginMenu("Knot")) {
+    const std::optional<core::KnotMode> shared = sharedMode(doc, c.selection());
+    for (const ModeKey& m : kModeKeys) {
+      modeIcon(m.mode, 0.8f * kKnotGlyphSizePx * metrics_.scale);
+      ImGui::SameLine();
+      if (ImGui::MenuItem(modeStyle(m.mode).label, m.shortcut, shared == m.mode, hasSelection)) c.setMode(m.mode);
+    }
+    if (ImGui::MenuItem("Mode menu", "V", false, hasSelection)) c.keyPressed(view_, "V", {});
+    ImGui::Separator();
+    if (ImGui::MenuItem("Break at knot", "Shift+B", false, hasSelection)) c.breakSelection();
+    if (ImGui::MenuItem("Join end knots", "Shift+J", false, c.selection().size() == 2)) c.joinSelection();
+    ImGui::Separator();
+    if (ImGui::MenuItem("Next knot", "Tab")) c.keyPressed(view_, "Tab", {});
+    if (ImGui::MenuItem("Previous knot", "Shift+Tab")) c.keyPressed(view_, "Tab", {true, false, false, false});
+    ImGui::EndMenu();
+  }
+
+  if (ImGui::BeginMenu("Curve")) {
+    const std::vector<std::int64_t> targets = c.targetCurves();
+    const core::Curve* first = nullptr;
+    if (!targets.empty())
+      if (const auto at = core::findCurve(doc, targets.front())) first = &doc.curves[static_cast<std::size_t>(*at)];
+    ImGui::TextDisabled(targets.size() == doc.curves.size() ? "All curves" : "The selection's curves");
+    if (ImGui::MenuItem("Closed", "Alt+C", first && first->closed, hasSelection)) c.toggleClosed();
+    if (ImGui::BeginMenu("Kind", first != nullptr)) {
+      for (core::CurveKind kind : {core::CurveKind::Handles, core::CurveKind::Interpolate}) {
+        const char* label = kind == core::CurveKind::Handles ? "Handles (edit knots and handles)"
+                                                             : "Interpolate (C\u00b2 through the knots)";
+        if (ImGui::MenuItem(label, nullptr, first && first->kind == kind))
+          for (std::int64_t id : targets) c.setCurveKind(id, kind);
+      }
+      ImGui::EndMenu();
+    }
+    const bool interpolated = first && first->kind == core::CurveKind::Interpolate;
+    if (ImGui::BeginMenu("Parameterization", interpolated)) {
+      for (core::Parameterization p : kParameterizations) {
+        if (ImGui::MenuItem(core::name(p), nullptr, first->interpolation.parameterization == p)) {
+          for (std::int64_t id : targets) {
+            const auto at = core::findCurve(doc, id);
+            if (!at || doc.curves[static_cast<std::size_t>(*at)].kind != core::CurveKind::Interpolate) continue;
+            core::InterpolationSettings s = doc.curves[static_cast<std::size_t>(*at)].interpolation;
+            s.parameterization = p;
+            c.setInterpolation(id, s);
+          }
+        }
+      }
+      ImGui::EndMenu();
+    }
+    for (int end = 0; end < 2; ++end) {
+      if (ImGui::BeginMenu(end == 0 ? "Start condition" : "End condition", interpolated && !first->closed)) {
+        for (core::EndCondition e : kEndConditions) {
+          if (ImGui::MenuItem(core::name(e), nullptr, first->interpolation.end[end] == e)) {
+            for (std::int64_t id : targets) {
+              const auto at = core::findCurve(doc, id);
+              if (!at) continue;
+              const core::Curve& curve = doc.curves[static_cast<std::size_t>(*at)];
+              if (curve.kind != core::CurveKind::Interpolate) continue;
+              core::InterpolationSettings s = curve.interpolation;
+              s.end[end] = e;
+              // A clamped end needs a tangent: the curve's own there, until the inspector sets another.
+              std::optional<core::Vec2>& tangent = end == 0 ? s.startTangent : s.endTangent;
+              if (e == core::EndCondition::Clamped && !tangent && curve.knots.size() >= 2) {
+                const core::BezierSpline2 spline = core::toSpline(curve);
+                if (!spline.segments.empty()) {
+                  const core::Bezier2& seg = end == 0 ? spline.segments.front() : spline.segments.back();
+                  const double dt = end == 0 ? spline.knots[1] - spline.knots[0]
+                                             : spline.knots.back() - spline.knots[spline.knots.size() - 2];
+                  tangent = end == 0 ? 3.0 * (seg.p[1] - seg.p[0]) / dt : 3.0 * (seg.p[3] - seg.p[2]) / dt;
+                }
+              }
+              c.setInterpolation(id, s);
+            }
+          }
+        }
+        ImGui::EndMenu();
+      }
+    }
+    ImGui::Separator();
+    if (ImGui::MenuItem("Curvature comb", "Ctrl+K", first && first->comb.on, first != nullptr)) c.toggleComb();
+    if (ImGui::BeginMenu("Comb scale", first != nullptr)) {
+      if (ImGui::MenuItem("Automatic (held while dragging)", nullptr, first && !first->comb.scale))
+        c.setCombScale(std::nullopt);
+      if (ImGui::MenuItem("Locked, shared by all curves", nullptr, first && first->comb.scale.has_value()))
+        c.lockCombScale();
+      ImGui::EndMenu();
+    }
+    if (ImGui::BeginMenu("Comb density", first != nullptr)) {
+      for (int d : kCombDensities) {
+        const std::string label = std::to_string(d) + " teeth per segment";
+        if (ImGui::MenuItem(label.c_str(), nullptr, first && first->comb.density == d)) c.setCombDensity(d);
+      }
+      ImGui::EndMenu();
+    }
+    ImGui::EndMenu();
+  }
+
+  if (ImGui::BeginMenu("Tools")) {
+    if (ImGui::MenuItem("Select", "S", c.tool() == Tool::Select)) c.setTool(Tool::Select);
+    if (ImGui::MenuItem("Pen", "P", c.tool() == Tool::Pen)) c.setTool(Tool::Pen);
+    ImGui::EndMenu();
+  }
+
+  if (ImGui::BeginMenu("View")) {
+    if (ImGui::MenuItem("Curvature plot", "Ctrl+Shift+K", showPlot_)) togglePlot();
+    if (ImGui::MenuItem("Plot against arc length", nullptr, plotByArcLength_)) plotByArcLength_ = !plotByArcLength_;
+    if (ImGui::MenuItem("Grid", "#", c.gridOn())) c.typed(U'#');
+    if (ImGui::MenuItem("Snap to grid", "%", c.snapping())) c.typed(U'%');
+    ImGui::Separator();
+    if (ImGui::MenuItem("Zoom in", "=")) zoomBy(kKeyZoomStep);
+    if (ImGui::MenuItem("Zoom out", "-")) zoomBy(1.0 / kKeyZoomStep);
+    if (ImGui::MenuItem("Zoom 100 % (1 unit = 100 px)", "Shift+0"))
+      view_.setScaleAt(layout_.canvas.centre(), render::View::kPixelsPerUnitAt100);
+    if (ImGui::MenuItem("Fit all", "Shift+1, Home")) fitAll();
+    if (ImGui::MenuItem("Fit selection", "Shift+2")) fitSelection();
+    ImGui::Separator();
+    if (ImGui::MenuItem("Presentation (panels hidden)", "F5", presentation_)) setPresentation(!presentation_);
+    if (ImGui::BeginMenu("Panel")) {
+      for (const auto& [tab, label] : {std::pair{PanelTab::Knot, "Knot inspector"},
+                                       {PanelTab::Curve, "Curve"},
+                                       {PanelTab::Continuity, "Continuity inspector"},
+                                       {PanelTab::View, "View"}})
+        if (ImGui::MenuItem(label)) {
+          showPanelTab(tab);
+          if (presentation_) setPresentation(false);
+        }
+      ImGui::EndMenu();
+    }
+    if (ImGui::BeginMenu("UI scale")) {
+      for (float s : kUiScales) {
+        char label[16];
+        std::snprintf(label, sizeof label, "%g\u00d7", s);
+        if (ImGui::MenuItem(label, nullptr, metrics_.scale == s)) styleRequest_ = StyleRequest{s, theme_};
+      }
+      ImGui::EndMenu();
+    }
+    if (ImGui::BeginMenu("Theme")) {
+      if (ImGui::MenuItem("Light", nullptr, theme_ == Theme::Light))
+        styleRequest_ = StyleRequest{metrics_.scale, Theme::Light};
+      if (ImGui::MenuItem("High contrast", nullptr, theme_ == Theme::HighContrast))
+        styleRequest_ = StyleRequest{metrics_.scale, Theme::HighContrast};
+      ImGui::EndMenu();
+    }
+    ImGui::EndMenu();
+  }
+
+  if (ImGui::BeginMenu("Help")) {
+    if (ImGui::MenuItem("Keys", "?", showHelp_)) toggleHelp();
+    ImGui::EndMenu();
+  }
+  takeControllerStatus();
+}
+
+void Editor::drawToolbar() {
+  Controller& c = controller_;
+  const float s = metrics_.scale;
+  const std::optional<core::KnotMode> shared = sharedMode(c.document(), c.selection());
+  const bool hasSelection = !c.selection().empty();
+  const ImVec4 on = ImGui::GetStyle().Colors[ImGuiCol_ButtonActive];
+
+  // A toggle: highlighted while on; its tooltip names the action and the key.
+  auto button = [&](const char* label, const char* tip, bool active, bool enabled = true) {
+    if (!enabled) ImGui::BeginDisabled();
+    if (active) ImGui::PushStyleColor(ImGuiCol_Button, on);
+    const bool pressed = ImGui::Button(label);
+    if (active) ImGui::PopStyleColor();
+    if (!enabled) ImGui::EndDisabled();
+    if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("%s", tip);
+    ImGui::SameLine();
+    return pressed;
+  };
+  if (button("Select", "Select tool (S)", c.tool() == Tool::Select)) c.setTool(Tool::Select);
+  if (button("Pen", "Pen: append knots (P)", c.tool() == Tool::Pen)) c.setTool(Tool::Pen);
+  ImGui::SameLine(0.0f, 14.0f * s);
+  for (const ModeKey& m : kModeKeys) {
+    ImGui::PushID(static_cast<int>(m.mode));
+    const float h = ImGui::GetFrameHeight();
+    const ImVec2 at = ImGui::GetCursorScreenPos();
+    const std::string tip = std::string(modeStyle(m.mode).label) + " (" + m.shortcut + ")";
+    const std::string label = std::string("    ") + modeStyle(m.mode).symbol;
+    if (button(label.c_str(), tip.c_str(), shared == m.mode, hasSelection)) c.setMode(m.mode);
+    drawModeIcon(*ImGui::GetWindowDrawList(), ImVec2(at.x + 0.55f * h, at.y + 0.5f * h), m.mode,
+                 0.8f * kKnotGlyphSizePx * s);
+    ImGui::PopID();
+  }
+  ImGui::SameLine(0.0f, 14.0f * s);
+  if (button("Break", "Break the curve at the knot (Shift+B)", false, hasSelection)) c.breakSelection();
+  if (button("Join", "Join two end knots (Shift+J)", false, c.selection().size() == 2)) c.joinSelection();
+  if (button("Close", "Close or open the curve (Alt+C)", false, hasSelection)) c.toggleClosed();
+  ImGui::SameLine(0.0f, 14.0f * s);
+  bool combOn = false;
+  for (const core::Curve& curve : c.document().curves) combOn = combOn || curve.comb.on;
+  if (button("Comb", "Curvature comb (Ctrl+K)", combOn)) c.toggleComb();
+  if (button("Plot", "Curvature plot (Ctrl+Shift+K)", showPlot_)) togglePlot();
+  ImGui::SameLine(0.0f, 14.0f * s);
+  const std::string undo = c.history().undoLabel(), redo = c.history().redoLabel();
+  if (button("Undo", undo.empty() ? "Nothing to undo (Ctrl+Z)" : ("Undo " + undo + " (Ctrl+Z)").c_str(), false,
+             !undo.empty()))
+    c.undo();
+  if (button("Redo", redo.empty() ? "Nothing to redo (Ctrl+Shift+Z)" : ("Redo " + redo + " (Ctrl+Shift+Z)").c_str(),
+             false, !redo.empty()))
+    c.redo();
+  ImGui::NewLine();
+  takeControllerStatus();
+}
+
+}  // namespace continuum::app

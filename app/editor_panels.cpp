@@ -1,0 +1,559 @@
+// The editor's side panel: the document's name, the legend of knot modes, and four tabs: the knot
+// inspector (position, handles as points and as length and angle, t and the intervals, mode; every field
+// one undo entry), the curve's settings (kind, interpolation, comb) with the list of curves, the continuity
+// inspector (each joint's measured (C, G) and the numbers behind it, beside the mode its knot asks for,
+// and the modes that could not hold), and the view.
+#include <cinttypes>
+#include <cmath>
+#include <cstdlib>
+#include <numbers>
+
+#include <imgui.h>
+
+#include "app/editor.hpp"
+#include "app/editor_widgets.hpp"
+#include "app/scene_builder.hpp"
+#include "core/continuity.hpp"
+#include "core/edit.hpp"
+
+namespace continuum::app {
+
+using namespace widgets;
+
+namespace {
+
+constexpr core::KnotMode kModes[] = {core::KnotMode::C0, core::KnotMode::G1, core::KnotMode::C1, core::KnotMode::G2,
+                                     core::KnotMode::C2};
+
+// Segment j of a curve (knot j to the next, the closing one wrapping) and its parameter interval.
+core::Bezier2 segmentOf(const core::Curve& c, std::size_t j) {
+  const core::Knot& a = c.knots[j];
+  const core::Knot& b = c.knots[(j + 1) % c.knots.size()];
+  core::Bezier2 out;
+  out.p = {a.p, a.out, b.in, b.p};
+  return out;
+}
+
+double intervalOf(const core::Curve& c, std::size_t j) {
+  return j + 1 < c.knots.size() ? c.knots[j + 1].t - c.knots[j].t : c.tClose - c.knots[j].t;
+}
+
+// Whether knot j of `c` is a joint (an interior knot, or any knot of a closed curve) and has both segments.
+bool isJoint(const core::Curve& c, std::size_t j) {
+  if (c.closed) return c.knots.size() >= 3;
+  return j > 0 && j + 1 < c.knots.size();
+}
+
+core::JointReport measureJoint(const core::Curve& c, std::size_t j) {
+  const std::size_t n = c.knots.size();
+  const std::size_t left = (j + n - 1) % n;
+  return core::classifyJoint(segmentOf(c, left), intervalOf(c, left), segmentOf(c, j), intervalOf(c, j),
+                             core::kDefaultJointTolerance);
+}
+
+// The mode a knot asks for is met by its joint's measured orders.
+bool meets(core::KnotMode mode, const core::JointReport& r) {
+  switch (mode) {
+    case core::KnotMode::C0:
+      return r.C >= 0;
+    case core::KnotMode::G1:
+      return r.G >= 1;
+    case core::KnotMode::C1:
+      return r.C >= 1;
+    case core::KnotMode::G2:
+      return r.G >= 2;
+    case core::KnotMode::C2:
+      return r.C >= 2;
+  }
+  return false;
+}
+
+std::string order(const char* letter, int r) {
+  if (r < 0) return "gap";
+  static const char* const kSuperscripts[] = {"\u2070", "\u00b9", "\u00b2"};
+  return std::string(letter) + kSuperscripts[std::min(r, 2)];
+}
+
+std::string optionalNumber(const std::optional<double>& v, int digits = 4) {
+  return v ? formatNumber(*v, digits) : std::string("\u2014");
+}
+
+// A number as typed in a field: finite and within the range documents hold.
+std::optional<double> parseField(const std::string& text) {
+  if (text.empty()) return std::nullopt;
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  while (end && (*end == ' ' || *end == '\t')) ++end;
+  if (end == text.c_str() || (end && *end != '\0') || !std::isfinite(v) || std::abs(v) > core::kMaxInputMagnitude)
+    return std::nullopt;
+  return v;
+}
+
+const core::Knot* knotById(const core::Document& doc, std::int64_t id, const core::Curve** curve = nullptr,
+                           std::size_t* index = nullptr) {
+  const auto at = core::findKnot(doc, id);
+  if (!at) return nullptr;
+  if (curve) *curve = &doc.curves[at->curve];
+  if (index) *index = at->knot;
+  return &doc.curves[at->curve].knots[at->knot];
+}
+
+}  // namespace
+
+std::optional<double> Editor::numberField(const char* label, std::optional<double> value, bool enabled) {
+  // What is typed stays in editing_ until the field is left (Enter, Tab or a click elsewhere); then it is
+  // committed once, as one undo entry. An empty field shows "mixed" when the selection's values differ.
+  const ImGuiID id = ImGui::GetID(label);
+  const bool mine = editing_ && editing_->first == id;
+  const std::string shown = mine ? editing_->second : (value ? formatNumber(*value, 10) : std::string());
+  char buffer[64];
+  const std::size_t n = std::min(shown.size(), sizeof buffer - 1);
+  shown.copy(buffer, n);
+  buffer[n] = '\0';
+  if (!enabled) ImGui::BeginDisabled();
+  ImGui::SetNextItemWidth(std::max(40.0f, ImGui::GetContentRegionAvail().x * 0.5f));
+  if (ImGui::InputTextWithHint(label, value ? "" : "mixed", buffer, sizeof buffer,
+                               ImGuiInputTextFlags_CharsScientific | ImGuiInputTextFlags_AutoSelectAll))
+    editing_ = std::make_pair(id, std::string(buffer));
+  std::optional<double> commit;
+  if (ImGui::IsItemDeactivated() && editing_ && editing_->first == id) {
+    commit = parseField(editing_->second);
+    if (!commit) post("Not a number: '" + editing_->second + "'", Severity::Error);
+    editing_.reset();
+  }
+  if (!enabled) ImGui::EndDisabled();
+  return commit;
+}
+
+void Editor::drawSidePanel() {
+  const render::ScreenRect& p = layout_.panel;
+  ImGui::SetNextWindowPos(ImVec2(static_cast<float>(p.x), static_cast<float>(p.y)), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(static_cast<float>(p.width), static_cast<float>(p.height)), ImGuiCond_Always);
+  constexpr ImGuiWindowFlags kFlags = ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize |
+                                      ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse |
+                                      ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus;
+  if (ImGui::Begin("##side panel", nullptr, kFlags)) {
+    ImGui::TextUnformatted(path_.empty() ? "untitled" : fileName(path_).c_str());
+    if (imported_) {
+      ImGui::SameLine();
+      ImGui::TextDisabled("(imported)");
+    }
+    std::size_t knotCount = 0;
+    for (const core::Curve& curve : controller_.document().curves) knotCount += curve.knots.size();
+    if (message_.severity == Severity::Error) {
+      ImGui::PushStyleColor(ImGuiCol_Text, toImVec4(colours::kError));
+      ImGui::TextWrapped("%s", message_.text.c_str());
+      ImGui::PopStyleColor();
+    }
+    ImGui::TextDisabled("%zu curve%s, %zu knot%s", controller_.document().curves.size(),
+                        controller_.document().curves.size() == 1 ? "" : "s", knotCount, knotCount == 1 ? "" : "s");
+    ImGui::TextDisabled("Tool: %s", controller_.tool() == Tool::Pen ? "pen (P)" : "select (S)");
+
+    if (ImGui::CollapsingHeader("Knot modes", ImGuiTreeNodeFlags_DefaultOpen)) {
+      // The canvas's palette (app::modeStyle): the same shape and colour per mode, at the canvas's size.
+      const float icon = kKnotGlyphSizePx * metrics_.scale;
+      const float h = ImGui::GetTextLineHeight();
+      float widest = 0.0f;
+      for (core::KnotMode mode : kModes) widest = std::max(widest, ImGui::CalcTextSize(modeStyle(mode).label).x);
+      const ImGuiStyle& style = ImGui::GetStyle();
+      const float entry = h + style.ItemSpacing.x + widest + 2.0f * style.ItemSpacing.x;
+      const float column = ImGui::GetCursorPosX() + entry;
+      const bool twoColumns = 2.0f * entry <= ImGui::GetContentRegionAvail().x;
+      int i = 0;
+      for (core::KnotMode mode : kModes) {
+        if (twoColumns && i++ % 2 == 1) ImGui::SameLine(column);
+        modeIcon(mode, icon);
+        ImGui::SameLine();
+        ImGui::TextUnformatted(modeStyle(mode).label);
+      }
+      ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
+      ImGui::TextWrapped("C\u00b9 is parametric: handle lengths in the ratio of the intervals.");
+      ImGui::PopStyleColor();
+    }
+    auto tabFlags = [&](PanelTab tab) {
+      return pendingTab_ == tab ? ImGuiTabItemFlags_SetSelected : ImGuiTabItemFlags_None;
+    };
+    if (ImGui::BeginTabBar("##panel tabs")) {
+      if (ImGui::BeginTabItem("Knot", nullptr, tabFlags(PanelTab::Knot))) {
+        drawKnotInspector();
+        ImGui::EndTabItem();
+      }
+      if (ImGui::BeginTabItem("Curve", nullptr, tabFlags(PanelTab::Curve))) {
+        drawCurveSettings();
+        ImGui::Separator();
+        drawCurveList();
+        ImGui::EndTabItem();
+      }
+      if (ImGui::BeginTabItem("Continuity", nullptr, tabFlags(PanelTab::Continuity))) {
+        drawContinuity();
+        ImGui::EndTabItem();
+      }
+      if (ImGui::BeginTabItem("View", nullptr, tabFlags(PanelTab::View))) {
+        const core::Box<2> visible = view_.visibleWorld();
+        ImGui::Text("Zoom %s %%  (1 unit = %s px)", formatNumber(100.0 * view_.zoom()).c_str(),
+                    formatNumber(view_.scale()).c_str());
+        ImGui::Text("x %s \u2026 %s", formatNumber(visible.lo.x).c_str(), formatNumber(visible.hi.x).c_str());
+        ImGui::Text("y %s \u2026 %s", formatNumber(visible.lo.y).c_str(), formatNumber(visible.hi.y).c_str());
+        ImGui::Text("Grid %s, snapping %s", controller_.gridOn() ? "on" : "off", controller_.snapping() ? "on" : "off");
+        ImGui::Text("UI scale %g\u00d7, %s theme", metrics_.scale,
+                    theme_ == Theme::HighContrast ? "high-contrast" : "light");
+        ImGui::EndTabItem();
+      }
+      ImGui::EndTabBar();
+      pendingTab_.reset();
+    }
+  }
+  ImGui::End();
+  takeControllerStatus();
+}
+
+void Editor::drawKnotInspector() {
+  Controller& c = controller_;
+  const core::Document& doc = c.document();
+  const std::set<std::int64_t>& selected = c.selection();
+  if (selected.empty()) {
+    ImGui::TextDisabled("Nothing selected: click a knot, or Tab.");
+    return;
+  }
+  ImGui::PushID("knot inspector");
+  if (selected.size() == 1) {
+    const core::Curve* curve = nullptr;
+    std::size_t index = 0;
+    const core::Knot* kp = knotById(doc, *selected.begin(), &curve, &index);
+    if (!kp) {
+      ImGui::PopID();
+      return;
+    }
+    const core::Knot k = *kp;  // The fields below may change the document.
+    const bool handles = curve->kind == core::CurveKind::Handles;
+    modeIcon(k.mode, kKnotGlyphSizePx * metrics_.scale);
+    ImGui::SameLine();
+    ImGui::Text("Knot %" PRId64 " of curve %" PRId64, k.id, curve->id);
+    if (ImGui::BeginCombo("mode", modeStyle(k.mode).label)) {
+      for (core::KnotMode mode : kModes)
+        if (ImGui::Selectable(modeStyle(mode).label, mode == k.mode)) c.setMode(mode);
+      ImGui::EndCombo();
+    }
+    ImGui::TextDisabled("Position");
+    if (auto x = numberField("x##p", k.p.x)) c.movePoints({{k.id, core::KnotPart::Point, {*x, k.p.y}}}, "Set x");
+    if (auto y = numberField("y##p", k.p.y)) c.movePoints({{k.id, core::KnotPart::Point, {k.p.x, *y}}}, "Set y");
+    // Handles: as points, and as length and angle (degrees, counterclockwise from +x) about the knot.
+    const bool hasIn = curve->closed || index > 0;
+    const bool hasOut = curve->closed || index + 1 < curve->knots.size();
+    for (int side = 0; side < 2; ++side) {
+      const bool exists = side == 0 ? hasIn : hasOut;
+      const core::KnotPart part = side == 0 ? core::KnotPart::In : core::KnotPart::Out;
+      const core::Vec2 h = side == 0 ? k.in : k.out;
+      const core::Vec2 d = h - k.p;
+      const double length = std::hypot(d.x, d.y);
+      const double angle = std::atan2(d.y, d.x) * 180.0 / std::numbers::pi;
+      ImGui::PushID(side);
+      ImGui::TextDisabled(side == 0 ? "In handle%s" : "Out handle%s", !exists   ? " (unused: end knot)"
+                                                                      : handles ? ""
+                                                                                : " (derived by the interpolation)");
+      const bool editable = exists && handles;
+      const char* what = side == 0 ? "Set in handle" : "Set out handle";
+      if (auto x = numberField("x", h.x, editable)) c.movePoints({{k.id, part, {*x, h.y}}}, what);
+      if (auto y = numberField("y", h.y, editable)) c.movePoints({{k.id, part, {h.x, *y}}}, what);
+      if (auto len = numberField("length", length, editable)) {
+        const double a = angle * std::numbers::pi / 180.0;
+        c.movePoints({{k.id, part, k.p + *len * core::Vec2{std::cos(a), std::sin(a)}}}, what);
+      }
+      if (auto deg = numberField("angle \u00b0", angle, editable)) {
+        const double a = *deg * std::numbers::pi / 180.0;
+        c.movePoints({{k.id, part, k.p + length * core::Vec2{std::cos(a), std::sin(a)}}}, what);
+      }
+      ImGui::PopID();
+    }
+    ImGui::TextDisabled(handles ? "Parameter" : "Parameter (set by the parameterization)");
+    if (auto t = numberField("t", k.t, handles)) c.setKnotT(k.id, *t);
+    const std::size_t n = curve->knots.size();
+    const bool hasBefore = curve->closed || index > 0;
+    const bool hasAfter = curve->closed || index + 1 < n;
+    const std::size_t before = (index + n - 1) % n;
+    if (auto d = numberField("\u0394 before", hasBefore ? std::optional(intervalOf(*curve, before)) : std::nullopt,
+                             handles && hasBefore))
+      c.setInterval(curve->knots[before].id, *d);
+    if (auto d = numberField("\u0394 after", hasAfter ? std::optional(intervalOf(*curve, index)) : std::nullopt,
+                             handles && hasAfter))
+      c.setInterval(k.id, *d);
+    if (hasBefore && hasAfter && isJoint(*curve, index)) {
+      const double ratio = intervalOf(*curve, before) / intervalOf(*curve, index);
+      ImGui::TextDisabled("\u0394 before : \u0394 after = %s (C\u00b9 handle lengths in this ratio)",
+                          formatNumber(ratio).c_str());
+    }
+    ImGui::PopID();
+    return;
+  }
+  // Several knots: the fields they share; a field edited applies to every one of them.
+  std::optional<core::KnotMode> mode;
+  std::optional<double> x, y;
+  bool mixedMode = false, mixedX = false, mixedY = false, first = true;
+  std::vector<const core::Knot*> knots;
+  for (std::int64_t id : selected) {
+    const core::Knot* k = knotById(doc, id);
+    if (!k) continue;
+    knots.push_back(k);
+    if (first) {
+      mode = k->mode;
+      x = k->p.x;
+      y = k->p.y;
+      first = false;
+      continue;
+    }
+    mixedMode = mixedMode || k->mode != *mode;
+    mixedX = mixedX || k->p.x != *x;
+    mixedY = mixedY || k->p.y != *y;
+  }
+  ImGui::Text("%zu knots selected", knots.size());
+  if (ImGui::BeginCombo("mode", mixedMode || !mode ? "mixed" : modeStyle(*mode).label)) {
+    for (core::KnotMode m : kModes)
+      if (ImGui::Selectable(modeStyle(m).label, !mixedMode && mode == m)) c.setMode(m);
+    ImGui::EndCombo();
+  }
+  std::vector<core::PointMove> moves;
+  if (auto v = numberField("x##many", mixedX ? std::nullopt : x)) {
+    for (const core::Knot* k : knots) moves.push_back({k->id, core::KnotPart::Point, {*v, k->p.y}});
+    c.movePoints(std::move(moves), "Set x");
+  } else if (auto w = numberField("y##many", mixedY ? std::nullopt : y)) {
+    for (const core::Knot* k : knots) moves.push_back({k->id, core::KnotPart::Point, {k->p.x, *w}});
+    c.movePoints(std::move(moves), "Set y");
+  }
+  ImGui::PopID();
+}
+
+void Editor::drawCurveSettings() {
+  Controller& c = controller_;
+  const core::Document& doc = c.document();
+  const std::vector<std::int64_t> targets = c.targetCurves();
+  if (targets.empty()) {
+    ImGui::TextDisabled("No curves: P draws one.");
+    return;
+  }
+  const auto at = core::findCurve(doc, targets.front());
+  if (!at) return;
+  const core::Curve curve = doc.curves[static_cast<std::size_t>(*at)];
+  ImGui::PushID("curve settings");
+  ImGui::Text("Curve %" PRId64 "%s", curve.id, targets.size() > 1 ? " (and the others selected: menus)" : "");
+  bool closed = curve.closed;
+  if (ImGui::Checkbox("closed (Alt+C)", &closed)) {
+    c.select({curve.knots.empty() ? 0 : curve.knots.front().id});
+    c.toggleClosed();
+  }
+  int kind = curve.kind == core::CurveKind::Interpolate ? 1 : 0;
+  if (ImGui::RadioButton("handles", &kind, 0)) c.setCurveKind(curve.id, core::CurveKind::Handles);
+  ImGui::SameLine();
+  if (ImGui::RadioButton("interpolate", &kind, 1)) c.setCurveKind(curve.id, core::CurveKind::Interpolate);
+  if (curve.kind == core::CurveKind::Interpolate) {
+    core::InterpolationSettings s = curve.interpolation;
+    bool changed = false;
+    if (ImGui::BeginCombo("parameterization", core::name(s.parameterization))) {
+      for (core::Parameterization p :
+           {core::Parameterization::Uniform, core::Parameterization::Chordal, core::Parameterization::Centripetal,
+            core::Parameterization::Foley, core::Parameterization::Affine})
+        if (ImGui::Selectable(core::name(p), p == s.parameterization)) {
+          s.parameterization = p;
+          changed = true;
+        }
+      ImGui::EndCombo();
+    }
+    if (!curve.closed) {
+      for (int end = 0; end < 2; ++end) {
+        if (ImGui::BeginCombo(end == 0 ? "start" : "end", core::name(s.end[end]))) {
+          for (core::EndCondition e :
+               {core::EndCondition::Natural, core::EndCondition::Bessel, core::EndCondition::Clamped,
+                core::EndCondition::NotAKnot, core::EndCondition::Quadratic})
+            if (ImGui::Selectable(core::name(e), e == s.end[end])) {
+              s.end[end] = e;
+              changed = true;
+            }
+          ImGui::EndCombo();
+        }
+        if (s.end[end] == core::EndCondition::Clamped) {
+          // The tangent dx/dt at that end (FORMAT.md `fit`); its handle on the canvas drags it too.
+          std::optional<core::Vec2>& tangent = end == 0 ? s.startTangent : s.endTangent;
+          const core::Vec2 v = tangent.value_or(core::Vec2{1.0, 0.0});
+          ImGui::PushID(end);
+          if (auto tx = numberField("tangent x", v.x)) {
+            tangent = core::Vec2{*tx, v.y};
+            changed = true;
+          }
+          if (auto ty = numberField("tangent y", v.y)) {
+            tangent = core::Vec2{v.x, *ty};
+            changed = true;
+          }
+          ImGui::PopID();
+        }
+      }
+    } else {
+      ImGui::TextDisabled("Closed: no end conditions.");
+    }
+    if (changed) c.setInterpolation(curve.id, s);
+  }
+  ImGui::Separator();
+  bool comb = curve.comb.on;
+  if (ImGui::Checkbox("curvature comb (Ctrl+K)", &comb)) c.toggleComb();
+  if (curve.comb.on) {
+    int density = curve.comb.density;
+    ImGui::SetNextItemWidth(std::max(40.0f, ImGui::GetContentRegionAvail().x * 0.5f));
+    if (ImGui::SliderInt("teeth per segment", &density, 1, 64, "%d", ImGuiSliderFlags_AlwaysClamp) &&
+        density != curve.comb.density) {
+      // One undo entry per release, not per pixel of the slider.
+    }
+    if (ImGui::IsItemDeactivatedAfterEdit()) c.setCombDensity(density);
+    int scale = curve.comb.scale ? 1 : 0;
+    if (ImGui::RadioButton("automatic scale", &scale, 0)) c.setCombScale(std::nullopt);
+    ImGui::SameLine();
+    if (ImGui::RadioButton("locked, shared", &scale, 1)) c.lockCombScale();
+    if (curve.comb.scale) {
+      if (auto v = numberField("scale (units\u00b2)", *curve.comb.scale)) {
+        if (*v > 0.0) {
+          c.setCombScale(*v);
+        } else {
+          post("A comb scale is a positive number", Severity::Error);
+        }
+      }
+    }
+  }
+  ImGui::PopID();
+}
+
+void Editor::drawCurveList() {
+  const core::Document& doc = controller_.document();
+  if (doc.curves.empty()) ImGui::TextDisabled("No curves");
+  for (const core::Curve& curve : doc.curves) {
+    ImGui::PushID(static_cast<int>(curve.id));
+    // The colour the canvas draws the curve in (render::parseHexColour, as buildScene reads it).
+    const render::Rgba rgba = render::parseHexColour(curve.style.color.c_str());
+    ImGui::ColorButton("##colour", ImVec4(rgba.r, rgba.g, rgba.b, rgba.a),
+                       ImGuiColorEditFlags_NoTooltip | ImGuiColorEditFlags_NoPicker,
+                       ImVec2(ImGui::GetFrameHeight() * 0.6f, ImGui::GetFrameHeight() * 0.6f));
+    ImGui::SameLine();
+    if (doc.curves.size() <= 3) ImGui::SetNextItemOpen(true, ImGuiCond_Once);
+    const bool open = ImGui::TreeNode("curve", "Curve %" PRId64 " \u00b7 %s \u00b7 %zu knots", curve.id,
+                                      curve.closed ? "closed" : "open", curve.knots.size());
+    if (open) {
+      if (curve.kind == core::CurveKind::Interpolate) {
+        ImGui::TextDisabled("interpolated, %s", core::name(curve.interpolation.parameterization));
+      }
+      constexpr ImGuiTableFlags kTable =
+          ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingStretchProp;
+      if (ImGui::BeginTable("knots", 4, kTable)) {
+        ImGui::TableSetupColumn("id");
+        ImGui::TableSetupColumn("mode");
+        ImGui::TableSetupColumn("x");
+        ImGui::TableSetupColumn("y");
+        ImGui::TableHeadersRow();
+        ImGuiListClipper clipper;
+        clipper.Begin(static_cast<int>(curve.knots.size()));
+        while (clipper.Step()) {
+          for (int i = clipper.DisplayStart; i < clipper.DisplayEnd; ++i) {
+            const core::Knot& k = curve.knots[static_cast<std::size_t>(i)];
+            ImGui::TableNextRow();
+            ImGui::TableNextColumn();
+            const std::string id = std::to_string(k.id);
+            if (ImGui::Selectable(id.c_str(), controller_.selection().count(k.id) != 0,
+                                  ImGuiSelectableFlags_SpanAllColumns))
+              controller_.select({k.id});
+            ImGui::TableNextColumn();
+            modeIcon(k.mode, 0.8f * kKnotGlyphSizePx * metrics_.scale);
+            ImGui::SameLine();
+            ImGui::TextUnformatted(modeStyle(k.mode).symbol);
+            ImGui::TableNextColumn();
+            ImGui::TextUnformatted(formatNumber(k.p.x).c_str());
+            ImGui::TableNextColumn();
+            ImGui::TextUnformatted(formatNumber(k.p.y).c_str());
+          }
+        }
+        ImGui::EndTable();
+      }
+      ImGui::TreePop();
+    }
+    ImGui::PopID();
+  }
+}
+
+void Editor::drawContinuity() {
+  Controller& c = controller_;
+  const core::Document& doc = c.document();
+  const std::vector<std::int64_t> targets = c.targetCurves();
+  ImGui::TextWrapped(
+      "What each joint is, measured as `continuum check` does (tolerance %g, relative), beside the mode its knot "
+      "asks for. Angle in degrees, speed ratio |x'\u207a|/|x'\u207b| in global t, \u0394\u03ba = |K\u207a \u2212 "
+      "K\u207b|.",
+      core::kDefaultJointTolerance);
+  const std::set<std::int64_t>& selected = c.selection();
+  for (std::int64_t curveId : targets) {
+    const auto at = core::findCurve(doc, curveId);
+    if (!at) continue;
+    const core::Curve& curve = doc.curves[static_cast<std::size_t>(*at)];
+    std::vector<std::size_t> joints;
+    for (std::size_t j = 0; j < curve.knots.size(); ++j)
+      if (isJoint(curve, j)) joints.push_back(j);
+    ImGui::PushID(static_cast<int>(curveId));
+    ImGui::Text("Curve %" PRId64 ": %zu joint%s", curveId, joints.size(), joints.size() == 1 ? "" : "s");
+    constexpr ImGuiTableFlags kTable = ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV |
+                                       ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_ScrollY;
+    const float rows = static_cast<float>(std::min<std::size_t>(joints.size(), 12) + 1);
+    if (!joints.empty() &&
+        ImGui::BeginTable("joints", 7, kTable, ImVec2(0.0f, rows * ImGui::GetFrameHeightWithSpacing()))) {
+      ImGui::TableSetupScrollFreeze(0, 1);
+      for (const char* heading : {"knot", "asks", "is", "gap", "angle\u00b0", "speed", "\u0394\u03ba"})
+        ImGui::TableSetupColumn(heading);
+      ImGui::TableHeadersRow();
+      ImGuiListClipper clipper;  // Only the rows in sight are measured: a long curve costs nothing more.
+      clipper.Begin(static_cast<int>(joints.size()));
+      while (clipper.Step()) {
+        for (int row = clipper.DisplayStart; row < clipper.DisplayEnd; ++row) {
+          const std::size_t j = joints[static_cast<std::size_t>(row)];
+          const core::Knot& k = curve.knots[j];
+          const core::JointReport r = measureJoint(curve, j);
+          const bool ok = meets(k.mode, r);
+          ImGui::TableNextRow();
+          ImGui::TableNextColumn();
+          const std::string id = std::to_string(k.id);
+          if (ImGui::Selectable(id.c_str(), selected.count(k.id) != 0, ImGuiSelectableFlags_SpanAllColumns))
+            c.select({k.id});
+          ImGui::TableNextColumn();
+          ImGui::TextUnformatted(modeStyle(k.mode).symbol);
+          ImGui::TableNextColumn();
+          const std::string is = order("C", r.C) + " " + order("G", r.G);
+          if (!ok) ImGui::PushStyleColor(ImGuiCol_Text, toImVec4(colours::kError));
+          ImGui::TextUnformatted(is.c_str());
+          if (!ok) ImGui::PopStyleColor();
+          ImGui::TableNextColumn();
+          ImGui::TextUnformatted(formatNumber(r.positionGap, 3).c_str());
+          ImGui::TableNextColumn();
+          ImGui::TextUnformatted(
+              optionalNumber(r.tangentAngle ? std::optional(*r.tangentAngle * 180.0 / std::numbers::pi) : std::nullopt,
+                             3)
+                  .c_str());
+          ImGui::TableNextColumn();
+          ImGui::TextUnformatted(optionalNumber(r.speedRatio).c_str());
+          ImGui::TableNextColumn();
+          ImGui::TextUnformatted(optionalNumber(r.curvatureJump, 3).c_str());
+        }
+      }
+      ImGui::EndTable();
+    }
+    ImGui::PopID();
+  }
+  // The modes that could not hold, with why, while their joints still fall short.
+  bool heading = false;
+  for (const core::Degradation& d : c.degradations()) {
+    const core::Curve* curve = nullptr;
+    std::size_t index = 0;
+    const core::Knot* k = knotById(doc, d.knot, &curve, &index);
+    if (!k || !isJoint(*curve, index) || meets(k->mode, measureJoint(*curve, index))) continue;
+    if (!heading) {
+      ImGui::Separator();
+      ImGui::TextUnformatted("Modes that could not hold:");
+      heading = true;
+    }
+    const std::string line = "Knot " + std::to_string(d.knot) + ": " + modeStyle(d.asked).symbol + " kept " +
+                             modeStyle(d.reached).symbol + " \u2014 " + d.why;
+    if (ImGui::Selectable(line.c_str(), selected.count(d.knot) != 0)) c.select({d.knot});
+  }
+}
+
+}  // namespace continuum::app
