@@ -31,6 +31,7 @@ add_library(continuum_editor STATIC
   keys.cpp
   offscreen.cpp
   options.cpp
+  recent_files.cpp
   scene_builder.cpp
   scene_cache.cpp
   ui_style.cpp
