@@ -27,6 +27,8 @@ add_library(continuum_editor STATIC
   controller.cpp
   editor.cpp
   editor_frame.cpp
+  file_browser.cpp
+  file_listing.cpp
   imgui_session.cpp
   keys.cpp
   offscreen.cpp

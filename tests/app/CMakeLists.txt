@@ -1,6 +1,7 @@
 # App tests (label app): the editor's pure pieces (command line, layout, palette, scene builder, also
-# through a view, the scene cache, the recent files), the editor rendered offscreen (OSMesa) through the
-# executable and in-process, and a window smoke test under Xvfb
+# through a view, the scene cache, the file browser's listing, the recent files), the file browser's dialog in
+# a headless ImGui context, the editor rendered offscreen (OSMesa) through the executable and in-process, and
+# a window smoke test under Xvfb
 # (these two labelled gl too). Without a GL context or Xvfb the offscreen and window tests skip loudly
 # (exit 77), or fail when CI=true. Rendered PNGs and the screenshot go to ${CMAKE_CURRENT_BINARY_DIR}/output.
 set(CONTINUUM_APP_OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/output)
@@ -12,7 +13,7 @@ set(CONTINUUM_APP_TEST_DEFINITIONS
     CONTINUUM_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/assets/examples")
 
 add_executable(app_unit_tests editor_unit_tests.cpp controller_tests.cpp scene_builder_tests.cpp scene_cache_tests.cpp
-                              recent_files_tests.cpp)
+                              file_browser_tests.cpp recent_files_tests.cpp)
 target_link_libraries(app_unit_tests PRIVATE continuum_editor GTest::gtest_main continuum_warnings)
 target_include_directories(app_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)  # temp_dir.hpp, scoped_env.hpp
 target_compile_definitions(app_unit_tests PRIVATE CONTINUUM_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/assets/examples")
