@@ -3,6 +3,7 @@
 // Must never include GL, GLFW, glad or ImGui headers.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -85,8 +86,16 @@ struct WorldRect {
   bool operator==(const WorldRect&) const = default;
 };
 
+/// The longest caption a document may carry, in bytes of UTF-8: a sentence, not a text (FORMAT.md extension
+/// of version 1, docs/cli.md).
+inline constexpr std::size_t kMaxCaptionBytes = 500;
+
 struct Document {
   WorldRect view;
+  /// One line the editor shows with the document (what an example shows); empty when there is none. At most
+  /// kMaxCaptionBytes of UTF-8, without control characters or line breaks. Not part of any curve: editing
+  /// and undo leave it as it is.
+  std::string caption;
   std::vector<Curve> curves;
   bool operator==(const Document&) const = default;
 

@@ -139,8 +139,53 @@ void checkCurve(const Curve& c, std::unordered_map<std::int64_t, IdPlace>& seen)
     fail(where + ": style color must be \"#rrggbb\" (got \"" + excerpt(c.style.color) + "\")");
 }
 
+/// The code point of the UTF-8 sequence at text[i], advancing i past it; none (i unchanged) when the bytes
+/// there are not well-formed UTF-8 (overlong forms, surrogates and values beyond U+10FFFF included).
+std::optional<char32_t> decodeUtf8(std::string_view text, std::size_t& i) {
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
+  const unsigned char lead = byte(i);
+  if (lead < 0x80) {
+    ++i;
+    return char32_t{lead};
+  }
+  const std::size_t length = lead >= 0xF0 ? 4 : lead >= 0xE0 ? 3 : lead >= 0xC0 ? 2 : 0;
+  if (length == 0 || lead > 0xF4 || i + length > text.size()) return std::nullopt;
+  char32_t c = lead & (0x7F >> length);
+  for (std::size_t k = 1; k < length; ++k) {
+    if ((byte(i + k) & 0xC0) != 0x80) return std::nullopt;
+    c = (c << 6) | (byte(i + k) & 0x3F);
+  }
+  constexpr char32_t kSmallest[] = {0, 0, 0x80, 0x800, 0x10000};
+  if (c < kSmallest[length] || c > 0x10FFFF || (c >= 0xD800 && c <= 0xDFFF)) return std::nullopt;
+  i += length;
+  return c;
+}
+
+/// Characters a one-line caption may not hold: C0 and C1 controls, DEL, and the Unicode line and paragraph
+/// separators.
+bool breaksTheLine(char32_t c) {
+  return c < 0x20 || (c >= 0x7F && c <= 0x9F) || c == 0x2028 || c == 0x2029;
+}
+
+/// A caption is refused, not cut, so that opening and saving a document never changes it behind the user's
+/// back, and the writer refuses what the reader would.
+void checkCaption(const std::string& caption) {
+  if (caption.size() > kMaxCaptionBytes) {
+    fail("caption must be at most " + std::to_string(kMaxCaptionBytes) + " bytes (got \"" + excerpt(caption) + "\")");
+  }
+  for (std::size_t i = 0; i < caption.size();) {
+    const std::size_t at = i;
+    const std::optional<char32_t> c = decodeUtf8(caption, i);
+    if (!c) fail("caption is not valid UTF-8 at byte " + std::to_string(at));
+    if (breaksTheLine(*c)) {
+      fail("caption must be one line without control characters (got \"" + excerpt(caption) + "\")");
+    }
+  }
+}
+
 void checkDocument(const Document& d) {
   checkView(d.view);
+  checkCaption(d.caption);
   std::unordered_map<std::int64_t, IdPlace> seen;  // id -> where it was first used
   seen.reserve(d.curves.size() + std::accumulate(d.curves.begin(), d.curves.end(), std::size_t{0},
                                                  [](std::size_t n, const Curve& c) { return n + c.knots.size(); }));
@@ -335,6 +380,7 @@ Document readDocument(const json& root) {
 
   Document d;
   if (const json* view = member(root, "view")) d.view = readView(*view);
+  if (const json* caption = member(root, "caption")) d.caption = readString(*caption, "caption");
   const json& curves = requireArray(required(root, "curves", "document"), "curves");
   d.curves.reserve(curves.size());
   for (std::size_t i = 0; i < curves.size(); ++i) d.curves.push_back(readCurve(curves[i], i));
@@ -361,6 +407,7 @@ std::string optionalVec(const std::optional<Vec2>& v) {
 std::string writeDocument(const Document& d) {
   std::string out;
   out += "{\"format\": \"" + std::string(kFormatName) + "\", \"version\": " + std::to_string(kDocumentVersion) + ",\n";
+  if (!d.caption.empty()) out += " \"caption\": " + quote(d.caption) + ",\n";
   out += " \"view\": {\"x0\": " + formatNumber(d.view.x0) + ", \"y0\": " + formatNumber(d.view.y0) +
          ", \"x1\": " + formatNumber(d.view.x1) + ", \"y1\": " + formatNumber(d.view.y1) + "},\n";
   out += " \"curves\": [";

@@ -16,19 +16,24 @@ inline constexpr int kDocumentVersion = 1;
 /// Parse and validate a document; refusals name the curve id and knot index (0-based), e.g.
 /// "curve 4, knot 2: t does not increase (1.5 after 2)". Unknown fields are ignored. Required: format,
 /// version, curves; per curve id, kind, knots (and t_close when closed); per knot id, p, t, and for `handles`
-/// curves in, out, mode. Optional with the defaults of document.hpp: view, closed, interpolation, comb,
-/// style; an `interpolate` curve's knots may omit in/out (then set to p) and mode (then c2).
+/// curves in, out, mode. Optional with the defaults of document.hpp: view, caption (an extension of version 1:
+/// a string, refused rather than cut when it is longer than kMaxCaptionBytes or holds a control character or
+/// line break: "caption must be one line without control characters (got \"a\nb\")"), closed,
+/// interpolation, comb, style; an `interpolate` curve's knots may omit in/out (then set to p) and mode (then
+/// c2).
 Result<Document> parseDocument(std::string_view json);
 
 /// The rules parseDocument enforces beyond JSON structure, on a Document value: ids positive, at most 2^53 (kMaxId)
 /// and unique (curves and knots share one space), at least 2 knots (3 when closed), t strictly increasing,
 /// t_close > last t when closed, every number finite with |x| <= 1e15, view x0 < x1 and y0 < y1, comb scale
-/// positive and density in [1, 4096], style width positive and color "#rrggbb".
+/// positive and density in [1, 4096], style width positive and color "#rrggbb", the caption valid UTF-8 of at
+/// most kMaxCaptionBytes without control characters or line breaks.
 Status validateDocument(const Document& d);
 
 /// The document as JSON text (shortest round-trip numbers; parseDocument(serialize(d)) == d), one knot per
 /// line. Refuses (with validateDocument's message) a document the reader would refuse, e.g. one holding a
-/// non-finite number, instead of writing `null`. An open curve's t_close is written when it is not 0.
+/// non-finite number, instead of writing `null`. An open curve's t_close is written when it is not 0, the
+/// caption when it is not empty (on its own line after the version).
 Result<std::string> serializeDocument(const Document& d);
 
 /// Load / save a document file. loadDocument's parse errors are prefixed with the path; it reads documents

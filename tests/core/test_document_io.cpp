@@ -20,6 +20,7 @@
 #include <sstream>
 
 #include "core/continuity.hpp"
+#include "core/excerpt.hpp"
 #include "core/io/document_io.hpp"
 #include "core/io/file.hpp"
 #include "temp_dir.hpp"
@@ -158,6 +159,119 @@ TEST(DocumentIoRead, EmptyDocumentIsValid) {
   const auto r = parseDocument(R"({"format": "continuum-document", "version": 1, "curves": []})");
   ASSERT_TRUE(r.ok()) << r.error().message;
   EXPECT_TRUE(r->curves.empty());
+}
+
+// ---- the caption (an extension of version 1) ----------------------------------------------------------------
+
+TEST(DocumentIoCaption, RoundTripsWithQuotesBackslashesAndUnicode) {
+  // In the file: C¹ with Δ₀ : Δ₁ = 1 : 2 — "so" \ not mirror-symmetric (JSON escapes for the quotes and the
+  // backslash, \u escapes for two of the characters, the rest as UTF-8).
+  const std::string inFile = R"(C\u00b9 with \u0394₀ : Δ₁ = 1 : 2 — \"so\" \\ not mirror-symmetric)";
+  const std::string expected =
+      "C\xC2\xB9 with \xCE\x94\xE2\x82\x80 : \xCE\x94\xE2\x82\x81 = 1 : 2 \xE2\x80\x94 "
+      "\"so\" \\ not mirror-symmetric";
+  const auto d = parseDocument(docWith(kThreeKnots, "", R"("caption": ")" + inFile + R"(", )"));
+  ASSERT_TRUE(d.ok()) << d.error().message;
+  EXPECT_EQ(d->caption, expected);
+  const auto text = serializeDocument(*d);
+  ASSERT_TRUE(text.ok()) << text.error().message;
+  // Its own line after the version, written as UTF-8 with only the quotes and the backslash escaped.
+  const std::string line =
+      " \"caption\": \"C\xC2\xB9 with \xCE\x94\xE2\x82\x80 : \xCE\x94\xE2\x82\x81 = 1 : 2 "
+      "\xE2\x80\x94 \\\"so\\\" \\\\ not mirror-symmetric\",\n";
+  EXPECT_EQ(text->substr(0, text->find(" \"view\"")), "{\"format\": \"continuum-document\", \"version\": 1,\n" + line);
+  const auto back = parseDocument(*text);
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  EXPECT_EQ(*back, *d);
+  EXPECT_EQ(*serializeDocument(*back), *text);
+}
+
+TEST(DocumentIoCaption, AbsentOrEmptyIsNoneAndIsNotWritten) {
+  for (const std::string& top : {std::string(), std::string(R"("caption": "", )")}) {
+    SCOPED_TRACE(top);
+    const auto d = parseDocument(docWith(kThreeKnots, "", top));
+    ASSERT_TRUE(d.ok()) << d.error().message;
+    EXPECT_EQ(d->caption, "");
+    const auto text = serializeDocument(*d);
+    ASSERT_TRUE(text.ok()) << text.error().message;
+    EXPECT_EQ(text->find("caption"), std::string::npos) << *text;
+  }
+}
+
+TEST(DocumentIoCaption, IsPartOfTheDocumentsValue) {
+  const auto a = parseDocument(docWith(kThreeKnots, "", R"("caption": "a", )"));
+  const auto b = parseDocument(docWith(kThreeKnots, "", R"("caption": "b", )"));
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_NE(*a, *b);
+  Document c = *b;
+  c.caption = "a";
+  EXPECT_EQ(*a, c);
+}
+
+TEST(DocumentIoCaption, WrongTypeIsRefusedByName) {
+  const std::pair<std::string, std::string> cases[] = {{"3", "3"},
+                                                       {"null", "null"},
+                                                       {"true", "true"},
+                                                       {R"(["a"])", "an array of 1 item"},
+                                                       {R"({"text": "a"})", "an object"}};
+  for (const auto& [value, shown] : cases) {
+    EXPECT_EQ(refusal(docWith(kThreeKnots, "", R"("caption": )" + value + ", ")),
+              "caption must be a string (got " + shown + ")");
+  }
+}
+
+TEST(DocumentIoCaption, ControlCharactersAndLineBreaksAreRefused) {
+  // \n, \t, \r, NUL, DEL, U+0085 (a C1 control, "next line"), U+2028 and U+2029 (line and paragraph separators).
+  for (const std::string bad : {R"(a\nb)", R"(a\tb)", R"(a\rb)", R"(a\u0000b)",
+                                "a\x7F"
+                                "b",
+                                R"(a\u0085b)", R"(a\u2028b)", R"(a\u2029b)"}) {
+    SCOPED_TRACE(bad);
+    EXPECT_CONTAINS(refusal(docWith(kThreeKnots, "", R"("caption": ")" + bad + R"(", )")),
+                    "caption must be one line without control characters (got \"a");
+  }
+  EXPECT_EQ(refusal(docWith(kThreeKnots, "", R"("caption": "two\nlines", )")),
+            R"(caption must be one line without control characters (got "two\nlines"))");
+}
+
+TEST(DocumentIoCaption, AtMost500Bytes) {
+  ASSERT_EQ(kMaxCaptionBytes, 500u);
+  std::string twoByte;  // 250 times "é": 500 bytes, 250 characters
+  for (int i = 0; i < 250; ++i) twoByte += "\xC3\xA9";
+  for (const std::string& ok : {std::string(500, 'x'), twoByte}) {
+    const auto d = parseDocument(docWith(kThreeKnots, "", R"("caption": ")" + ok + R"(", )"));
+    ASSERT_TRUE(d.ok()) << d.error().message;
+    EXPECT_EQ(d->caption, ok);
+  }
+  const std::string message = refusal(docWith(kThreeKnots, "", R"("caption": ")" + std::string(501, 'x') + R"(", )"));
+  EXPECT_CONTAINS(message, "caption must be at most 500 bytes");
+  EXPECT_CONTAINS(message, "(501 bytes)");
+  EXPECT_LT(message.size(), 120u);
+}
+
+TEST(DocumentIoCaption, TheWriterRefusesWhatTheReaderWould) {
+  const auto read = parseDocument(docWith(kThreeKnots));
+  ASSERT_TRUE(read.ok());
+  Document d = *read;
+  // A line break, a C1 control, too long; and bytes that are not UTF-8 (which no JSON text can carry):
+  // a lone continuation byte, a truncated sequence, an overlong "/", a UTF-16 surrogate, beyond U+10FFFF.
+  const std::string tooLong(501, 'x');
+  for (const std::string& bad : {std::string("a\nb"),
+                                 std::string("a\xC2\x85"
+                                             "b"),
+                                 tooLong, std::string("a\x80"), std::string("a\xE2\x80"), std::string("\xC0\xAF"),
+                                 std::string("\xED\xA0\x80"), std::string("\xF4\x90\x80\x80")}) {
+    d.caption = bad;
+    const auto text = serializeDocument(d);
+    ASSERT_FALSE(text.ok()) << excerpt(bad);
+    EXPECT_CONTAINS(text.error().message, "caption");
+    EXPECT_EQ(validateDocument(d).error().message, text.error().message);
+  }
+  d.caption = "ok \xC0\xAF";
+  EXPECT_EQ(validateDocument(d).error().message, "caption is not valid UTF-8 at byte 3");
+  // The largest code points of each length are fine.
+  d.caption = "\x7E \xDF\xBF \xEF\xBF\xBF \xF4\x8F\xBF\xBF";
+  EXPECT_TRUE(serializeDocument(d).ok());
 }
 
 // ---- refusals: each names what is wrong and where ----------------------------------------------------------

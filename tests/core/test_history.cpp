@@ -80,7 +80,7 @@ bool sameView(const WorldRect& a, const WorldRect& b) {
 }
 
 bool sameDocument(const Document& a, const Document& b) {
-  return sameView(a.view, b.view) && sameCurves(a.curves, b.curves);
+  return sameView(a.view, b.view) && a.caption == b.caption && sameCurves(a.curves, b.curves);
 }
 
 Curve* curveById(Document& d, std::int64_t id) {
@@ -125,6 +125,26 @@ TEST(History, AnEmptyChangeRecordsNothing) {
   EXPECT_EQ(h.bytes(), 0u);
   EXPECT_FALSE(h.canUndo());
   EXPECT_FALSE(h.dirty());
+}
+
+TEST(History, TheCaptionIsNotPartOfHistory) {
+  // The caption says what a document shows; no edit changes it, so undo and redo leave it as it stands.
+  History h;
+  Document before = threeCurves();
+  before.caption = "three lines";
+  Document recaptioned = before;
+  recaptioned.caption = "another caption";
+  EXPECT_FALSE(h.record("Caption", before, recaptioned, ids({10})));
+  Document after = before;
+  after.curves[0].knots[1].p.y = 0.5;
+  ASSERT_TRUE(h.record("Move knot 12", before, after, ids({10})));
+  Document d = after;
+  ASSERT_TRUE(h.undo(d));
+  EXPECT_TRUE(sameDocument(d, before));
+  d.caption = "changed between undo and redo";
+  ASSERT_TRUE(h.redo(d));
+  EXPECT_TRUE(sameCurves(d.curves, after.curves));
+  EXPECT_EQ(d.caption, "changed between undo and redo");
 }
 
 TEST(History, ASignOfZeroIsAChange) {
