@@ -1087,50 +1087,7 @@ KnotMode measuredMode(const JointReport& r) {
   return KnotMode::C0;
 }
 
-std::vector<fs::path> exampleFiles() {
-  std::vector<fs::path> files;
-  for (const auto& e : fs::directory_iterator(CONTINUUM_EXAMPLES_DIR)) {
-    const std::string name = e.path().filename().string();
-    if (name.size() > 15 && name.ends_with(".continuum.json")) files.push_back(e.path());
-  }
-  std::sort(files.begin(), files.end());
-  return files;
-}
-
-TEST(DocumentIoExamples, EveryExampleParsesAndItsModesHold) {
-  const auto files = exampleFiles();
-  ASSERT_FALSE(files.empty()) << CONTINUUM_EXAMPLES_DIR;
-  std::printf("joint tolerance %g\n", kDefaultJointTolerance);
-  for (const fs::path& file : files) {
-    SCOPED_TRACE(file.filename().string());
-    const auto d = loadDocument(file.string());
-    ASSERT_TRUE(d.ok()) << d.error().message;
-    for (const Curve& c : d->curves) {
-      if (c.kind != CurveKind::Handles) continue;  // an interpolating curve's handles are derived, not stored
-      for (const JointReport& r : classifyJoints(toSpline(c))) {
-        const Knot& k = c.knots[r.index];
-        SCOPED_TRACE("curve " + std::to_string(c.id) + ", knot " + std::to_string(r.index));
-        switch (k.mode) {
-          case KnotMode::C0:
-            EXPECT_GE(r.C, 0);
-            break;
-          case KnotMode::G1:
-            EXPECT_GE(r.G, 1);
-            break;
-          case KnotMode::C1:
-            EXPECT_GE(r.C, 1);
-            break;
-          case KnotMode::G2:
-            EXPECT_EQ(r.G, 2);
-            break;
-          case KnotMode::C2:
-            EXPECT_EQ(r.C, 2);
-            break;
-        }
-      }
-    }
-  }
-}
+// Every example opens, has a caption and shows what it says: test_examples.cpp.
 
 TEST(DocumentIoExamples, LectureExampleShowsEachModeExactly) {
   const fs::path file = fs::path(CONTINUUM_EXAMPLES_DIR) / "lecture-continuity.continuum.json";
