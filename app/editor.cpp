@@ -91,34 +91,14 @@ void Editor::buildFrame() {
   ImGuiIO& io = ImGui::GetIO();
   time_ += io.DeltaTime;
   layout_ = computeLayout(io.DisplaySize.x, io.DisplaySize.y, presentation_, metrics_, showPlot_);
-  if (pendingFitAll_) {
-    core::Box<2> bounds;
-    for (const core::Curve& curve : controller_.document().curves) {
-      if (curve.knots.size() < 2) {
-        for (const core::Knot& k : curve.knots) bounds.add(k.p);
-        continue;
-      }
-      for (const core::Bezier2& segment : core::toSpline(curve).segments) bounds.add(core::bounds(segment));
-    }
-    view_ =
-        render::View::fitting(bounds.empty() ? toBox(core::WorldRect{}) : core::withViewMargin(bounds), layout_.canvas);
-    pendingFitAll_ = false;
-  } else if (pendingView_) {
-    const core::Box<2> asked = toBox(*pendingView_);
-    view_ = render::View::fitting(asked, layout_.canvas);
-    if (!render::View::canFit(asked, layout_.canvas))
-      post("The view asked for is beyond the zoom range; showing the nearest zoom instead", Severity::Warning);
-    pendingView_.reset();
-  } else {
-    view_.setCanvas(layout_.canvas);
-  }
+  applyPendingView();
 
   handleCanvasInput();
   handleKeys();
   keepViewStorable();
   // The layout may have changed by a key (F5); draw with the current one.
   layout_ = computeLayout(io.DisplaySize.x, io.DisplaySize.y, presentation_, metrics_, showPlot_);
-  if (!pendingFitAll_) view_.setCanvas(layout_.canvas);
+  applyPendingView();  // Fit all and fit selection asked for by a key of this frame show in it.
 
   takeControllerStatus();
   controller_.setDocumentView(toWorldRect(view_.visibleWorld()));
@@ -147,6 +127,30 @@ void Editor::buildFrame() {
   drawNameDialog();
   drawFileBrowser();
   drawUnsavedQuestion();
+}
+
+void Editor::applyPendingView() {
+  if (pendingFitAll_) {
+    core::Box<2> bounds;
+    for (const core::Curve& curve : controller_.document().curves) {
+      if (curve.knots.size() < 2) {
+        for (const core::Knot& k : curve.knots) bounds.add(k.p);
+        continue;
+      }
+      for (const core::Bezier2& segment : core::toSpline(curve).segments) bounds.add(core::bounds(segment));
+    }
+    view_ =
+        render::View::fitting(bounds.empty() ? toBox(core::WorldRect{}) : core::withViewMargin(bounds), layout_.canvas);
+    pendingFitAll_ = false;
+  } else if (pendingView_) {
+    const core::Box<2> asked = toBox(*pendingView_);
+    view_ = render::View::fitting(asked, layout_.canvas);
+    if (!render::View::canFit(asked, layout_.canvas))
+      post("The view asked for is beyond the zoom range; showing the nearest zoom instead", Severity::Warning);
+    pendingView_.reset();
+  } else {
+    view_.setCanvas(layout_.canvas);
+  }
 }
 
 void Editor::handleCanvasInput() {
@@ -381,16 +385,21 @@ void Editor::drawCanvasOverlay() {
 }
 
 void Editor::drawCaption(ImDrawList& list) const {
+  // One line at the canvas's top left, cut to the canvas's width; hovering it shows the whole caption.
   const std::string& caption = controller_.document().caption;
   if (caption.empty()) return;
   const render::ScreenRect& c = layout_.canvas;
   const float pad = 6.0f * metrics_.scale;
-  const float wrap = std::max(100.0f, static_cast<float>(c.width) - 4 * pad);
-  const ImVec2 size = ImGui::CalcTextSize(caption.c_str(), nullptr, false, wrap);
+  const std::string line = fitText(caption, std::max(0.0f, static_cast<float>(c.width) - 6 * pad));
+  const ImVec2 size = ImGui::CalcTextSize(line.c_str());
   const ImVec2 at(static_cast<float>(c.x) + 2 * pad, static_cast<float>(c.y) + 2 * pad);
   list.AddRectFilled(ImVec2(at.x - pad, at.y - pad), ImVec2(at.x + size.x + pad, at.y + size.y + pad),
-                     toImU32(colours::kCanvas, 0.85f));
-  list.AddText(ImGui::GetFont(), ImGui::GetFontSize(), at, toImU32(colours::kText), caption.c_str(), nullptr, wrap);
+                     toImU32(colours::kCanvas, 0.8f));
+  list.AddText(at, toImU32(colours::kText), line.c_str());
+  const ImGuiIO& io = ImGui::GetIO();
+  if (line != caption && !io.WantCaptureMouse && io.MousePos.x >= at.x - pad && io.MousePos.x <= at.x + size.x + pad &&
+      io.MousePos.y >= at.y - pad && io.MousePos.y <= at.y + size.y + pad)
+    ImGui::SetTooltip("%s", caption.c_str());
 }
 
 void Editor::drawPresentationMessage(ImDrawList& list) const {

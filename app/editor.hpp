@@ -136,6 +136,9 @@ class Editor {
   bool interacting() const { return panning_ || controller_.dragging(); }
 
  private:
+  /// Fit all or a requested view (the canvas's size known), else keeps the view's centre and scale on the
+  /// current canvas.
+  void applyPendingView();
   void handleCanvasInput();
   void drawEditingOverlay();
   void drawModeMenu();

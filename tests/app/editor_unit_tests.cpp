@@ -87,11 +87,21 @@ TEST(EditorOptions, UsageErrorsNameTheProblem) {
 TEST(Layout, PanelsOnTheRightAndBottomCanvasTheRest) {
   const app::UiMetrics m{1.0f};
   const app::Layout l = app::computeLayout(1200, 800, false, m);
-  EXPECT_EQ(l.canvas, (ScreenRect{0, 0, 1200 - app::kBasePanelWidth, 800 - app::kBaseStatusBarHeight}));
+  const double top = app::kBaseMenuBarHeight + app::kBaseToolbarHeight;
+  EXPECT_EQ(l.topBar, (ScreenRect{0, 0, 1200, top}));
+  EXPECT_EQ(l.canvas, (ScreenRect{0, top, 1200 - app::kBasePanelWidth, 800 - app::kBaseStatusBarHeight - top}));
   EXPECT_EQ(l.panel.x, l.canvas.width);
+  EXPECT_EQ(l.panel.y, top);
   EXPECT_EQ(l.panel.x + l.panel.width, 1200.0);
-  EXPECT_EQ(l.statusBar.y, l.canvas.height);
+  EXPECT_EQ(l.statusBar.y, l.canvas.y + l.canvas.height);
   EXPECT_EQ(l.statusBar.y + l.statusBar.height, 800.0);
+  EXPECT_EQ(l.plot.height, 0.0);
+  // The curvature plot takes the bottom of the canvas's column.
+  const app::Layout withPlot = app::computeLayout(1200, 800, false, m, true);
+  EXPECT_EQ(withPlot.plot.height, app::kBasePlotHeight);
+  EXPECT_EQ(withPlot.plot.y, withPlot.canvas.y + withPlot.canvas.height);
+  EXPECT_EQ(withPlot.plot.y + withPlot.plot.height, withPlot.statusBar.y);
+  EXPECT_EQ(withPlot.plot.width, withPlot.canvas.width);
   const app::Layout p = app::computeLayout(1200, 800, true, m);
   EXPECT_EQ(p.canvas, (ScreenRect{0, 0, 1200, 800}));
   EXPECT_EQ(p.panel.width, 0.0);
@@ -142,7 +152,14 @@ TEST(EditorScene, KnotGlyphsUseThePaletteAndGrowWithTheUiScale) {
   EXPECT_TRUE(at1.grid.on);
   ASSERT_EQ(at1.curves.size(), 1u);
   EXPECT_EQ(at1.curves[0].colour, render::parseHexColour("#1f3a93"));
-  EXPECT_EQ(at2.curves[0].widthPx, at1.curves[0].widthPx) << "stroke widths are the document's, not scaled";
+  // The document's stroke width at UI scale 1, twice that at 2 (the lecture hall's UI scale grows strokes too).
+  EXPECT_EQ(at1.curves[0].widthPx, static_cast<float>(c.style.width));
+  EXPECT_EQ(at2.curves[0].widthPx, 2.0f * at1.curves[0].widthPx);
+  // Without editor style (the render verb's flags) the UI scale leaves widths alone.
+  o.editorStyle = false;
+  o.knots = true;
+  EXPECT_EQ(app::buildScene(d, o).curves[0].widthPx, o.strokeWidthPx);
+  o.editorStyle = true;
   ASSERT_EQ(at1.glyphs.size(), at2.glyphs.size());
   int knots = 0;
   for (std::size_t i = 0; i < at1.glyphs.size(); ++i) {

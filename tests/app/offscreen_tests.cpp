@@ -299,10 +299,17 @@ TEST(OffscreenExecutable, CanvasIsWhatRenderEditorStyleDraws) {
   constexpr double kMeanDelta = 0.02;
   const app::Layout layout = app::computeLayout(1200, 800, false, app::UiMetrics{1.0f});
   const int w = int(layout.canvas.width), h = int(layout.canvas.height);
-  const Image editor = renderWithExecutable(kExample, "", "offscreen_example_canvas", 1200, 800);
+  const int top = int(layout.canvas.y);
+  // The example without its caption, which the editor draws over the canvas and the render verb does not.
+  auto example = core::loadDocument(kExample);
+  ASSERT_TRUE(example.ok()) << example.error().message;
+  example->caption.clear();
+  const std::string uncaptioned = kOutputDir + "/example_without_caption.continuum.json";
+  ASSERT_TRUE(core::saveDocument(*example, uncaptioned).ok());
+  const Image editor = renderWithExecutable(uncaptioned, "", "offscreen_example_canvas", 1200, 800);
   const std::string png = kOutputDir + "/render_editor_style.png";
   std::remove(png.c_str());
-  const ProcessResult r = runContinuum("render '" + kExample + "' --editor-style --size " + std::to_string(w) + "x" +
+  const ProcessResult r = runContinuum("render '" + uncaptioned + "' --editor-style --size " + std::to_string(w) + "x" +
                                            std::to_string(h) + " -o '" + png + "'",
                                        "render_editor_style");
   ASSERT_EQ(r.code, 0) << r.err;
@@ -315,7 +322,7 @@ TEST(OffscreenExecutable, CanvasIsWhatRenderEditorStyleDraws) {
   double sum = 0.0;
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
-      const int d = channelDelta(editor.at(x, y), verb->at(x, y));
+      const int d = channelDelta(editor.at(x, y + top), verb->at(x, y));
       sum += d;
       if (d > worst) std::tie(worst, worstX, worstY) = std::tuple(d, x, y);
     }
@@ -324,7 +331,7 @@ TEST(OffscreenExecutable, CanvasIsWhatRenderEditorStyleDraws) {
   std::cerr << "canvas vs render --editor-style: max delta " << worst << " (threshold " << kMaxDelta << "), mean "
             << mean << " (threshold " << kMeanDelta << ")\n";
   EXPECT_LE(worst, kMaxDelta) << "at (" << worstX << ", " << worstY << "): editor "
-                              << describe(editor.at(worstX, worstY)) << ", render "
+                              << describe(editor.at(worstX, worstY + top)) << ", render "
                               << describe(verb->at(worstX, worstY));
   EXPECT_LE(mean, kMeanDelta);
 }
@@ -344,7 +351,8 @@ TEST(OffscreenExecutable, BrokenDocumentStartsEmptyWithAVisibleMessage) {
   EXPECT_GT(fraction(*image, int(s.x), int(s.y), int(s.x + s.width / 2), int(s.y + s.height), app::colours::kError, 30),
             0.005);
   // Nothing of the broken curve is drawn.
-  EXPECT_EQ(fraction(*image, 0, 0, int(layout.canvas.width), int(layout.canvas.height), Rgb{0x1f, 0x3a, 0x93}, 20),
+  const render::ScreenRect& c = layout.canvas;
+  EXPECT_EQ(fraction(*image, int(c.x), int(c.y), int(c.x + c.width), int(c.y + c.height), Rgb{0x1f, 0x3a, 0x93}, 20),
             0.0);
 }
 
@@ -579,9 +587,6 @@ TEST(OffscreenEditorHighDpi, PixelRatioTwoDrawsCanvasAndPanelsAtDoubleResolution
       << describe(image.at(int(inside.x), int(inside.y)));
 }
 
-}  // namespace
-}  // namespace continuum
-
 // Probes for an offscreen context before any test: none means skipped (exit 77), or failed under CI=true.
 // Issue 12: every panel, menu and dialog once, in a tiny window and in a 4K one (no crash, no ImGui error),
 // with the UI at 2x and the high-contrast theme too.
@@ -604,6 +609,11 @@ TEST(OffscreenEditorEverything, EveryPanelMenuAndDialogAtTinyAndHugeSizes) {
       offscreen.frame();
       offscreen.frame();
     };
+    // Escape as ImGui sees it (menus and popups close), then as the editor sees it.
+    auto closeWithEscape = [&]() {
+      offscreen.frame([&](ImGuiIO& io) { io.KeysDown[k.escape] = true; });
+      offscreen.frame([&](ImGuiIO& io) { io.KeysDown[k.escape] = false; });
+    };
     auto click = [&](float x, float y) {
       offscreen.frame([&](ImGuiIO& io) { io.MousePos = ImVec2(x, y); });
       offscreen.frame([&](ImGuiIO& io) { io.MouseDown[ImGuiMouseButton_Left] = true; });
@@ -614,6 +624,7 @@ TEST(OffscreenEditorEverything, EveryPanelMenuAndDialogAtTinyAndHugeSizes) {
     for (int styleRound = 0; styleRound < 2; ++styleRound) {
       if (styleRound == 1) editor.requestStyle({2.0f, app::Theme::HighContrast});
       offscreen.frame();
+      const float scale = editor.metrics().scale;
       // Each tab of the side panel.
       for (app::Editor::PanelTab tab : {app::Editor::PanelTab::Knot, app::Editor::PanelTab::Curve,
                                         app::Editor::PanelTab::Continuity, app::Editor::PanelTab::View}) {
@@ -622,15 +633,25 @@ TEST(OffscreenEditorEverything, EveryPanelMenuAndDialogAtTinyAndHugeSizes) {
         offscreen.frame();
       }
       // Each menu of the menu bar: clicked open along the bar, then the pointer runs down it (opening its
-      // submenus by hovering); Escape closes it.
+      // submenus by hovering); Escape closes it. A 4K frame costs a lot on llvmpipe: there only one menu.
       const render::ScreenRect bar = editor.layout().topBar;
       const float barY = static_cast<float>(bar.y) + 0.5f * editor.metrics().menuBarHeight();
-      for (float x = 4.0f; x < std::min<float>(static_cast<float>(bar.width), 900.0f); x += 30.0f) {
+      const float row = ImGui::GetFrameHeight();
+      const float barEnd = size.width > 2000 ? 40.0f : std::min<float>(static_cast<float>(bar.width), 520.0f * scale);
+      for (float x = 6.0f; x < barEnd; x += 30.0f * scale) {
         click(x, barY);
-        for (float y = barY; y < std::min<float>(static_cast<float>(size.height), 1000.0f); y += 14.0f) {
-          offscreen.frame([&](ImGuiIO& io) { io.MousePos = ImVec2(x + 20.0f, y); });
+        for (float y = barY + row; y < std::min<float>(static_cast<float>(size.height), 16 * row); y += row) {
+          offscreen.frame([&](ImGuiIO& io) { io.MousePos = ImVec2(x + 20.0f * scale, y); });
         }
-        press("Escape");
+        closeWithEscape();
+        // In a tiny window a menu taller than the window covers the bar, so a click there can choose an
+        // item (New, an example...): then start again from the example, answering any question.
+        if (editor.askingToQuit()) closeWithEscape();
+        if (editor.document().curves.size() != 2 || editor.controller().dirty()) {
+          ASSERT_TRUE(app::openDocument(editor, kExample, noInput)) << editor.message().text;
+          offscreen.frame();
+        }
+        editor.controller().select({editor.document().curves[0].knots[1].id});
       }
       // Every dialog, each closed by Escape: open, save as, export, help, the mode menu, and the
       // unsaved-changes question of quitting and of New.
@@ -641,19 +662,24 @@ TEST(OffscreenEditorEverything, EveryPanelMenuAndDialogAtTinyAndHugeSizes) {
                                                              {"V", {}}}) {
         press(key, mods);
         offscreen.frame();
-        press("Escape");
+        closeWithEscape();
+        EXPECT_FALSE(ImGui::GetIO().WantCaptureKeyboard) << "a dialog stayed open";
       }
       offscreen.frame([](ImGuiIO& io) { io.AddInputCharacter('?'); });
       offscreen.frame([](ImGuiIO& io) { io.AddInputCharacter('?'); });
-      press("C", {.shift = true});  // An edit: the document has unsaved changes.
+      editor.controller().select({editor.document().curves[0].knots[1].id});
+      const bool wasC0 = editor.document().curves[0].knots[1].mode == core::KnotMode::C0;
+      press(wasC0 ? "S" : "C", {.shift = true});  // An edit: the document has unsaved changes.
+      ASSERT_TRUE(editor.controller().dirty());
       press("Q", {.ctrl = true});
       EXPECT_TRUE(editor.askingToQuit());
-      press("Escape");
+      closeWithEscape();
       press("N", {.ctrl = true});
       EXPECT_TRUE(editor.askingToQuit());
-      press("Escape");
+      closeWithEscape();
       EXPECT_FALSE(editor.quitRequested());
       EXPECT_EQ(editor.document().curves.size(), 2u);
+      press("Z", {.ctrl = true});
       // The plot hidden and shown again, presentation on and off.
       press("K", {.shift = true, .ctrl = true});
       press("K", {.shift = true, .ctrl = true});
@@ -665,9 +691,14 @@ TEST(OffscreenEditorEverything, EveryPanelMenuAndDialogAtTinyAndHugeSizes) {
     EXPECT_EQ(editor.theme(), app::Theme::HighContrast);
     const Image last = offscreen.read();
     EXPECT_EQ(last.width, size.width);
-    if (size.width == 1200) EXPECT_TRUE(render::writePng(last, kOutputDir + "/everything_1200x800.png").ok());
+    if (size.width == 1200) {
+      EXPECT_TRUE(render::writePng(last, kOutputDir + "/everything_1200x800.png").ok());
+    }
   }
 }
+
+}  // namespace
+}  // namespace continuum
 
 int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
