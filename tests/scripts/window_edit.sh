@@ -3,15 +3,19 @@
 # 800x600 with the view [-4, 4] x [-3, 3] (100 px per unit, world origin at window pixel (400, 300)), drags
 # knot 11 from world (1, 0.5) = pixel (500, 250) to pixel (600, 150) with xdotool's mouse, and checks on
 # screenshots that the knot's glyph left (500, 250) and is at (600, 150); then Ctrl+Z puts it back, Shift+C
-# makes it a C⁰ square (orange); Ctrl+Q then asks (unsaved changes) and does not quit; after Escape and
-# Ctrl+Z (clean again) Ctrl+Q quits with exit 0. Screenshots go to OUT_DIR/window_edit-*.png.
+# makes it a C⁰ square (orange) and Ctrl+S saves: the file must be DOC with knot 11's mode "c0" and nothing
+# else changed (the editor works on a copy of DOC in OUT_DIR). Shift+S (G¹) then leaves unsaved changes:
+# Ctrl+Q asks and does not quit; after Escape and Ctrl+Z (back at the saved state, clean) Ctrl+Q quits with
+# exit 0. Screenshots go to OUT_DIR/window_edit-*.png.
 #   window_edit.sh CONTINUUM_EXE DOC OUT_DIR
 # Missing Xvfb, xdotool, ImageMagick or PIL, or no GL context: exit 77 (skip_or_fail.sh decides).
 set -u
 
 if [ "${1:-}" = "--inner" ]; then
   shift
-  exe=$1 doc=$2 out=$3
+  exe=$1 source=$2 out=$3
+  doc="$out/window_edit.continuum.json"
+  cp "$source" "$doc" || exit 4
   log="$out/window_edit.log"
   "$exe" "$doc" --size 800x600 --view -4,-3,4,3 --presentation >"$log" 2>&1 &
   pid=$!
@@ -68,15 +72,41 @@ PY
   expect undone "500,250,blue,yes 600,150,blue,no"
   xdotool key --clearmodifiers shift+c
   expect corner "500,250,orange,yes"
-  # Unsaved changes: Ctrl+Q asks instead of quitting; Escape cancels the question.
+  # Ctrl+S writes the document over its file: the source with knot 11 a C⁰ knot, everything else as it was.
+  xdotool key --clearmodifiers ctrl+s
+  saved=no
+  for _ in $(seq 1 50); do
+    sleep 0.1
+    /usr/bin/python3 - "$source" "$doc" <<'PY' && saved=yes && break
+import json, sys
+expected, saved = (json.load(open(p)) for p in sys.argv[1:3])
+for curve in expected["curves"]:
+    for knot in curve["knots"]:
+        if knot["id"] == 11:
+            knot["mode"] = "c0"
+def close(a, b):
+    if isinstance(a, dict):
+        return isinstance(b, dict) and all(k in b and close(a[k], b[k]) for k in a)
+    if isinstance(a, list):
+        return isinstance(b, list) and len(a) == len(b) and all(close(x, y) for x, y in zip(a, b))
+    if isinstance(a, float) or isinstance(b, float):
+        return abs(a - b) <= 1e-9
+    return a == b
+sys.exit(0 if close(expected, saved) else 1)
+PY
+  done
+  [ "$saved" = yes ] || fail "Ctrl+S did not write the expected document to $doc"
+  # Unsaved changes again (G¹): Ctrl+Q asks instead of quitting; Escape cancels the question.
+  xdotool key --clearmodifiers shift+s
+  sleep 0.3
   xdotool key --clearmodifiers ctrl+q
   sleep 1
   kill -0 "$pid" 2>/dev/null || fail "Ctrl+Q with unsaved changes quit without asking"
   xdotool key --clearmodifiers Escape
   sleep 0.3
-  # Undo the mode change: back at the opened state, clean, so Ctrl+Q quits at once.
+  # Undo the mode change: back at the saved state, clean, so Ctrl+Q quits at once.
   xdotool key --clearmodifiers ctrl+z
-  expect clean "500,250,blue,yes"
+  expect clean "500,250,orange,yes"
   xdotool key --clearmodifiers ctrl+q
   for _ in $(seq 1 50); do
     kill -0 "$pid" 2>/dev/null || break
@@ -86,7 +116,7 @@ PY
   wait "$pid"
   code=$?
   [ "$code" -eq 0 ] || fail "the editor exited $code after Ctrl+Q"
-  echo "window_edit: drag, undo and a mode key worked in the real window" >&2
+  echo "window_edit: drag, undo, a mode key, Ctrl+S and quitting worked in the real window" >&2
   exit 0
 fi
 
