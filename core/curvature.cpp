@@ -11,9 +11,6 @@
 namespace continuum::core {
 namespace {
 
-/// How far inside a segment samples move from an end where a retracted handle makes kappa unbounded.
-constexpr double kRetractedEndInset = 1e-3;
-
 double signedCross(const Vec2& a, const Vec2& b) {
   return a.x * b.y - a.y * b.x;
 }
@@ -176,25 +173,32 @@ std::vector<CurvatureSample<D>> sampleCurvatureByArcLength(const BezierSpline<D>
     const auto& seg = s.segments[segment];
     const double local = target - lengths.cumulative[segment];
     const double segLength = lengths.cumulative[segment + 1] - lengths.cumulative[segment];
-    // Solve length(0, u) = local by safeguarded Newton: the bracket [lo, hi] always holds the answer.
-    double lo = 0.0, hi = 1.0, u = segLength > 0 ? local / segLength : 0.0;
-    for (int it = 0; it < 60; ++it) {
-      const double f = arcLength(seg, lengths.tolerance, 0.0, std::max(u, 1e-300)) - local;
-      if (std::abs(f) <= 1e-10 * std::max(total, 1e-300)) break;
-      if (f > 0)
-        hi = u;
-      else
-        lo = u;
-      const double speed = glm::length(derivative(seg, u, 1));
-      double next = speed > 0 ? u - f / speed : 0.5 * (lo + hi);
-      if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-      u = next;
-    }
-    u = std::clamp(u, 0.0, 1.0);
+    const double u = parameterAtArcLength(seg, local, segLength, lengths.tolerance);
     CurvatureSample<D> c = sampleAt(s, segment, definedParameter(SegmentJet<D>(seg), u), target);
     out.push_back(c);
   }
   return out;
+}
+
+template <int D>
+double parameterAtArcLength(const Bezier<D>& b, double length, double total, double tolerance) {
+  if (!(total > 0.0) || length <= 0.0) return 0.0;
+  if (length >= total) return 1.0;
+  // The bracket [lo, hi] always holds the answer; a Newton step that leaves it bisects instead.
+  double lo = 0.0, hi = 1.0, u = length / total;
+  for (int it = 0; it < 60; ++it) {
+    const double f = arcLength(b, tolerance, 0.0, std::max(u, 1e-300)) - length;
+    if (std::abs(f) <= tolerance) break;
+    if (f > 0)
+      hi = u;
+    else
+      lo = u;
+    const double speed = glm::length(derivative(b, u, 1));
+    double next = speed > 0 ? u - f / speed : 0.5 * (lo + hi);
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    u = next;
+  }
+  return std::clamp(u, 0.0, 1.0);
 }
 
 namespace {
@@ -339,6 +343,7 @@ std::vector<double> curvatureExtrema(const Bezier<D>& b) {
   template std::optional<Vec<D>> curvatureVector(const Bezier<D>&, double);                         \
   template std::vector<CurvatureSample<D>> sampleCurvatureUniform(const BezierSpline<D>&, int);     \
   template std::vector<CurvatureSample<D>> sampleCurvatureByArcLength(const BezierSpline<D>&, int); \
+  template double parameterAtArcLength(const Bezier<D>&, double, double, double);                   \
   template Comb<D> curvatureComb(const BezierSpline<D>&, double, int);                              \
   template double autoCombScale(const BezierSpline<D>&, int, double);                               \
   template void appendCombTeeth(const Bezier<D>&, double, int, std::vector<CombTooth<D>>&);         \

@@ -42,6 +42,18 @@ std::vector<CurvatureSample<D>> sampleCurvatureUniform(const BezierSpline<D>& s,
 template <int D>
 std::vector<CurvatureSample<D>> sampleCurvatureByArcLength(const BezierSpline<D>& s, int count);
 
+/// How far inside a segment (in u) samples, plots and combs move from an end where a retracted handle makes
+/// the curvature undefined (MATH.md §2: it grows like 1 / u there): close enough that the curve is seen to
+/// rise towards the end, far enough that the value stays within a few thousand times the segment's scale.
+inline constexpr double kRetractedEndInset = 1e-3;
+
+/// The parameter u in [0, 1] at which the arc length of b from u = 0 is `length` (world units), given the
+/// curve's whole length `total` = arcLength(b, tolerance): safeguarded Newton on arcLength(b, tolerance, 0, u),
+/// which stops within `tolerance` world units of `length` (or, after 60 steps, where its bracket has shrunk
+/// to). `length` outside [0, total] gives 0 or 1; a curve of length 0 gives 0.
+template <int D>
+double parameterAtArcLength(const Bezier<D>& b, double length, double total, double tolerance);
+
 /// A curvature comb: teeth from base[i] to tip[i] (world units); tips are joined per segment in order;
 /// a tick at every joint (index into teeth of the first tooth of each segment after the first, plus the
 /// closing one).

@@ -302,5 +302,29 @@ TEST(Curvature, SamplesUniformInArcLength) {
   EXPECT_DOUBLE_EQ(uniform[7].t, 2.0);  // Segment 1, u = 0.5.
 }
 
+TEST(Curvature, ParameterAtArcLengthInvertsKnownLengths) {
+  // A straight cubic on the x axis with control points 0, 0.1, 0.2, 1: x(u) increases, so the arc length
+  // from u = 0 is x(u) itself (uneven speed: the linear guess length / total is far off).
+  const Bezier2 line{{{0, 0}, {0.1, 0}, {0.2, 0}, {1, 0}}};
+  const double tolerance = 1e-12;
+  for (double length : {0.01, 0.2, 0.5, 0.9, 0.999}) {
+    const double u = parameterAtArcLength(line, length, 1.0, tolerance);
+    EXPECT_NEAR(evaluate(line, u).x, length, 1e-11) << "length " << length << ", tolerance 1e-11";
+  }
+  // The parabola y = x^2 from x = -1 (x linear in u): the arc length in closed form.
+  auto primitive = [](double x) { return 0.5 * x * std::sqrt(1 + 4 * x * x) + 0.25 * std::asinh(2 * x); };
+  const auto b = parabola(-1.0, 2.0);
+  const double total = primitive(2.0) - primitive(-1.0);
+  for (double fraction : {0.1, 0.37, 0.5, 0.8}) {
+    const double u = parameterAtArcLength(b, fraction * total, total, tolerance);
+    EXPECT_NEAR(primitive(-1.0 + 3.0 * u) - primitive(-1.0), fraction * total, 1e-11) << "fraction " << fraction;
+  }
+  // Outside [0, total], and a curve of length 0.
+  EXPECT_EQ(parameterAtArcLength(b, -1.0, total, tolerance), 0.0);
+  EXPECT_EQ(parameterAtArcLength(b, 2.0 * total, total, tolerance), 1.0);
+  const Bezier2 point{{{1, 1}, {1, 1}, {1, 1}, {1, 1}}};
+  EXPECT_EQ(parameterAtArcLength(point, 0.5, 0.0, tolerance), 0.0);
+}
+
 }  // namespace
 }  // namespace continuum::core
