@@ -25,6 +25,7 @@ add_library(continuum_editor STATIC
   cli/render.cpp
   cli/replay.cpp
   controller.cpp
+  curvature_plot.cpp
   editor.cpp
   editor_frame.cpp
   imgui_session.cpp

@@ -11,10 +11,17 @@ set(CONTINUUM_APP_TEST_DEFINITIONS
     CONTINUUM_APP_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data/app"
     CONTINUUM_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/assets/examples")
 
-add_executable(app_unit_tests editor_unit_tests.cpp controller_tests.cpp scene_builder_tests.cpp scene_cache_tests.cpp)
+add_executable(app_unit_tests editor_unit_tests.cpp controller_tests.cpp curvature_plot_tests.cpp scene_builder_tests.cpp
+                              scene_cache_tests.cpp)
 target_link_libraries(app_unit_tests PRIVATE continuum_editor GTest::gtest_main continuum_warnings)
 target_compile_definitions(app_unit_tests PRIVATE CONTINUUM_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/assets/examples")
 continuum_gtest(app_unit_tests LABELS app)
+
+# plot_bench (not a test): what the curvature plot costs per frame on a 10^4-knot curve (docs/performance.md).
+if(CONTINUUM_BUILD_BENCHMARKS)
+  add_executable(plot_bench plot_bench.cpp)
+  target_link_libraries(plot_bench PRIVATE continuum_editor continuum_core continuum_warnings)
+endif()
 
 # One ctest entry: its main() probes for an offscreen context and exits 77 (skipped) without one.
 add_executable(app_offscreen_tests offscreen_tests.cpp)

@@ -1,0 +1,318 @@
+// The editor's curvature plot (MATH.md §7, issue 12): the signed curvature κ of one curve against its global
+// parameter t or against its arc length s, its joints marked, a curvature jump drawn as a vertical step at
+// its joint, and a cursor linked both ways to a marker on the canvas. Three parts, each usable alone:
+//  - PlotSeries: κ sampled along the curve, its joints with their one-sided curvatures κ⁻ and κ⁺, and the
+//    maps between an abscissa of the plot and a place on the curve (segment and u, the point). update()
+//    follows the document's curve and resamples only the segments that changed, so that it can run every
+//    frame, a drag included;
+//  - layoutPlot: what is drawn, in screen pixels, for one frame rectangle: the κ polyline reduced to at most
+//    four vertices per pixel column (so that drawing costs the plot's width, not the curve's length), the
+//    joint marks, the ticks;
+//  - drawCurvaturePlot: the ImGui widget, which draws a PlotPicture and reports what the pointer did.
+//
+// Units and spaces: t is the knots' own parameter (core::Knot::t, then Curve::tClose); s is arc length from
+// the curve's first knot in world units; κ is in 1 / world units, positive where the curve turns left. Screen
+// pixels are ImGui's (y down). A place on the curve is a core::SplineParam of core::toSpline's segments:
+// segment j runs from knot j to knot j + 1 (a closed curve's last one back to knot 0).
+//
+// Each frame the plot is shown, the editor
+//   series.update(curve, state.widthPx);  // compares the knots (O(n)), resamples what changed
+//   input.marker = <the canvas's hit on this curve: segment and u>;  input.holdRange = <a drag is on>;
+//   const PlotResult r = drawCurvaturePlot("curvature plot", series, state, input, width, height);
+//   if (r.hovered) <mark series.point(*r.hovered) on the canvas>;
+// (docs/performance.md, "Curvature plot", has what each step costs on a 10⁴-knot curve.)
+//
+// Includes no GL, GLFW or ImGui header (only curvature_plot.cpp includes ImGui).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "app/ui_style.hpp"
+#include "core/bezier.hpp"
+#include "core/document.hpp"
+#include "core/spline.hpp"
+#include "render/image.hpp"
+
+namespace continuum::app {
+
+enum class PlotAxis { T, ArcLength };
+
+/// A joint's κ⁻ and κ⁺ count as different (a jump, drawn in the jump colour) when they differ by more than
+/// this times max(|κ⁻|, |κ⁺|, 1 / e), e the larger extent of the two segments' control points (the floor keeps
+/// a rounding difference of two values near zero from counting). A correct C² fit's relative curvature residuals
+/// are a few 1e-8 (core/tolerances.hpp), far below it; a step of 1e-4 of the larger |κ| is less than a pixel
+/// on any plot whose range holds that κ, so every jump that can be seen is marked, and some that cannot.
+inline constexpr double kPlotJumpRelative = 1e-4;
+
+/// A κ range narrower than this over the curve's extent is rounding (κ of a straight curve comes out as
+/// about 1e-16 / extent): the plot shows it flat at 0 rather than magnify the noise to its full height.
+inline constexpr double kPlotFlatRelative = 1e-9;
+
+/// Samples are spaced about this many pixels apart where a segment is wide enough: κ of a cubic is smooth
+/// within a segment, and straight pieces this short follow it within a pixel.
+inline constexpr double kPlotPixelsPerInterval = 2.0;
+/// At most this many sample intervals in one segment (a curve of one segment on a very wide plot).
+inline constexpr int kPlotMaxIntervals = 256;
+
+/// κ at one place on the curve.
+struct PlotSample {
+  int segment = 0;
+  double u = 0.0;  ///< Local parameter in the segment.
+  double t = 0.0;  ///< Global parameter (exactly the knot's t at u = 0 and u = 1).
+  double s = 0.0;  ///< Arc length from the curve's start, world units.
+  /// None where κ is undefined even after moving inside: a segment whose control points all coincide.
+  std::optional<double> kappa;
+  /// Moved core::kRetractedEndInset inside from an end where a retracted handle leaves κ undefined (MATH.md
+  /// §2: plots stop just inside the segment there). Its κ is large (κ grows like 1/u towards such an end); the
+  /// κ range leaves it out, so that it is drawn running off the plot.
+  bool inset = false;
+
+  double abscissa(PlotAxis axis) const { return axis == PlotAxis::T ? t : s; }
+};
+
+/// A joint: where two segments meet at a knot.
+struct PlotJoint {
+  int knot = 0;          ///< The knot (index in Curve::knots); 0 for the closing joint.
+  bool closing = false;  ///< The closing joint of a closed curve: at the end of the plot (t = tClose, s = the
+                         ///< curve's length) and, the curve being periodic, at its start too.
+  double t = 0.0;
+  double s = 0.0;
+  std::optional<double> before;  ///< κ⁻, at the end of the segment ending here; none at a retracted handle.
+  std::optional<double> after;   ///< κ⁺, at the start of the segment starting here; none at a retracted handle.
+  bool jump = false;             ///< κ⁻ and κ⁺ differ (kPlotJumpRelative), or one of them is undefined.
+
+  double abscissa(PlotAxis axis) const { return axis == PlotAxis::T ? t : s; }
+};
+
+/// A range of κ (1 / world units), lo < hi.
+struct KappaRange {
+  double lo = -1.0;
+  double hi = 1.0;
+  bool operator==(const KappaRange&) const = default;
+};
+
+/// κ sampled along one curve of a document, kept up to date by update().
+class PlotSeries {
+ public:
+  /// What an update did.
+  struct Update {
+    bool rebuilt = false;       ///< Everything was sampled again.
+    int segmentsResampled = 0;  ///< Segments sampled again (all of them when rebuilt).
+  };
+
+  /// Follows `curve`. `widthPx` (>= 1) is the width of the plot in pixels; the sample density follows it,
+  /// rounded up to a power of two so that a plot resized by a few pixels keeps its samples. Samples everything
+  /// again on the first call, for another curve (by id), another segment count, a change of `closed` or of
+  /// the rounded width; otherwise only the segments whose Bezier points or knot parameters changed (compared
+  /// bit for bit with the knots, without building the spline), each with as many samples as its share of
+  /// the plot wants. A segment gets ceil(share * rounded width / kPlotPixelsPerInterval) intervals, 1 ...
+  /// kPlotMaxIntervals, where share is the larger of its shares of t and of the arc length; so a curve of n
+  /// segments has at most 2n + (rounded width) samples.
+  Update update(const core::Curve& curve, int widthPx);
+
+  /// No segments (no curve yet, or fewer knots than a segment needs).
+  bool empty() const { return segments_.empty(); }
+  std::int64_t curveId() const { return curveId_; }
+  bool closed() const { return closed_; }
+  int segmentCount() const { return static_cast<int>(segments_.size()); }
+  /// In order along the curve; segment i's are samples()[firstSample(i) ... firstSample(i + 1)), the first at
+  /// u = 0 and the last at u = 1 (or moved inside, PlotSample::inset). Where two segments meet, both have a
+  /// sample at the joint's abscissa: a jump is a vertical step.
+  const std::vector<PlotSample>& samples() const { return samples_; }
+  int firstSample(int segment) const { return first_[segment]; }
+  /// Interior joints in order (knots 1 ... n - 1), then the closing joint of a closed curve.
+  const std::vector<PlotJoint>& joints() const { return joints_; }
+  /// The abscissae the plot spans: [t_0, t_n] (t_n = tClose when closed) or [0, length]. [0, 0] when empty.
+  std::pair<double, double> domain(PlotAxis axis) const;
+  double length() const { return empty() ? 0.0 : s0_.back(); }
+  /// The κ range of the plot: from the least to the greatest κ of the samples that are neither undefined nor
+  /// inset, always including 0, widened by 5 % of its span on each side. When that span is at most
+  /// kPlotFlatRelative / e, e the extent of the curve's control points (a straight curve, whose κ is rounding),
+  /// [-1 / e, 1 / e] instead (the κ of a circle as large as the curve); [-1, 1] without samples or extent.
+  KappaRange kappaRange() const { return range_; }
+
+  // ---- Between the plot and the canvas. A SplineParam is clamped to the curve (segment to 0 ... n - 1, u to
+  // [0, 1]); an abscissa to the domain. ----
+
+  /// The abscissa of a place on the curve (arc length: to core::arcLength's tolerance, 1e-12 of the segment's
+  /// extent).
+  double abscissa(PlotAxis axis, core::SplineParam p) const;
+  /// The place on the curve at an abscissa: the segment whose interval holds it ([t_i, t_{i+1}), the last one
+  /// closed; segments of length 0 are never chosen along the arc length) and its u (along the arc length by
+  /// core::parameterAtArcLength). abscissa(axis, locate(axis, x)) = x to within that tolerance.
+  core::SplineParam locate(PlotAxis axis, double x) const;
+  /// The point of the curve at p (world units).
+  core::Vec2 point(core::SplineParam p) const;
+  /// κ at p; none where undefined (core::curvature).
+  std::optional<double> kappa(core::SplineParam p) const;
+
+ private:
+  struct Segment {
+    core::CubicBezier2 bezier;
+    double t0 = 0.0, t1 = 0.0;
+    core::Vec2 lo{0.0}, hi{0.0};  ///< Bounds of the control points.
+    double extent = 0.0;          ///< |hi - lo|.
+    double tolerance = 0.0;       ///< core::arcLength's: kArcLengthRelative (1e-12) of the extent.
+    double length = 0.0;          ///< Arc length, the sum of its sample intervals' lengths.
+    int intervals = 1;
+    std::optional<double> kappaStart, kappaEnd;  ///< Exact one-sided κ at u = 0 and 1.
+    double kappaLo = 0.0, kappaHi = 0.0;         ///< Of its samples that are neither undefined nor inset, and 0.
+  };
+
+  void rebuild(const core::Curve& curve, int density);
+  /// Sets segment i's bounds and arc-length tolerance (its bezier set, b the same points) and returns its
+  /// length.
+  double measure(int i, const core::Bezier2& b);
+  /// Appends the samples of segment i (measured; b its points, `whole` its length) to `out`, each with its arc
+  /// length from the segment's start as s; sets its intervals (its share of the totals of t and arc length),
+  /// its length (the sum of its intervals'), its end curvatures and its κ bounds.
+  void sampleSegment(int i, const core::Bezier2& b, double whole, double totalT, double totalS,
+                     std::vector<PlotSample>& out);
+  /// After segments from `from` on changed: the prefix arc lengths, the samples' and joints' s, the κ range
+  /// (O(segments + samples after `from`), no curve evaluated).
+  void finish(int from);
+  /// Joint `index` from its two segments (index j - 1 is the joint at knot j, n - 1 the closing joint).
+  void setJoint(int index);
+
+  std::int64_t curveId_ = 0;
+  bool closed_ = false;
+  int density_ = 0;  ///< The rounded width the samples were chosen for; 0 before the first update.
+  std::vector<Segment> segments_;
+  std::vector<double> s0_;  ///< s0_[i] = arc length up to segment i; segmentCount() + 1 entries.
+  std::vector<PlotSample> samples_;
+  std::vector<double> localS_;  ///< Per sample: its arc length from its segment's start.
+  std::vector<int> first_;      ///< segmentCount() + 1 entries.
+  std::vector<PlotJoint> joints_;
+  KappaRange range_;
+};
+
+// ---- What is drawn ----
+
+/// A rectangle in screen pixels (y down), x0 < x1 and y0 < y1.
+struct PlotFrame {
+  float x0 = 0.0f, y0 = 0.0f, x1 = 1.0f, y1 = 1.0f;
+  float width() const { return x1 - x0; }
+  float height() const { return y1 - y0; }
+};
+
+/// Plot values to the frame's pixels and back: abscissa a0 at the left edge and a1 at the right, κ range lo
+/// at the bottom and hi at the top.
+struct PlotMapping {
+  PlotAxis axis = PlotAxis::T;
+  double a0 = 0.0, a1 = 1.0;
+  KappaRange kappa;
+  PlotFrame frame;
+
+  double x(double abscissa) const;
+  /// Not clamped: a κ beyond the range lies outside the frame.
+  double y(double kappa) const;
+  double abscissaAt(double x) const;
+};
+
+/// The mapping of `series` along `axis` onto `frame` with κ range `range` (a domain of width 0 is widened to
+/// [a0, a0 + 1]).
+PlotMapping plotMapping(const PlotSeries& series, PlotAxis axis, KappaRange range, PlotFrame frame);
+
+struct PlotPoint {
+  float x = 0.0f;
+  float y = 0.0f;
+};
+
+struct PlotTick {
+  double value = 0.0;
+  float at = 0.0f;  ///< x (abscissa ticks) or y (κ ticks), pixels.
+};
+
+/// A joint as drawn: at x, κ⁻ at yBefore and κ⁺ at yAfter (the samples on either side, as the polyline
+/// draws them, clamped like it).
+struct PlotJointMark {
+  int joint = 0;  ///< Index in PlotSeries::joints().
+  float x = 0.0f;
+  float yBefore = 0.0f;
+  float yAfter = 0.0f;
+  bool jump = false;
+  bool undefined = false;  ///< κ⁻ or κ⁺ undefined (a retracted handle).
+};
+
+struct PlotLayoutOptions {
+  float jointSpacingPx = 4.0f;   ///< Joints closer than this to the last one drawn are left out, but jumps.
+  float xTickSpacingPx = 90.0f;  ///< About this far apart, on 1-2-5 steps.
+  float yTickSpacingPx = 36.0f;
+};
+
+/// What the plot draws, in pixels. Every coordinate is finite; ys are clamped to the frame widened by its
+/// height above and below (the drawing clips to the frame).
+struct PlotPicture {
+  /// The κ polyline, in runs (a run breaks only where κ is undefined): run r is points[runs[r] ...
+  /// runs[r + 1]). Within a pixel column a run keeps its first, least, greatest and last points, so it has
+  /// at most 4 points per column; a point equal to the one before it is left out.
+  std::vector<PlotPoint> points;
+  std::vector<int> runs;
+  /// The joints drawn, in order; the closing joint twice, at the right edge and then at the left.
+  std::vector<PlotJointMark> joints;
+  std::vector<PlotTick> xTicks, yTicks;
+  std::optional<float> zeroY;  ///< The line κ = 0, when it lies in the frame.
+};
+
+PlotPicture layoutPlot(const PlotSeries& series, const PlotMapping& mapping, const PlotLayoutOptions& options = {});
+
+/// Values lo <= v <= hi on a step of 1, 2 or 5 times a power of ten, at most about `count` of them (count >= 1);
+/// none when hi <= lo.
+std::vector<double> niceTicks(double lo, double hi, int count);
+
+// ---- The widget ----
+
+/// Colours on the light panel (app/ui_style.hpp's high-contrast theme).
+struct PlotColours {
+  render::Rgb background = colours::kCanvas;
+  render::Rgb frame = colours::kPanelBorder;
+  render::Rgb zero = colours::kPanelBorder;
+  render::Rgb grid{228, 232, 238};   ///< Tick lines: faint, under everything.
+  render::Rgb joint{150, 157, 168};  ///< Joint lines and markers: between the grid and the frame.
+  render::Rgb curve = colours::kText;
+  render::Rgb jump = colours::kError;
+  render::Rgb cursor{31, 58, 147};  ///< The document's default curve blue (core::CurveStyle).
+  render::Rgb text = colours::kText;
+};
+
+/// What the plot keeps from frame to frame (the editor owns it).
+struct PlotState {
+  PlotAxis axis = PlotAxis::T;
+  int widthPx = 400;                    ///< The frame's width at the last draw: pass it to PlotSeries::update.
+  std::optional<KappaRange> lastRange;  ///< The κ range of the last draw.
+};
+
+struct PlotInput {
+  /// Where the canvas points on this curve (the editor's hit test: segment and u), drawn as the cursor when the
+  /// pointer is not over the plot.
+  std::optional<core::SplineParam> marker;
+  /// Keep the last draw's κ range (while a knot is dragged, so that the plot shows κ change instead of
+  /// rescaling under the pointer); what leaves it runs off the plot.
+  bool holdRange = false;
+  float uiScale = 1.0f;
+  PlotColours colours;
+};
+
+struct PlotResult {
+  /// Where the pointer over the plot (or dragging on it after a press there) points on the curve, snapped to a
+  /// joint within a few pixels: the canvas shows its marker there (PlotSeries::point).
+  std::optional<core::SplineParam> hovered;
+  bool clicked = false;  ///< The left button went down on the plot this frame (at `hovered`).
+  bool axisChanged = false;
+};
+
+/// The text under the plot for a cursor at p: "t = …   s = …   κ = …"; with a joint (p at it) its "κ⁻ = …
+/// κ⁺ = …" instead of κ. "undefined" where κ is.
+std::string plotReadout(const PlotSeries& series, core::SplineParam p, const PlotJoint* joint);
+
+/// Draws the plot into the current ImGui window at the cursor, `width` x `height` screen pixels in all: a
+/// line with the axis toggle (t / arc length), the plot, a line with the cursor's readout. Any size works (a
+/// plot too small for its labels leaves them out). `id` must be unique in the window.
+PlotResult drawCurvaturePlot(const char* id, const PlotSeries& series, PlotState& state, const PlotInput& input,
+                             float width, float height);
+
+}  // namespace continuum::app

@@ -1,0 +1,440 @@
+// The curvature plot (app/curvature_plot.hpp) against values known without it: a circle's cubic arcs
+// (κ ≈ 1/r, length ≈ 2πr), a parabola's closed forms (κ and arc length), a straight segment's length, the
+// end-curvature formula of MATH.md §2 at a joint with a jump, the knots' own t; then the incremental update
+// against a fresh build, the picture's bounds, and the widget drawn in a headless ImGui context.
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <imgui.h>
+
+#include "app/curvature_plot.hpp"
+#include "core/curvature.hpp"
+#include "plot_curves.hpp"
+
+namespace continuum::app {
+namespace {
+
+using core::SplineParam;
+using core::Vec2;
+
+core::Knot knot(Vec2 in, Vec2 p, Vec2 out, double t) {
+  core::Knot k;
+  k.p = p;
+  k.in = in;
+  k.out = out;
+  k.t = t;
+  return k;
+}
+
+/// The curve whose segments are the given cubics (each starting where the last ended), knots at `t`.
+core::Curve curveOf(const std::vector<core::CubicBezier2>& segments, const std::vector<double>& t,
+                    bool closed = false) {
+  core::Curve c;
+  c.id = 7;
+  c.closed = closed;
+  const std::size_t n = segments.size(), knots = closed ? n : n + 1;
+  for (std::size_t j = 0; j < knots; ++j) {
+    const Vec2 p = j < n ? segments[j].p[0] : segments[n - 1].p[3];
+    const Vec2 out = j < n ? segments[j].p[1] : p;
+    const Vec2 in = j > 0 ? segments[j - 1].p[2] : closed ? segments[n - 1].p[2] : p;
+    c.knots.push_back(knot(in, p, out, t[j]));
+  }
+  if (closed) c.tClose = t[n];
+  return c;
+}
+
+core::CubicBezier2 cubic(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
+  return core::CubicBezier2{{a, b, c, d}};
+}
+
+/// y = a x^2 on [x0, x1] as a quadratic (x linear in u) raised to a cubic.
+core::CubicBezier2 parabola(double a, double x0, double x1) {
+  const Vec2 q0{x0, a * x0 * x0}, q1{0.5 * (x0 + x1), a * x0 * x1}, q2{x1, a * x1 * x1};
+  return {{q0, q0 / 3.0 + 2.0 * q1 / 3.0, 2.0 * q1 / 3.0 + q2 / 3.0, q2}};
+}
+
+void expectFinite(const PlotPicture& p, const PlotFrame& f) {
+  for (const PlotPoint& q : p.points) {
+    ASSERT_TRUE(std::isfinite(q.x) && std::isfinite(q.y));
+    EXPECT_GE(q.x, f.x0);
+    EXPECT_LE(q.x, f.x1);
+    EXPECT_GE(q.y, f.y0 - f.height());
+    EXPECT_LE(q.y, f.y1 + f.height());
+  }
+  for (const PlotJointMark& m : p.joints)
+    ASSERT_TRUE(std::isfinite(m.x) && std::isfinite(m.yBefore) && std::isfinite(m.yAfter));
+}
+
+TEST(CurvaturePlot, CircleArcsHaveCurvatureOneOverR) {
+  // Eight 45° arcs of radius r, each the standard cubic: handles 4/3 tan(θ/4) r along the end tangents.
+  // Computed independently (numpy, 2000 points an arc), such a cubic's curvature stays within 1.45e-3 / r
+  // of 1/r and its length within 2.2e-6 of rθ; the tolerances are 2e-3 / r and 3e-6 relative.
+  const double r = 2.5, theta = std::numbers::pi / 4, h = 4.0 / 3.0 * std::tan(theta / 4) * r;
+  std::vector<core::CubicBezier2> arcs;
+  std::vector<double> t;
+  for (int i = 0; i < 8; ++i) {
+    const double a0 = i * theta, a1 = a0 + theta;
+    const Vec2 p0{r * std::cos(a0), r * std::sin(a0)}, p3{r * std::cos(a1), r * std::sin(a1)};
+    arcs.push_back({{p0, p0 + h * Vec2{-std::sin(a0), std::cos(a0)}, p3 - h * Vec2{-std::sin(a1), std::cos(a1)}, p3}});
+    t.push_back(i);
+  }
+  t.push_back(8);
+  const core::Curve c = curveOf(arcs, t, true);
+  PlotSeries series;
+  const auto update = series.update(c, 500);
+  EXPECT_TRUE(update.rebuilt);
+  ASSERT_EQ(series.segmentCount(), 8);
+  for (const PlotSample& s : series.samples()) {
+    ASSERT_TRUE(s.kappa);
+    EXPECT_NEAR(*s.kappa, 1.0 / r, 2e-3 / r) << "segment " << s.segment << " u " << s.u;
+  }
+  EXPECT_NEAR(series.length(), 2 * std::numbers::pi * r, 3e-6 * 2 * std::numbers::pi * r);
+  ASSERT_EQ(series.joints().size(), 8u);  // 7 interior joints and the closing one, last.
+  EXPECT_TRUE(series.joints().back().closing);
+  EXPECT_EQ(series.joints().back().t, 8.0);
+  for (const PlotJoint& j : series.joints()) {
+    EXPECT_FALSE(j.jump) << "knot " << j.knot;
+    EXPECT_NEAR(*j.before, 1.0 / r, 2e-3 / r);
+  }
+  const KappaRange range = series.kappaRange();
+  EXPECT_LT(range.lo, 0.0);  // The range includes 0.
+  EXPECT_GT(range.hi, 1.0 / r);
+  std::printf("circle: %zu samples on 500 px, kappa range [%g, %g]\n", series.samples().size(), range.lo, range.hi);
+}
+
+TEST(CurvaturePlot, ParabolaMatchesItsClosedForms) {
+  // y = a x^2, x from -1 to 2, split at the vertex x = 0: there κ = 2a on both sides; elsewhere
+  // κ(x) = 2a / (1 + 4a²x²)^(3/2) and the arc length from -1 is F(x) - F(-1), F(x) = x/2 sqrt(1 + 4a²x²) +
+  // asinh(2ax) / (4a).
+  const double a = 0.75;
+  const core::Curve c = curveOf({parabola(a, -1.0, 0.0), parabola(a, 0.0, 2.0)}, {0.0, 1.0, 3.0});
+  PlotSeries series;
+  series.update(c, 300);
+  auto F = [a](double x) { return 0.5 * x * std::sqrt(1 + 4 * a * a * x * x) + std::asinh(2 * a * x) / (4 * a); };
+  auto kappaAt = [a](double x) { return 2 * a / std::pow(1 + 4 * a * a * x * x, 1.5); };
+  ASSERT_EQ(series.joints().size(), 1u);
+  const PlotJoint& vertex = series.joints()[0];
+  EXPECT_NEAR(*vertex.before, 2 * a, 1e-13);
+  EXPECT_NEAR(*vertex.after, 2 * a, 1e-13);
+  EXPECT_FALSE(vertex.jump);
+  EXPECT_EQ(vertex.t, 1.0);
+  EXPECT_NEAR(vertex.s, F(0.0) - F(-1.0), 1e-12);
+  EXPECT_NEAR(series.length(), F(2.0) - F(-1.0), 1e-12);
+  std::size_t checked = 0;
+  for (const PlotSample& s : series.samples()) {
+    const double x = series.point({s.segment, s.u}).x;
+    ASSERT_TRUE(s.kappa);
+    EXPECT_NEAR(*s.kappa, kappaAt(x), 1e-12) << "x " << x;
+    EXPECT_NEAR(s.s, F(x) - F(-1.0), 1e-12) << "x " << x;
+    ++checked;
+  }
+  EXPECT_GT(checked, 50u);  // 300 px wide: a sample every 2 px or so.
+  std::printf("parabola: %zu samples checked to 1e-12\n", checked);
+}
+
+TEST(CurvaturePlot, StraightSegmentLengthIsItsChord) {
+  // Collinear control points with uneven spacing (the speed varies); κ = 0 everywhere.
+  const core::Curve c = curveOf({cubic({0, 0}, {0.3, 0.4}, {2.1, 2.8}, {3, 4})}, {0.0, 2.0});
+  PlotSeries series;
+  series.update(c, 200);
+  EXPECT_NEAR(series.length(), 5.0, 1e-12);
+  for (const PlotSample& s : series.samples()) EXPECT_NEAR(*s.kappa, 0.0, 1e-12);
+  // Nothing but rounding: the range is that of a circle as large as the curve (extent 5).
+  EXPECT_EQ(series.kappaRange(), (KappaRange{-0.2, 0.2}));
+  EXPECT_EQ(series.domain(PlotAxis::T), std::make_pair(0.0, 2.0));
+}
+
+TEST(CurvaturePlot, JointWithACurvatureJumpHasTheHandValues) {
+  // A straight segment, then one leaving along +x with handle length h = 1 and b2 at distance e = 1 above
+  // the tangent: κ⁻ = 0, κ⁺ = (2/3) e / h² = 2/3 (MATH.md §2), turning left (positive).
+  const core::Curve c =
+      curveOf({cubic({0, 0}, {1, 0}, {2, 0}, {3, 0}), cubic({3, 0}, {4, 0}, {5, 1}, {6, 1})}, {0, 1, 2});
+  PlotSeries series;
+  series.update(c, 400);
+  ASSERT_EQ(series.joints().size(), 1u);
+  const PlotJoint& j = series.joints()[0];
+  EXPECT_EQ(j.knot, 1);
+  EXPECT_NEAR(*j.before, 0.0, 1e-15);
+  EXPECT_NEAR(*j.after, 2.0 / 3.0, 1e-14);
+  EXPECT_TRUE(j.jump);
+  // Drawn as a vertical step: both sides at the joint's x, at the ys of κ⁻ and κ⁺.
+  const PlotFrame frame{10, 20, 410, 220};
+  for (PlotAxis axis : {PlotAxis::T, PlotAxis::ArcLength}) {
+    const PlotMapping m = plotMapping(series, axis, series.kappaRange(), frame);
+    const PlotPicture picture = layoutPlot(series, m);
+    expectFinite(picture, frame);
+    ASSERT_EQ(picture.joints.size(), 1u);
+    const PlotJointMark& mark = picture.joints[0];
+    EXPECT_TRUE(mark.jump);
+    const double x = axis == PlotAxis::T ? 10 + 400 * 0.5 : 10 + 400 * 3.0 / series.length();
+    EXPECT_NEAR(mark.x, x, 1e-3);
+    EXPECT_NEAR(mark.yBefore, m.y(0.0), 1e-3);
+    EXPECT_NEAR(mark.yAfter, m.y(2.0 / 3.0), 1e-3);
+    int atJoint = 0;  // Polyline points on the joint's column at either value.
+    for (const PlotPoint& p : picture.points)
+      if (std::abs(p.x - mark.x) < 1e-3 && (std::abs(p.y - mark.yBefore) < 1e-3 || std::abs(p.y - mark.yAfter) < 1e-3))
+        ++atJoint;
+    EXPECT_GE(atJoint, 2) << "axis " << static_cast<int>(axis);
+  }
+}
+
+TEST(CurvaturePlot, GlobalTUsesTheKnotsT) {
+  // Knots at t = 0, 1, 3: t = 2 is the middle of segment 1.
+  const core::Curve c = curveOf({parabola(1.0, -1.0, 0.0), parabola(1.0, 0.0, 2.0)}, {0.0, 1.0, 3.0});
+  PlotSeries series;
+  series.update(c, 300);
+  const SplineParam p = series.locate(PlotAxis::T, 2.0);
+  EXPECT_EQ(p.segment, 1);
+  EXPECT_EQ(p.u, 0.5);
+  EXPECT_EQ(series.abscissa(PlotAxis::T, {1, 0.5}), 2.0);
+  EXPECT_EQ(series.locate(PlotAxis::T, 1.0).segment, 1);  // A joint belongs to the segment starting there.
+  EXPECT_EQ(series.locate(PlotAxis::T, 3.0).segment, 1);  // The last segment is closed at t_n.
+  EXPECT_EQ(series.locate(PlotAxis::T, 3.0).u, 1.0);
+  EXPECT_EQ(series.locate(PlotAxis::T, -5.0).u, 0.0);  // Clamped to the domain.
+  // Samples carry the knots' t exactly at the segment ends.
+  EXPECT_EQ(series.samples()[series.firstSample(1)].t, 1.0);
+  EXPECT_EQ(series.samples().back().t, 3.0);
+}
+
+TEST(CurvaturePlot, AbscissaAndPlaceRoundTrip) {
+  const double a = 0.75;
+  const core::Curve c = curveOf(
+      {parabola(a, -1.0, 0.0), parabola(a, 0.0, 2.0), cubic({2, 3}, {2.5, 4}, {3, 2}, {4, 2.5})}, {0.0, 0.5, 2.0, 2.2});
+  PlotSeries series;
+  series.update(c, 300);
+  const double tolerance = 1e-9;
+  for (PlotAxis axis : {PlotAxis::T, PlotAxis::ArcLength}) {
+    for (int segment = 0; segment < 3; ++segment) {
+      for (double u : {0.01, 0.25, 0.5, 0.9, 0.999}) {
+        const SplineParam back = series.locate(axis, series.abscissa(axis, {segment, u}));
+        EXPECT_EQ(back.segment, segment);
+        EXPECT_NEAR(back.u, u, tolerance) << "axis " << static_cast<int>(axis) << " segment " << segment;
+      }
+    }
+    const auto [a0, a1] = series.domain(axis);
+    for (int k = 0; k <= 20; ++k) {
+      const double x = a0 + (a1 - a0) * k / 20.0;
+      EXPECT_NEAR(series.abscissa(axis, series.locate(axis, x)), x, tolerance * (a1 - a0));
+    }
+  }
+  // Along the arc length, against the closed form: s = F(0) - F(-1) + (F(x) - F(0)) at x in segment 1.
+  auto F = [a](double x) { return 0.5 * x * std::sqrt(1 + 4 * a * a * x * x) + std::asinh(2 * a * x) / (4 * a); };
+  const SplineParam p = series.locate(PlotAxis::ArcLength, F(1.0) - F(-1.0));
+  EXPECT_EQ(p.segment, 1);
+  EXPECT_NEAR(series.point(p).x, 1.0, 1e-10);
+  std::printf("round trips to %g\n", tolerance);
+}
+
+TEST(CurvaturePlot, RetractedHandleDrawsNoNaN) {
+  // Knot 1's out handle sits on the knot: κ⁺ is undefined there; the plot stops kRetractedEndInset inside
+  // segment 1, whose κ there is large and left out of the range.
+  const core::Curve c =
+      curveOf({cubic({0, 0}, {1, 1}, {2, 1}, {3, 0}), cubic({3, 0}, {3, 0}, {4, 2}, {5, 0})}, {0, 1, 2});
+  PlotSeries series;
+  series.update(c, 300);
+  ASSERT_EQ(series.joints().size(), 1u);
+  EXPECT_TRUE(series.joints()[0].before);
+  EXPECT_FALSE(series.joints()[0].after);
+  EXPECT_TRUE(series.joints()[0].jump);
+  const PlotSample& inset = series.samples()[series.firstSample(1)];
+  EXPECT_TRUE(inset.inset);
+  EXPECT_EQ(inset.u, core::kRetractedEndInset);
+  ASSERT_TRUE(inset.kappa);
+  EXPECT_TRUE(std::isfinite(*inset.kappa));
+  EXPECT_GT(std::abs(*inset.kappa), std::max(std::abs(series.kappaRange().lo), series.kappaRange().hi));
+  EXPECT_FALSE(series.kappa({1, 0.0}));
+  const PlotFrame frame{0, 0, 300, 100};
+  for (PlotAxis axis : {PlotAxis::T, PlotAxis::ArcLength}) {
+    const PlotPicture picture = layoutPlot(series, plotMapping(series, axis, series.kappaRange(), frame));
+    expectFinite(picture, frame);
+    ASSERT_EQ(picture.runs.size(), 2u);  // One run: κ is defined at every sample kept.
+    EXPECT_TRUE(picture.joints.at(0).undefined);
+  }
+  // A segment whose control points all coincide has no κ at all: the polyline breaks there.
+  const core::Curve d = curveOf({cubic({0, 0}, {1, 1}, {2, 1}, {3, 0}), cubic({3, 0}, {3, 0}, {3, 0}, {3, 0}),
+                                 cubic({3, 0}, {4, 1}, {5, 1}, {6, 0})},
+                                {0, 1, 2, 3});
+  series.update(d, 300);
+  const PlotPicture picture = layoutPlot(series, plotMapping(series, PlotAxis::T, series.kappaRange(), frame));
+  expectFinite(picture, frame);
+  EXPECT_EQ(picture.runs.size(), 3u);  // Two runs.
+  const PlotPicture alongS = layoutPlot(series, plotMapping(series, PlotAxis::ArcLength, series.kappaRange(), frame));
+  expectFinite(alongS, frame);
+}
+
+TEST(CurvaturePlot, IncrementalUpdateMatchesAFreshBuild) {
+  core::Curve c = plot_curves::interpolatedCurve(plot_curves::spiralPoints(400));
+  PlotSeries series;
+  series.update(c, 600);
+  EXPECT_EQ(series.update(c, 600).segmentsResampled, 0);  // Nothing changed.
+  EXPECT_FALSE(series.update(c, 520).rebuilt);            // The same power of two: the samples stay.
+  // Move knot 200 with its handles (what a drag of a C¹ knot does): its two segments are resampled.
+  const Vec2 move{0.01, -0.02};
+  for (Vec2* p : {&c.knots[200].p, &c.knots[200].in, &c.knots[200].out}) *p += move;
+  const PlotSeries::Update u = series.update(c, 600);
+  EXPECT_FALSE(u.rebuilt);
+  EXPECT_EQ(u.segmentsResampled, 2);
+  PlotSeries fresh;
+  fresh.update(c, 600);
+  EXPECT_NEAR(series.length(), fresh.length(), 1e-12 * fresh.length());
+  ASSERT_EQ(series.joints().size(), fresh.joints().size());
+  for (std::size_t i = 0; i < fresh.joints().size(); ++i) {
+    EXPECT_EQ(series.joints()[i].before, fresh.joints()[i].before);
+    EXPECT_EQ(series.joints()[i].after, fresh.joints()[i].after);
+    EXPECT_NEAR(series.joints()[i].s, fresh.joints()[i].s, 1e-12 * fresh.length());
+  }
+  ASSERT_EQ(series.samples().size(), fresh.samples().size());
+  for (std::size_t k = 0; k < fresh.samples().size(); ++k) {
+    EXPECT_EQ(series.samples()[k].u, fresh.samples()[k].u);
+    EXPECT_EQ(series.samples()[k].kappa, fresh.samples()[k].kappa);
+  }
+  EXPECT_EQ(series.kappaRange(), fresh.kappaRange());
+  // Stretch one segment a lot: it wants more samples, and the others move along.
+  c.knots[10].out += Vec2{3.0, 3.0};
+  const PlotSeries::Update stretched = series.update(c, 600);
+  EXPECT_EQ(stretched.segmentsResampled, 1);
+  fresh.update(c, 600);
+  EXPECT_GT(series.firstSample(11) - series.firstSample(10), 2);
+  EXPECT_NEAR(series.length(), fresh.length(), 1e-12 * fresh.length());
+  EXPECT_EQ(series.samples().back().kappa, fresh.samples().back().kappa);
+  // Another curve, or another width class: everything again.
+  EXPECT_TRUE(series.update(c, 1200).rebuilt);
+  c.id = 99;
+  EXPECT_TRUE(series.update(c, 1200).rebuilt);
+}
+
+TEST(CurvaturePlot, AHugeCurveDrawsWithinItsPixels) {
+  // 10^4 knots on 300 px: at most four polyline points per pixel column, and joints thinned to the spacing.
+  const core::Curve c = plot_curves::interpolatedCurve(plot_curves::spiralPoints(10000));
+  PlotSeries series;
+  series.update(c, 300);
+  EXPECT_EQ(series.segmentCount(), 9999);
+  EXPECT_LE(series.samples().size(), 2u * 9999u + 512u);  // 2n + the width rounded up to a power of 2.
+  const PlotFrame frame{0, 0, 300, 120};
+  for (PlotAxis axis : {PlotAxis::T, PlotAxis::ArcLength}) {
+    const PlotPicture picture = layoutPlot(series, plotMapping(series, axis, series.kappaRange(), frame));
+    expectFinite(picture, frame);
+    EXPECT_LE(picture.points.size(), 4u * 301u);
+    EXPECT_LE(picture.joints.size(), 300u / 4u + 1u);
+    std::printf("10^4 knots: %zu samples, %zu polyline points, %zu joints drawn\n", series.samples().size(),
+                picture.points.size(), picture.joints.size());
+  }
+}
+
+TEST(CurvaturePlot, NiceTicks) {
+  EXPECT_EQ(niceTicks(0.0, 10.0, 5), (std::vector<double>{0, 2, 4, 6, 8, 10}));
+  EXPECT_EQ(niceTicks(-0.13, 0.42, 3), (std::vector<double>{0, 0.2, 0.4}));
+  EXPECT_EQ(niceTicks(1.0, 1.0, 3), std::vector<double>{});
+  EXPECT_EQ(niceTicks(3.0, 7.0, 1), (std::vector<double>{5}));
+}
+
+// ---- The widget in a headless ImGui context: no GL, only the draw data. ----
+
+class HeadlessImGui {
+ public:
+  HeadlessImGui() {
+    context_ = ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    io.IniFilename = nullptr;
+    io.BackendFlags |= ImGuiBackendFlags_RendererHasVtxOffset;  // As the OpenGL 3 backend says.
+    unsigned char* pixels = nullptr;
+    int w = 0, h = 0;
+    io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);
+    io.DisplaySize = ImVec2(1200, 800);
+    io.DeltaTime = 1.0f / 60.0f;
+  }
+  ~HeadlessImGui() { ImGui::DestroyContext(context_); }
+  HeadlessImGui(const HeadlessImGui&) = delete;
+  HeadlessImGui& operator=(const HeadlessImGui&) = delete;
+
+  /// One frame with the widget at (10, 10) of a window, the pointer at `mouse`; returns what it reported and
+  /// sets `vertices` to the frame's vertex count.
+  PlotResult frame(const PlotSeries& series, PlotState& state, const PlotInput& input, float w, float h, ImVec2 mouse,
+                   bool down, int& vertices) {
+    ImGuiIO& io = ImGui::GetIO();
+    io.MousePos = mouse;
+    io.MouseDown[0] = down;
+    ImGui::NewFrame();
+    ImGui::SetNextWindowPos(ImVec2(0, 0));
+    ImGui::SetNextWindowSize(ImVec2(1200, 800));
+    ImGui::Begin("panel", nullptr, ImGuiWindowFlags_NoDecoration);
+    ImGui::SetCursorScreenPos(ImVec2(10, 10));
+    const PlotResult r = drawCurvaturePlot("plot", series, state, input, w, h);
+    ImGui::End();
+    ImGui::Render();
+    vertices = ImGui::GetDrawData()->TotalVtxCount;
+    return r;
+  }
+
+ private:
+  ImGuiContext* context_ = nullptr;
+};
+
+TEST(CurvaturePlotWidget, DrawsAtAnySizeAndReportsThePointer) {
+  const core::Curve c =
+      curveOf({cubic({0, 0}, {1, 0}, {2, 0}, {3, 0}), cubic({3, 0}, {3, 0}, {5, 1}, {6, 1})}, {0, 1, 2});
+  PlotSeries series;
+  series.update(c, 400);
+  HeadlessImGui imgui;
+  PlotState state;
+  PlotInput input;
+  input.marker = SplineParam{1, 0.5};
+  int vertices = 0;
+  const ImVec2 away(1100, 700);
+  for (const auto& [w, h] : {std::pair{60.0f, 40.0f}, std::pair{700.0f, 300.0f}, std::pair{1.0f, 1.0f}}) {
+    for (PlotAxis axis : {PlotAxis::T, PlotAxis::ArcLength}) {
+      state.axis = axis;
+      imgui.frame(series, state, input, w, h, away, false, vertices);
+      EXPECT_GT(vertices, 0) << w << "x" << h;
+    }
+  }
+  // Big: the frame's width is what the series should sample for next.
+  imgui.frame(series, state, input, 700, 300, away, false, vertices);
+  EXPECT_GT(state.widthPx, 500);
+  EXPECT_LT(state.widthPx, 700);
+  // The pointer over the middle of the plot, then a press there.
+  PlotResult r = imgui.frame(series, state, input, 700, 300, ImVec2(360, 160), false, vertices);
+  r = imgui.frame(series, state, input, 700, 300, ImVec2(360, 160), false, vertices);
+  ASSERT_TRUE(r.hovered);
+  EXPECT_FALSE(r.clicked);
+  const double x = series.abscissa(state.axis, *r.hovered);
+  const auto [a0, a1] = series.domain(state.axis);
+  EXPECT_GT(x, a0 + 0.2 * (a1 - a0));
+  EXPECT_LT(x, a0 + 0.8 * (a1 - a0));
+  r = imgui.frame(series, state, input, 700, 300, ImVec2(360, 160), true, vertices);
+  EXPECT_TRUE(r.clicked);
+  ASSERT_TRUE(r.hovered);
+  r = imgui.frame(series, state, input, 700, 300, ImVec2(360, 160), false, vertices);
+  EXPECT_FALSE(r.clicked);
+  // An empty series (no curve) draws its frame and a line of text.
+  PlotSeries none;
+  imgui.frame(none, state, input, 300, 200, ImVec2(100, 100), false, vertices);
+  EXPECT_GT(vertices, 0);
+  // A huge curve, drawn at the big size.
+  PlotSeries huge;
+  huge.update(plot_curves::interpolatedCurve(plot_curves::spiralPoints(10000)), state.widthPx);
+  imgui.frame(huge, state, input, 700, 300, ImVec2(360, 160), false, vertices);
+  EXPECT_GT(vertices, 0);
+  EXPECT_LT(vertices, 65536);
+  std::printf("10^4 knots drawn with %d vertices\n", vertices);
+}
+
+TEST(CurvaturePlotWidget, ReadoutNamesTheValues) {
+  const core::Curve c =
+      curveOf({cubic({0, 0}, {1, 0}, {2, 0}, {3, 0}), cubic({3, 0}, {4, 0}, {5, 1}, {6, 1})}, {0, 1, 2});
+  PlotSeries series;
+  series.update(c, 400);
+  EXPECT_EQ(plotReadout(series, {0, 0.5}, nullptr), "t = 0.5   s = 1.5   \u03ba = 0");
+  EXPECT_EQ(plotReadout(series, {1, 0.0}, &series.joints()[0]),
+            "t = 1   s = 3   \u03ba\u207b = 0   \u03ba\u207a = 0.66667");
+  const core::Curve r =
+      curveOf({cubic({0, 0}, {1, 1}, {2, 1}, {3, 0}), cubic({3, 0}, {3, 0}, {4, 2}, {5, 0})}, {0, 1, 2});
+  series.update(r, 400);
+  EXPECT_NE(plotReadout(series, {1, 0.0}, nullptr).find("\u03ba = undefined"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace continuum::app
