@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <bit>
-#include <cassert>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -199,7 +198,6 @@ void PlotSeries::sampleSegment(int i, const core::Bezier2& b, double whole, doub
   if (totalS > 0.0) share = std::max(share, whole / totalS);
   const double wanted = std::ceil(share * density_ / kPlotPixelsPerInterval);
   const int m = wanted >= kPlotMaxIntervals ? kPlotMaxIntervals : std::max(1, static_cast<int>(wanted));
-  g.intervals = m;
   g.kappaStart = kappaOf(b, 0.0);
   g.kappaEnd = kappaOf(b, 1.0);
   g.kappaLo = g.kappaHi = 0.0;

@@ -158,7 +158,6 @@ class PlotSeries {
     double extent = 0.0;          ///< |hi - lo|.
     double tolerance = 0.0;       ///< core::arcLength's: kArcLengthRelative (1e-12) of the extent.
     double length = 0.0;          ///< Arc length, the sum of its sample intervals' lengths.
-    int intervals = 1;
     std::optional<double> kappaStart, kappaEnd;  ///< Exact one-sided κ at u = 0 and 1.
     double kappaLo = 0.0, kappaHi = 0.0;         ///< Of its samples that are neither undefined nor inset, and 0.
   };
@@ -168,7 +167,7 @@ class PlotSeries {
   /// length.
   double measure(int i, const core::Bezier2& b);
   /// Appends the samples of segment i (measured; b its points, `whole` its length) to `out`, each with its arc
-  /// length from the segment's start as s; sets its intervals (its share of the totals of t and arc length),
+  /// length from the segment's start as s, as many as its share of the totals of t and arc length wants; sets
   /// its length (the sum of its intervals'), its end curvatures and its κ bounds.
   void sampleSegment(int i, const core::Bezier2& b, double whole, double totalT, double totalS,
                      std::vector<PlotSample>& out);
