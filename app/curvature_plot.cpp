@@ -492,6 +492,17 @@ PlotPicture layoutPlot(const PlotSeries& series, const PlotMapping& mapping, con
     }
   }
 
+  // A line across the plot for each joint with room about it; where joints crowd, their markers only.
+  for (std::size_t k = 0; k < picture.joints.size(); ++k) {
+    PlotJointMark& m = picture.joints[k];
+    const bool edge = joints[m.joint].closing;
+    const bool roomBefore = k == 0 || joints[picture.joints[k - 1].joint].closing ||
+                            m.x - picture.joints[k - 1].x >= options.jointLineSpacingPx;
+    const bool roomAfter = k + 1 == picture.joints.size() || joints[picture.joints[k + 1].joint].closing ||
+                           picture.joints[k + 1].x - m.x >= options.jointLineSpacingPx;
+    m.line = edge || (roomBefore && roomAfter);
+  }
+
   const int xCount = std::max(1, static_cast<int>(f.width() / std::max(options.xTickSpacingPx, 1.0f)));
   for (double v : niceTicks(mapping.a0, mapping.a1, xCount)) picture.xTicks.push_back({v, xOf(v)});
   const int yCount = std::max(1, static_cast<int>(f.height() / std::max(options.yTickSpacingPx, 1.0f)));
@@ -521,6 +532,23 @@ ImU32 colour(render::Rgb c, float alpha = 1.0f) {
 
 ImVec2 at(float x, float y) {
   return ImVec2(x, y);
+}
+
+/// "t = 1   s = 2   κ = 3" as "t=1 s=2 κ=3".
+std::string compactReadout(const std::string& text) {
+  std::string out;
+  for (std::size_t i = 0; i < text.size();) {
+    if (text.compare(i, 3, " = ") == 0) {
+      out += '=';
+      i += 3;
+    } else if (text.compare(i, 3, "   ") == 0) {
+      out += ' ';
+      i += 3;
+    } else {
+      out += text[i++];
+    }
+  }
+  return out;
 }
 
 }  // namespace
@@ -553,21 +581,24 @@ PlotResult drawCurvaturePlot(const char* id, const PlotSeries& series, PlotState
   ImGui::BeginChild("##curvature plot", ImVec2(width, height), false,
                     ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
 
-  // The axis toggle.
-  ImGui::TextUnformatted("\u03ba against");
-  ImGui::SameLine();
-  int axis = state.axis == PlotAxis::T ? 0 : 1;
-  bool toggled = ImGui::RadioButton("t", &axis, 0);
-  ImGui::SameLine();
-  toggled |= ImGui::RadioButton("arc length", &axis, 1);
-  const PlotAxis chosen = axis == 0 ? PlotAxis::T : PlotAxis::ArcLength;
-  result.axisChanged = toggled && chosen != state.axis;
-  state.axis = chosen;
+  // The axis toggle and the readout take a line each when they leave the plot a few lines of its own.
+  const float lineHeight = ImGui::GetTextLineHeightWithSpacing();
+  const bool rows = height >= ImGui::GetFrameHeightWithSpacing() + 4.0f * lineHeight;
+  if (rows) {
+    ImGui::TextUnformatted("\u03ba against");
+    ImGui::SameLine();
+    int axis = state.axis == PlotAxis::T ? 0 : 1;
+    bool toggled = ImGui::RadioButton("t", &axis, 0);
+    ImGui::SameLine();
+    toggled |= ImGui::RadioButton("arc length", &axis, 1);
+    const PlotAxis chosen = axis == 0 ? PlotAxis::T : PlotAxis::ArcLength;
+    result.axisChanged = toggled && chosen != state.axis;
+    state.axis = chosen;
+  }
 
   // The plot: an invisible button takes the pointer.
-  const float lineHeight = ImGui::GetTextLineHeightWithSpacing();
   const ImVec2 origin = ImGui::GetCursorScreenPos();
-  const float areaHeight = std::max(1.0f, height - (origin.y - ImGui::GetWindowPos().y) - lineHeight);
+  const float areaHeight = std::max(1.0f, height - (origin.y - ImGui::GetWindowPos().y) - (rows ? lineHeight : 0.0f));
   ImGui::InvisibleButton("##plot area", ImVec2(width, areaHeight));
   const bool hovered = ImGui::IsItemHovered(), active = ImGui::IsItemActive();
   result.clicked = ImGui::IsItemActivated();
@@ -577,6 +608,7 @@ PlotResult drawCurvaturePlot(const char* id, const PlotSeries& series, PlotState
   state.lastRange = range;
   PlotLayoutOptions options;
   options.jointSpacingPx *= scale;
+  options.jointLineSpacingPx *= scale;
   options.xTickSpacingPx *= scale;
   options.yTickSpacingPx *= scale;
   // Room for the labels only when the plot stays readable beside them.
@@ -631,7 +663,7 @@ PlotResult drawCurvaturePlot(const char* id, const PlotSeries& series, PlotState
   if (picture.zeroY) list.AddLine(at(frame.x0, *picture.zeroY), at(frame.x1, *picture.zeroY), colour(c.zero), thin);
   const float marker = 3.5f * scale;  // A joint's marker: a small triangle on the bottom edge, pointing up.
   for (const PlotJointMark& m : picture.joints) {
-    list.AddLine(at(m.x, frame.y0), at(m.x, frame.y1), colour(c.joint), thin);
+    if (m.line) list.AddLine(at(m.x, frame.y0), at(m.x, frame.y1), colour(c.joint), thin);
     list.AddTriangleFilled(at(m.x - marker, frame.y1), at(m.x + marker, frame.y1), at(m.x, frame.y1 - 1.5f * marker),
                            colour(c.joint));
   }
@@ -689,11 +721,14 @@ PlotResult drawCurvaturePlot(const char* id, const PlotSeries& series, PlotState
                  text);
   }
 
-  // The readout.
-  if (cursor)
-    ImGui::TextUnformatted(plotReadout(series, *cursor, cursorJoint).c_str());
-  else
+  // The readout, in a shorter form where the long one does not fit.
+  if (rows && cursor) {
+    std::string text = plotReadout(series, *cursor, cursorJoint);
+    if (ImGui::CalcTextSize(text.c_str()).x > width) text = compactReadout(text);
+    ImGui::TextUnformatted(text.c_str());
+  } else if (rows) {
     ImGui::TextDisabled("point at the plot or the curve");
+  }
   ImGui::EndChild();
   ImGui::PopID();
   return result;

@@ -154,10 +154,10 @@ class PlotSeries {
   struct Segment {
     core::CubicBezier2 bezier;
     double t0 = 0.0, t1 = 0.0;
-    core::Vec2 lo{0.0}, hi{0.0};  ///< Bounds of the control points.
-    double extent = 0.0;          ///< |hi - lo|.
-    double tolerance = 0.0;       ///< core::arcLength's: kArcLengthRelative (1e-12) of the extent.
-    double length = 0.0;          ///< Arc length, the sum of its sample intervals' lengths.
+    core::Vec2 lo{0.0}, hi{0.0};                 ///< Bounds of the control points.
+    double extent = 0.0;                         ///< |hi - lo|.
+    double tolerance = 0.0;                      ///< core::arcLength's: kArcLengthRelative (1e-12) of the extent.
+    double length = 0.0;                         ///< Arc length, the sum of its sample intervals' lengths.
     std::optional<double> kappaStart, kappaEnd;  ///< Exact one-sided κ at u = 0 and 1.
     double kappaLo = 0.0, kappaHi = 0.0;         ///< Of its samples that are neither undefined nor inset, and 0.
   };
@@ -235,11 +235,15 @@ struct PlotJointMark {
   float yAfter = 0.0f;
   bool jump = false;
   bool undefined = false;  ///< κ⁻ or κ⁺ undefined (a retracted handle).
+  /// Drawn as a line across the plot (with room about it: PlotLayoutOptions::jointLineSpacingPx), else as its
+  /// marker on the bottom edge only.
+  bool line = true;
 };
 
 struct PlotLayoutOptions {
-  float jointSpacingPx = 4.0f;   ///< Joints closer than this to the last one drawn are left out, but jumps.
-  float xTickSpacingPx = 90.0f;  ///< About this far apart, on 1-2-5 steps.
+  float jointSpacingPx = 8.0f;       ///< Joints closer than this to the last one drawn are left out, but jumps.
+  float jointLineSpacingPx = 16.0f;  ///< A joint this far from the joints drawn beside it gets a line.
+  float xTickSpacingPx = 90.0f;      ///< About this far apart, on 1-2-5 steps.
   float yTickSpacingPx = 36.0f;
 };
 

@@ -169,6 +169,7 @@ TEST(CurvaturePlot, JointWithACurvatureJumpHasTheHandValues) {
     ASSERT_EQ(picture.joints.size(), 1u);
     const PlotJointMark& mark = picture.joints[0];
     EXPECT_TRUE(mark.jump);
+    EXPECT_TRUE(mark.line);  // Alone on the plot: a line across it.
     const double x = axis == PlotAxis::T ? 10 + 400 * 0.5 : 10 + 400 * 3.0 / series.length();
     EXPECT_NEAR(mark.x, x, 1e-3);
     EXPECT_NEAR(mark.yBefore, m.y(0.0), 1e-3);
@@ -318,7 +319,9 @@ TEST(CurvaturePlot, AHugeCurveDrawsWithinItsPixels) {
     const PlotPicture picture = layoutPlot(series, plotMapping(series, axis, series.kappaRange(), frame));
     expectFinite(picture, frame);
     EXPECT_LE(picture.points.size(), 4u * 301u);
-    EXPECT_LE(picture.joints.size(), 300u / 4u + 1u);
+    EXPECT_LE(picture.joints.size(), static_cast<std::size_t>(300 / PlotLayoutOptions{}.jointSpacingPx) + 1u);
+    // Crowded: markers only, no lines across the plot.
+    EXPECT_TRUE(std::none_of(picture.joints.begin(), picture.joints.end(), [](const auto& m) { return m.line; }));
     std::printf("10^4 knots: %zu samples, %zu polyline points, %zu joints drawn\n", series.samples().size(),
                 picture.points.size(), picture.joints.size());
   }
