@@ -604,8 +604,10 @@ PlotResult drawCurvaturePlot(const char* id, const PlotSeries& series, PlotState
   result.clicked = ImGui::IsItemActivated();
 
   const float font = ImGui::GetFontSize(), pad = 4.0f * scale;
-  const KappaRange range = input.holdRange && state.lastRange ? *state.lastRange : series.kappaRange();
+  const bool hold = input.holdRange && state.lastRange && state.lastRangeCurve == series.curveId();
+  const KappaRange range = hold ? *state.lastRange : series.kappaRange();
   state.lastRange = range;
+  state.lastRangeCurve = series.curveId();
   PlotLayoutOptions options;
   options.jointSpacingPx *= scale;
   options.jointLineSpacingPx *= scale;

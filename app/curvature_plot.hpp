@@ -286,7 +286,8 @@ struct PlotColours {
 struct PlotState {
   PlotAxis axis = PlotAxis::T;
   int widthPx = 400;                    ///< The frame's width at the last draw: pass it to PlotSeries::update.
-  std::optional<KappaRange> lastRange;  ///< The κ range of the last draw.
+  std::optional<KappaRange> lastRange;  ///< The κ range of the last draw,
+  std::int64_t lastRangeCurve = 0;      ///< and the curve it was drawn for (a range is held only for it).
 };
 
 struct PlotInput {

@@ -425,6 +425,30 @@ TEST(CurvaturePlotWidget, DrawsAtAnySizeAndReportsThePointer) {
   std::printf("10^4 knots drawn with %d vertices\n", vertices);
 }
 
+TEST(CurvaturePlotWidget, HoldsTheRangeWhileAsked) {
+  core::Curve c = curveOf({cubic({0, 0}, {1, 0}, {2, 0}, {3, 0}), cubic({3, 0}, {4, 0}, {5, 1}, {6, 1})}, {0, 1, 2});
+  PlotSeries series;
+  series.update(c, 400);
+  HeadlessImGui imgui;
+  PlotState state;
+  PlotInput input;
+  int vertices = 0;
+  imgui.frame(series, state, input, 500, 300, ImVec2(-1, -1), false, vertices);
+  ASSERT_TRUE(state.lastRange);
+  const KappaRange before = *state.lastRange;
+  EXPECT_EQ(before, series.kappaRange());
+  // A drag makes the curve bend harder; while the range is held the plot keeps the old one.
+  c.knots[2].in = {5, 2};
+  series.update(c, state.widthPx);
+  ASSERT_NE(series.kappaRange(), before);
+  input.holdRange = true;
+  imgui.frame(series, state, input, 500, 300, ImVec2(-1, -1), false, vertices);
+  EXPECT_EQ(*state.lastRange, before);
+  input.holdRange = false;
+  imgui.frame(series, state, input, 500, 300, ImVec2(-1, -1), false, vertices);
+  EXPECT_EQ(*state.lastRange, series.kappaRange());
+}
+
 TEST(CurvaturePlotWidget, ReadoutNamesTheValues) {
   const core::Curve c =
       curveOf({cubic({0, 0}, {1, 0}, {2, 0}, {3, 0}), cubic({3, 0}, {4, 0}, {5, 1}, {6, 1})}, {0, 1, 2});
