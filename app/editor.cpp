@@ -11,6 +11,7 @@
 
 #include <imgui.h>
 
+#include "app/curvature_plot.hpp"
 #include "app/editor_widgets.hpp"
 #include "app/file_browser.hpp"
 #include "app/scene_builder.hpp"
@@ -25,7 +26,12 @@ namespace continuum::app {
 using namespace widgets;
 
 Editor::Editor(UiMetrics metrics, KeyCodes keys)
-    : metrics_(metrics), keys_(keys), controller_(metrics.scale), browser_(std::make_unique<FileBrowser>()) {
+    : metrics_(metrics),
+      keys_(keys),
+      controller_(metrics.scale),
+      browser_(std::make_unique<FileBrowser>()),
+      plotSeries_(std::make_unique<PlotSeries>()),
+      plotState_(std::make_unique<PlotState>()) {
   message_ = {"Ready. Press ? for the keys.", Severity::Info, 0.0};
   pendingView_ = controller_.document().view;
 }
@@ -103,6 +109,22 @@ void Editor::buildFrame() {
   takeControllerStatus();
   controller_.setDocumentView(toWorldRect(view_.visibleWorld()));
 
+  drawEditingOverlay();
+  drawModeMenu();
+  if (!presentation_) {
+    drawTopBar();
+    drawSidePanel();
+    if (showPlot_) drawPlot();
+    drawStatusBar();
+  }
+  drawCanvasOverlay();
+  if (showHelp_) drawHelp();
+  drawNameDialog();
+  drawFileBrowser();
+  drawUnsavedQuestion();
+  takeControllerStatus();
+
+  // The canvas's scene last, so that what the panels, menus and dialogs did this frame shows in it.
   SceneOptions sceneOptions;
   sceneOptions.editorStyle = true;
   sceneOptions.grid = controller_.gridOn();
@@ -114,19 +136,6 @@ void Editor::buildFrame() {
   const float ratio = io.DisplayFramebufferScale.x;
   sceneOptions.view = SceneView{view_, ratio > 0.0f ? ratio : 1.0};
   sceneCache_.update(controller_.document(), sceneOptions, controller_.takeSceneChanges());
-  drawEditingOverlay();
-  drawModeMenu();
-  drawCanvasOverlay();
-  if (!presentation_) {
-    drawTopBar();
-    drawSidePanel();
-    if (showPlot_) drawPlot();
-    drawStatusBar();
-  }
-  if (showHelp_) drawHelp();
-  drawNameDialog();
-  drawFileBrowser();
-  drawUnsavedQuestion();
 }
 
 void Editor::applyPendingView() {
@@ -380,6 +389,7 @@ void Editor::drawCanvasOverlay() {
   list.PushClipRect(ImVec2(static_cast<float>(c.x), static_cast<float>(c.y)),
                     ImVec2(static_cast<float>(c.x + c.width), static_cast<float>(c.y + c.height)), false);
   drawCaption(list);
+  drawPlotMarker(list);
   if (presentation_) drawPresentationMessage(list);
   list.PopClipRect();
 }

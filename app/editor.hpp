@@ -31,6 +31,8 @@ struct ImDrawList;
 namespace continuum::app {
 class FileBrowser;
 class RecentFiles;
+class PlotSeries;
+struct PlotState;
 }  // namespace continuum::app
 
 namespace continuum::app {
@@ -157,6 +159,8 @@ class Editor {
   void drawMenus();
   void drawToolbar();
   void drawPlot();
+  void drawPlotMarker(ImDrawList& list) const;
+  const core::Curve* plottedCurve() const;
   void drawCaption(ImDrawList& list) const;
   void drawKnotInspector();
   void drawCurveSettings();
@@ -215,7 +219,13 @@ class Editor {
   std::optional<StyleRequest> styleRequest_;
   bool showPlot_ = false;
   std::optional<PanelTab> pendingTab_;
-  bool plotByArcLength_ = false;
+  // The curvature plot: its samples (kept up to date incrementally), its widget state, the curve a click on it
+  // chose, the point it pins, and where its cursor is on the canvas this frame.
+  std::unique_ptr<PlotSeries> plotSeries_;
+  std::unique_ptr<PlotState> plotState_;
+  std::optional<std::int64_t> plotCurve_;
+  std::optional<std::pair<std::int64_t, core::SplineParam>> plotPinned_;
+  std::optional<core::Vec2> plotMarker_;
   /// The inspector field being edited (its ImGui id) and the text typed so far, committed when it is left.
   std::optional<std::pair<unsigned, std::string>> editing_;
   double time_ = 0.0;

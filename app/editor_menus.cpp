@@ -6,6 +6,7 @@
 
 #include <imgui.h>
 
+#include "app/curvature_plot.hpp"
 #include "app/editor.hpp"
 #include "app/editor_widgets.hpp"
 #include "app/recent_files.hpp"
@@ -260,7 +261,8 @@ void Editor::drawMenus() {
 
   if (ImGui::BeginMenu("View")) {
     if (ImGui::MenuItem("Curvature plot", "Ctrl+Shift+K", showPlot_)) togglePlot();
-    if (ImGui::MenuItem("Plot against arc length", nullptr, plotByArcLength_)) plotByArcLength_ = !plotByArcLength_;
+    if (ImGui::MenuItem("Plot against arc length", nullptr, plotState_->axis == PlotAxis::ArcLength))
+      plotState_->axis = plotState_->axis == PlotAxis::ArcLength ? PlotAxis::T : PlotAxis::ArcLength;
     if (ImGui::MenuItem("Grid", "#", c.gridOn())) c.typed(U'#');
     if (ImGui::MenuItem("Snap to grid", "%", c.snapping())) c.typed(U'%');
     ImGui::Separator();
