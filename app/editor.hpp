@@ -12,6 +12,7 @@
 #pragma once
 
 #include <iosfwd>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -94,6 +95,9 @@ class Editor {
   /// Adds `path` to the recent files (when they are kept).
   void rememberFile(const std::string& path);
   bool plotShown() const { return showPlot_; }
+  /// Where the last frame drew each inspector field (screen coordinates), by name: "x", "y", "in r" (length),
+  /// "out θ°" (angle), "t", "Δ before", "Δ after", "start tangent x", ... (what a script or a test clicks).
+  const std::map<std::string, render::ScreenRect>& inspectorFields() const { return fieldRects_; }
   void setPlotShown(bool on) { showPlot_ = on; }
   /// Shows `text` on the message line.
   void post(std::string text, Severity severity);
@@ -179,7 +183,9 @@ class Editor {
   void drawSidePanel();
   /// An inspector number field showing `value` (none: "mixed"); returns the number typed, once, when the
   /// field is left after an edit.
-  std::optional<double> numberField(const char* label, std::optional<double> value, bool enabled = true);
+  /// `widthFraction` of the panel's width wide.
+  std::optional<double> numberField(const char* label, std::optional<double> value, bool enabled = true,
+                                    float widthFraction = 0.5f);
   void drawStatusBar();
   void drawHelp();
 
@@ -228,6 +234,8 @@ class Editor {
   std::optional<core::Vec2> plotMarker_;
   /// The inspector field being edited (its ImGui id) and the text typed so far, committed when it is left.
   std::optional<std::pair<unsigned, std::string>> editing_;
+  std::map<std::string, render::ScreenRect> fieldRects_;
+  std::string fieldScope_;  ///< Prefixed to the names of fieldRects_ ("in ", "out ", "start ").
   double time_ = 0.0;
   Message message_;
   std::vector<KeyPress> pendingKeys_;

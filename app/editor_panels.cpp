@@ -22,6 +22,9 @@ using namespace widgets;
 
 namespace {
 
+// Two number fields on one line, each with its short label after it.
+constexpr float kPairWidth = 0.34f;
+
 constexpr core::KnotMode kModes[] = {core::KnotMode::C0, core::KnotMode::G1, core::KnotMode::C1, core::KnotMode::G2,
                                      core::KnotMode::C2};
 
@@ -100,21 +103,27 @@ const core::Knot* knotById(const core::Document& doc, std::int64_t id, const cor
 
 }  // namespace
 
-std::optional<double> Editor::numberField(const char* label, std::optional<double> value, bool enabled) {
+std::optional<double> Editor::numberField(const char* label, std::optional<double> value, bool enabled,
+                                          float widthFraction) {
   // What is typed stays in editing_ until the field is left (Enter, Tab or a click elsewhere); then it is
   // committed once, as one undo entry. An empty field shows "mixed" when the selection's values differ.
   const ImGuiID id = ImGui::GetID(label);
   const bool mine = editing_ && editing_->first == id;
-  const std::string shown = mine ? editing_->second : (value ? formatNumber(*value, 10) : std::string());
+  const std::string shown = mine ? editing_->second : (value ? formatNumber(*value, 9) : std::string());
   char buffer[64];
   const std::size_t n = std::min(shown.size(), sizeof buffer - 1);
   shown.copy(buffer, n);
   buffer[n] = '\0';
   if (!enabled) ImGui::BeginDisabled();
-  ImGui::SetNextItemWidth(std::max(40.0f, ImGui::GetContentRegionAvail().x * 0.5f));
+  const float full = ImGui::GetWindowContentRegionMax().x - ImGui::GetWindowContentRegionMin().x;
+  ImGui::SetNextItemWidth(std::max(40.0f, full * widthFraction));
   if (ImGui::InputTextWithHint(label, value ? "" : "mixed", buffer, sizeof buffer,
                                ImGuiInputTextFlags_CharsScientific | ImGuiInputTextFlags_AutoSelectAll))
     editing_ = std::make_pair(id, std::string(buffer));
+  const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+  std::string name = label;
+  name = fieldScope_ + name.substr(0, name.find("##"));
+  fieldRects_[name] = render::ScreenRect{lo.x, lo.y, hi.x - lo.x, hi.y - lo.y};
   std::optional<double> commit;
   if (ImGui::IsItemDeactivated() && editing_ && editing_->first == id) {
     commit = parseField(editing_->second);
@@ -126,6 +135,7 @@ std::optional<double> Editor::numberField(const char* label, std::optional<doubl
 }
 
 void Editor::drawSidePanel() {
+  fieldRects_.clear();
   const render::ScreenRect& p = layout_.panel;
   ImGui::SetNextWindowPos(ImVec2(static_cast<float>(p.x), static_cast<float>(p.y)), ImGuiCond_Always);
   ImGui::SetNextWindowSize(ImVec2(static_cast<float>(p.width), static_cast<float>(p.height)), ImGuiCond_Always);
@@ -149,26 +159,28 @@ void Editor::drawSidePanel() {
                         controller_.document().curves.size() == 1 ? "" : "s", knotCount, knotCount == 1 ? "" : "s");
     ImGui::TextDisabled("Tool: %s", controller_.tool() == Tool::Pen ? "pen (P)" : "select (S)");
 
-    if (ImGui::CollapsingHeader("Knot modes", ImGuiTreeNodeFlags_DefaultOpen)) {
-      // The canvas's palette (app::modeStyle): the same shape and colour per mode, at the canvas's size.
+    // The legend: each mode's glyph (the canvas's shape and colour) with its symbol in one row; hovering it
+    // gives the designer's words. The mode menus and the inspector's combo name them in full.
+    {
       const float icon = kKnotGlyphSizePx * metrics_.scale;
-      const float h = ImGui::GetTextLineHeight();
-      float widest = 0.0f;
-      for (core::KnotMode mode : kModes) widest = std::max(widest, ImGui::CalcTextSize(modeStyle(mode).label).x);
-      const ImGuiStyle& style = ImGui::GetStyle();
-      const float entry = h + style.ItemSpacing.x + widest + 2.0f * style.ItemSpacing.x;
-      const float column = ImGui::GetCursorPosX() + entry;
-      const bool twoColumns = 2.0f * entry <= ImGui::GetContentRegionAvail().x;
+      const float column = ImGui::GetContentRegionAvail().x / 5.0f;
+      const float x0 = ImGui::GetCursorPosX();
       int i = 0;
       for (core::KnotMode mode : kModes) {
-        if (twoColumns && i++ % 2 == 1) ImGui::SameLine(column);
+        if (i > 0) ImGui::SameLine(x0 + column * static_cast<float>(i));
+        ++i;
+        ImGui::BeginGroup();
         modeIcon(mode, icon);
         ImGui::SameLine();
-        ImGui::TextUnformatted(modeStyle(mode).label);
+        ImGui::TextUnformatted(modeStyle(mode).symbol);
+        ImGui::EndGroup();
+        if (ImGui::IsItemHovered())
+          ImGui::SetTooltip("%s%s", modeStyle(mode).label,
+                            mode == core::KnotMode::C1
+                                ? "\nParametric C\u00b9: handle lengths in the ratio of the intervals,\n"
+                                  "mirror-symmetric only when the intervals are equal."
+                                : "");
       }
-      ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
-      ImGui::TextWrapped("C\u00b9 is parametric: handle lengths in the ratio of the intervals.");
-      ImGui::PopStyleColor();
     }
     auto tabFlags = [&](PanelTab tab) {
       return pendingTab_ == tab ? ImGuiTabItemFlags_SetSelected : ImGuiTabItemFlags_None;
@@ -235,8 +247,11 @@ void Editor::drawKnotInspector() {
       ImGui::EndCombo();
     }
     ImGui::TextDisabled("Position");
-    if (auto x = numberField("x##p", k.p.x)) c.movePoints({{k.id, core::KnotPart::Point, {*x, k.p.y}}}, "Set x");
-    if (auto y = numberField("y##p", k.p.y)) c.movePoints({{k.id, core::KnotPart::Point, {k.p.x, *y}}}, "Set y");
+    if (auto x = numberField("x##p", k.p.x, true, kPairWidth))
+      c.movePoints({{k.id, core::KnotPart::Point, {*x, k.p.y}}}, "Set x");
+    ImGui::SameLine();
+    if (auto y = numberField("y##p", k.p.y, true, kPairWidth))
+      c.movePoints({{k.id, core::KnotPart::Point, {k.p.x, *y}}}, "Set y");
     // Handles: as points, and as length and angle (degrees, counterclockwise from +x) about the knot.
     const bool hasIn = curve->closed || index > 0;
     const bool hasOut = curve->closed || index + 1 < curve->knots.size();
@@ -248,22 +263,26 @@ void Editor::drawKnotInspector() {
       const double length = std::hypot(d.x, d.y);
       const double angle = std::atan2(d.y, d.x) * 180.0 / std::numbers::pi;
       ImGui::PushID(side);
+      fieldScope_ = side == 0 ? "in " : "out ";
       ImGui::TextDisabled(side == 0 ? "In handle%s" : "Out handle%s", !exists   ? " (unused: end knot)"
                                                                       : handles ? ""
                                                                                 : " (derived by the interpolation)");
       const bool editable = exists && handles;
       const char* what = side == 0 ? "Set in handle" : "Set out handle";
-      if (auto x = numberField("x", h.x, editable)) c.movePoints({{k.id, part, {*x, h.y}}}, what);
-      if (auto y = numberField("y", h.y, editable)) c.movePoints({{k.id, part, {h.x, *y}}}, what);
-      if (auto len = numberField("length", length, editable)) {
+      if (auto x = numberField("x", h.x, editable, kPairWidth)) c.movePoints({{k.id, part, {*x, h.y}}}, what);
+      ImGui::SameLine();
+      if (auto y = numberField("y", h.y, editable, kPairWidth)) c.movePoints({{k.id, part, {h.x, *y}}}, what);
+      if (auto len = numberField("r", length, editable, kPairWidth)) {
         const double a = angle * std::numbers::pi / 180.0;
         c.movePoints({{k.id, part, k.p + *len * core::Vec2{std::cos(a), std::sin(a)}}}, what);
       }
-      if (auto deg = numberField("angle \u00b0", angle, editable)) {
+      ImGui::SameLine();
+      if (auto deg = numberField("\u03b8\u00b0", angle, editable, kPairWidth)) {
         const double a = *deg * std::numbers::pi / 180.0;
         c.movePoints({{k.id, part, k.p + length * core::Vec2{std::cos(a), std::sin(a)}}}, what);
       }
       ImGui::PopID();
+      fieldScope_.clear();
     }
     ImGui::TextDisabled(handles ? "Parameter" : "Parameter (set by the parameterization)");
     if (auto t = numberField("t", k.t, handles)) c.setKnotT(k.id, *t);
@@ -272,10 +291,11 @@ void Editor::drawKnotInspector() {
     const bool hasAfter = curve->closed || index + 1 < n;
     const std::size_t before = (index + n - 1) % n;
     if (auto d = numberField("\u0394 before", hasBefore ? std::optional(intervalOf(*curve, before)) : std::nullopt,
-                             handles && hasBefore))
+                             handles && hasBefore, kPairWidth))
       c.setInterval(curve->knots[before].id, *d);
+    ImGui::SameLine();
     if (auto d = numberField("\u0394 after", hasAfter ? std::optional(intervalOf(*curve, index)) : std::nullopt,
-                             handles && hasAfter))
+                             handles && hasAfter, kPairWidth))
       c.setInterval(k.id, *d);
     if (hasBefore && hasAfter && isJoint(*curve, index)) {
       const double ratio = intervalOf(*curve, before) / intervalOf(*curve, index);
@@ -312,11 +332,14 @@ void Editor::drawKnotInspector() {
     ImGui::EndCombo();
   }
   std::vector<core::PointMove> moves;
-  if (auto v = numberField("x##many", mixedX ? std::nullopt : x)) {
-    for (const core::Knot* k : knots) moves.push_back({k->id, core::KnotPart::Point, {*v, k->p.y}});
+  const std::optional<double> newX = numberField("x##many", mixedX ? std::nullopt : x, true, kPairWidth);
+  ImGui::SameLine();
+  const std::optional<double> newY = numberField("y##many", mixedY ? std::nullopt : y, true, kPairWidth);
+  if (newX) {
+    for (const core::Knot* k : knots) moves.push_back({k->id, core::KnotPart::Point, {*newX, k->p.y}});
     c.movePoints(std::move(moves), "Set x");
-  } else if (auto w = numberField("y##many", mixedY ? std::nullopt : y)) {
-    for (const core::Knot* k : knots) moves.push_back({k->id, core::KnotPart::Point, {k->p.x, *w}});
+  } else if (newY) {
+    for (const core::Knot* k : knots) moves.push_back({k->id, core::KnotPart::Point, {k->p.x, *newY}});
     c.movePoints(std::move(moves), "Set y");
   }
   ImGui::PopID();
@@ -374,15 +397,18 @@ void Editor::drawCurveSettings() {
           std::optional<core::Vec2>& tangent = end == 0 ? s.startTangent : s.endTangent;
           const core::Vec2 v = tangent.value_or(core::Vec2{1.0, 0.0});
           ImGui::PushID(end);
-          if (auto tx = numberField("tangent x", v.x)) {
+          fieldScope_ = end == 0 ? "start " : "end ";
+          if (auto tx = numberField("tangent x", v.x, true, kPairWidth)) {
             tangent = core::Vec2{*tx, v.y};
             changed = true;
           }
-          if (auto ty = numberField("tangent y", v.y)) {
+          ImGui::SameLine();
+          if (auto ty = numberField("tangent y", v.y, true, kPairWidth)) {
             tangent = core::Vec2{v.x, *ty};
             changed = true;
           }
           ImGui::PopID();
+          fieldScope_.clear();
         }
       }
     } else {

@@ -540,6 +540,105 @@ TEST_F(OffscreenEditorTest, QuittingWithUnsavedChangesAsksAndUndoingBackMakesItC
   EXPECT_TRUE(editor().quitRequested());
 }
 
+// The knot inspector: a field typed into and left with Enter is one edit, one undo entry.
+TEST_F(OffscreenEditorTest, KnotInspectorFieldsAreOneUndoStepEach) {
+  const app::KeyCodes& k = editor().keys();
+  const core::Curve curve = editor().document().curves[0];
+  ASSERT_GE(curve.knots.size(), 3u);
+  const core::Knot knot = curve.knots[1];
+  editor().controller().select({knot.id});
+  offscreen_->frame();
+  offscreen_->frame();
+  const int enter = *k.code("Enter");
+  // Clicks the field (its text is selected), types `text` a frame later, then Enter.
+  auto type = [&](const std::string& field, const std::string& text) {
+    const auto& fields = editor().inspectorFields();
+    auto it = fields.find(field);
+    ASSERT_NE(it, fields.end()) << "no field " << field;
+    // Below the panel's fold: the wheel over the panel scrolls it into sight, as a user would.
+    const render::ScreenRect panel = editor().layout().panel;
+    for (int i = 0; i < 20 && it->second.y + it->second.height > panel.y + panel.height; ++i) {
+      frameWithMouse(panel.centre(), -1.0f);
+      it = editor().inspectorFields().find(field);
+      ASSERT_NE(it, editor().inspectorFields().end());
+    }
+    const Vec2 at = it->second.centre();
+    offscreen_->frame([&](ImGuiIO& io) { io.MousePos = ImVec2(float(at.x), float(at.y)); });
+    offscreen_->frame([&](ImGuiIO& io) { io.MouseDown[ImGuiMouseButton_Left] = true; });
+    offscreen_->frame([&](ImGuiIO& io) { io.MouseDown[ImGuiMouseButton_Left] = false; });
+    offscreen_->frame([&](ImGuiIO& io) {
+      for (char c : text) io.AddInputCharacter(static_cast<unsigned>(c));
+    });
+    offscreen_->frame([&](ImGuiIO& io) { io.KeysDown[enter] = true; });
+    offscreen_->frame([&](ImGuiIO& io) { io.KeysDown[enter] = false; });
+    offscreen_->frame();
+  };
+  const std::size_t entries = editor().controller().history().size();
+  type("x", "0.25");
+  const core::Knot moved = editor().document().curves[0].knots[1];
+  EXPECT_EQ(moved.p.x, 0.25);
+  EXPECT_EQ(moved.p.y, knot.p.y);
+  EXPECT_EQ(editor().controller().history().size(), entries + 1);
+  EXPECT_EQ(editor().controller().history().undoLabel(), "Set x");
+  // The out handle's length: the handle keeps its direction and lies that far from the knot.
+  type("out r", "0.5");
+  const core::Knot longer = editor().document().curves[0].knots[1];
+  const Vec2 d = longer.out - longer.p, d0 = moved.out - moved.p;
+  EXPECT_NEAR(std::hypot(d.x, d.y), 0.5, 1e-12);
+  EXPECT_NEAR(std::atan2(d.y, d.x), std::atan2(d0.y, d0.x), 1e-12);
+  EXPECT_EQ(editor().controller().history().size(), entries + 2);
+  // The interval after the knot: the next knot's t moves, this one's stays.
+  if (curve.kind == core::CurveKind::Handles) {
+    type("\u0394 after", "2");
+    const core::Curve& c = editor().document().curves[0];
+    EXPECT_EQ(c.knots[1].t, knot.t);
+    EXPECT_NEAR(c.knots[2].t - c.knots[1].t, 2.0, 1e-12);
+    EXPECT_EQ(editor().controller().history().size(), entries + 3);
+  }
+  // Letters cannot be typed; a number beyond what a double holds is refused with a message, nothing changes.
+  const core::Document before = editor().document();
+  type("y", "1e999");
+  EXPECT_EQ(editor().document(), before);
+  EXPECT_EQ(editor().message().severity, app::Severity::Error) << editor().message().text;
+  // Ctrl+Z undoes one field at a time: first the last edit.
+  editor().keyPressed({*k.code("Z"), {.ctrl = true}, false});
+  offscreen_->frame();
+  EXPECT_EQ(editor().controller().history().position(), entries + (curve.kind == core::CurveKind::Handles ? 2 : 1));
+}
+
+// Files: a broken file opened from the editor changes nothing; opening with unsaved changes asks first.
+TEST_F(OffscreenEditorTest, OpeningABrokenFileChangesNothingAndUnsavedChangesAsk) {
+  const core::Document before = editor().document();
+  editor().requestOpen(kDataDir + "/broken.continuum.json");
+  offscreen_->frame();
+  EXPECT_EQ(editor().document(), before);
+  EXPECT_EQ(editor().message().severity, app::Severity::Error);
+  EXPECT_NE(editor().message().text.find("Could not open"), std::string::npos) << editor().message().text;
+  // An edit, then Open: the question, and Escape keeps the document.
+  editor().controller().select({before.curves[0].knots[0].id});
+  editor().keyPressed({*editor().keys().code("S"), {.shift = true}, false});
+  offscreen_->frame();
+  ASSERT_TRUE(editor().controller().dirty());
+  const core::Document edited = editor().document();
+  editor().requestOpen(kExample);
+  offscreen_->frame();
+  offscreen_->frame();
+  EXPECT_TRUE(editor().askingToQuit());
+  const int escape = editor().keys().escape;
+  offscreen_->frame([&](ImGuiIO& io) { io.KeysDown[escape] = true; });
+  offscreen_->frame([&](ImGuiIO& io) { io.KeysDown[escape] = false; });
+  EXPECT_FALSE(editor().askingToQuit());
+  EXPECT_EQ(editor().document(), edited);
+  // Clean again (undo), Open goes ahead at once.
+  editor().keyPressed({*editor().keys().code("Z"), {.ctrl = true}, false});
+  offscreen_->frame();
+  editor().requestOpen(kExample);
+  offscreen_->frame();
+  EXPECT_FALSE(editor().askingToQuit());
+  EXPECT_EQ(editor().path(), kExample);
+  EXPECT_FALSE(editor().document().caption.empty());
+}
+
 TEST_F(OffscreenEditorTest, TheCanvasIsDrawnByTheSceneRenderer) {
   // The editor-style scene of the document, drawn in the renderer's two draw calls: every curve, and every
   // knot and handle glyph (all inside the document's view).
