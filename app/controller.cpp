@@ -869,9 +869,13 @@ void Controller::toggleClosed() {
     return;
   }
   const std::int64_t id = *curves.begin();
-  const bool closed = doc_.curves[*core::findCurve(doc_, id)].closed;
-  apply((closed ? "Open curve " : "Close curve ") + std::to_string(id),
-        [&](core::Document& d) { return core::setClosed(d, id, !closed); });
+  setClosed(id, !doc_.curves[*core::findCurve(doc_, id)].closed);
+}
+
+bool Controller::setClosed(std::int64_t curve, bool closed) {
+  if (drag_) return false;
+  return apply((closed ? "Close curve " : "Open curve ") + std::to_string(curve),
+               [&](core::Document& d) { return core::setClosed(d, curve, closed); });
 }
 
 void Controller::toggleComb() {

@@ -116,6 +116,7 @@ class Controller {
   bool setKnotT(std::int64_t knot, double t);
   bool setInterval(std::int64_t knot, double delta);
   bool setCurveKind(std::int64_t curve, core::CurveKind kind);
+  bool setClosed(std::int64_t curve, bool closed);
   bool setInterpolation(std::int64_t curve, const core::InterpolationSettings& settings);
   /// The curves curve-wide actions act on: those of the selected knots, else every curve (ids, in order).
   std::vector<std::int64_t> targetCurves() const;

@@ -359,10 +359,7 @@ void Editor::drawCurveSettings() {
   ImGui::PushID("curve settings");
   ImGui::Text("Curve %" PRId64 "%s", curve.id, targets.size() > 1 ? " (and the others selected: menus)" : "");
   bool closed = curve.closed;
-  if (ImGui::Checkbox("closed (Alt+C)", &closed)) {
-    c.select({curve.knots.empty() ? 0 : curve.knots.front().id});
-    c.toggleClosed();
-  }
+  if (ImGui::Checkbox("closed (Alt+C)", &closed)) c.setClosed(curve.id, closed);
   int kind = curve.kind == core::CurveKind::Interpolate ? 1 : 0;
   if (ImGui::RadioButton("handles", &kind, 0)) c.setCurveKind(curve.id, core::CurveKind::Handles);
   ImGui::SameLine();
@@ -504,10 +501,14 @@ void Editor::drawContinuity() {
   const core::Document& doc = c.document();
   const std::vector<std::int64_t> targets = c.targetCurves();
   ImGui::TextWrapped(
-      "What each joint is, measured as `continuum check` does (tolerance %g, relative), beside the mode its knot "
-      "asks for. Angle in degrees, speed ratio |x'\u207a|/|x'\u207b| in global t, \u0394\u03ba = |K\u207a \u2212 "
-      "K\u207b|.",
+      "What each joint is (C, G), measured as `continuum check` does (tolerance %g), beside "
+      "the mode its knot asks for; red where it falls short.",
       core::kDefaultJointTolerance);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "gap |x\u207a \u2212 x\u207b|, \u2220 the angle between the tangents (degrees),\n"
+        "speed |x'\u207a| / |x'\u207b| in global t, \u0394\u03ba = |K\u207a \u2212 K\u207b| "
+        "(curvature vectors)");
   const std::set<std::int64_t>& selected = c.selection();
   for (std::int64_t curveId : targets) {
     const auto at = core::findCurve(doc, curveId);
@@ -519,12 +520,13 @@ void Editor::drawContinuity() {
     ImGui::PushID(static_cast<int>(curveId));
     ImGui::Text("Curve %" PRId64 ": %zu joint%s", curveId, joints.size(), joints.size() == 1 ? "" : "s");
     constexpr ImGuiTableFlags kTable = ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV |
-                                       ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_ScrollY;
-    const float rows = static_cast<float>(std::min<std::size_t>(joints.size(), 12) + 1);
+                                       ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_ScrollY |
+                                       ImGuiTableFlags_ScrollX;
+    const float rows = static_cast<float>(std::min<std::size_t>(joints.size(), 12) + 2);
     if (!joints.empty() &&
         ImGui::BeginTable("joints", 7, kTable, ImVec2(0.0f, rows * ImGui::GetFrameHeightWithSpacing()))) {
       ImGui::TableSetupScrollFreeze(0, 1);
-      for (const char* heading : {"knot", "asks", "is", "gap", "angle\u00b0", "speed", "\u0394\u03ba"})
+      for (const char* heading : {"knot", "asks", "is", "gap", "\u2220\u00b0", "speed", "\u0394\u03ba"})
         ImGui::TableSetupColumn(heading);
       ImGui::TableHeadersRow();
       ImGuiListClipper clipper;  // Only the rows in sight are measured: a long curve costs nothing more.
