@@ -218,6 +218,10 @@ void Editor::handleCanvasInput() {
 }
 
 void Editor::togglePlot() {
+  // The canvas grows or shrinks by the plot's height: what was in sight stays in sight (fitted into the new
+  // canvas), so that nothing slips under the plot while the lecturer talks.
+  if (!pendingFitAll_ && !pendingView_ && view_.canvas().width > 0.0 && view_.canvas().height > 0.0)
+    pendingView_ = toWorldRect(view_.visibleWorld());
   showPlot_ = !showPlot_;
   post(showPlot_ ? "Curvature plot shown" : "Curvature plot hidden", Severity::Info);
 }
