@@ -45,6 +45,8 @@ add_library(continuum_editor STATIC
   scene_cache.cpp
   ui_style.cpp
   window.cpp)
+# File > Open example looks beside the executable first (../assets/examples from a build tree), then here.
+target_compile_definitions(continuum_editor PRIVATE CONTINUUM_SOURCE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/assets/examples")
 target_link_libraries(continuum_editor
   PUBLIC continuum_render continuum_cli continuum_core continuum_imgui_opengl3 PkgConfig::IMGUI glfw
   PRIVATE Threads::Threads continuum_warnings)

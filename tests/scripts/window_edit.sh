@@ -6,7 +6,8 @@
 # makes it a C⁰ square (orange) and Ctrl+S saves: the file must be DOC with knot 11's mode "c0" and nothing
 # else changed (the editor works on a copy of DOC in OUT_DIR). Shift+S (G¹) then leaves unsaved changes:
 # Ctrl+Q asks and does not quit; after Escape and Ctrl+Z (back at the saved state, clean) Ctrl+Q quits with
-# exit 0. Screenshots go to OUT_DIR/window_edit-*.png.
+# exit 0, having written nothing into its working directory (no imgui.ini). Screenshots go to
+# OUT_DIR/window_edit-*.png.
 #   window_edit.sh CONTINUUM_EXE DOC OUT_DIR
 # Missing Xvfb, xdotool, ImageMagick or PIL, or no GL context: exit 77 (skip_or_fail.sh decides).
 set -u
@@ -17,6 +18,9 @@ if [ "${1:-}" = "--inner" ]; then
   doc="$out/window_edit.continuum.json"
   cp "$source" "$doc" || exit 4
   log="$out/window_edit.log"
+  # From an empty working directory, which must stay empty (no imgui.ini, nothing else).
+  work="$out/window_edit-cwd"
+  rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 4
   "$exe" "$doc" --size 800x600 --view -4,-3,4,3 --presentation >"$log" 2>&1 &
   pid=$!
   if ! wid=$(timeout 20 xdotool search --sync --onlyvisible --name '^Continuum' 2>/dev/null | head -n 1) ||
@@ -116,6 +120,8 @@ PY
   wait "$pid"
   code=$?
   [ "$code" -eq 0 ] || fail "the editor exited $code after Ctrl+Q"
+  left=$(ls -A "$work")
+  [ -z "$left" ] || fail "the editor wrote into its working directory: $left"
   echo "window_edit: drag, undo, a mode key, Ctrl+S and quitting worked in the real window" >&2
   exit 0
 fi
