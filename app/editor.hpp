@@ -153,6 +153,9 @@ class Editor {
   void save();
   void requestSaveAs();
   void drawNameDialog();
+  /// Why `path` must not be written (a document by Save as, else a PNG by Export), if it must not: the file
+  /// an import came from, or an existing file of another kind.
+  std::optional<std::string> refusedTarget(const std::string& path, bool document) const;
   void requestOpenDialog();
   void drawUnsavedQuestion();
   void openNow(const std::string& path);
@@ -209,6 +212,7 @@ class Editor {
   enum class NameDialog { None, SaveAs, Export } nameDialog_ = NameDialog::None;
   bool nameDialogOpened_ = false;
   std::string nameField_;
+  std::string replaceAsked_;  ///< The existing file the dialog asked about replacing (asked again: replaced).
   std::string importedFrom_;  ///< The file an imported document came from (never saved over).
   bool quit_ = false;
   /// What waits for the unsaved-changes question: quitting, a new document, or opening a file.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 
 #include <imgui.h>
@@ -39,6 +40,35 @@ std::string replaceExtension(std::string path, const std::string& extension) {
   return path + extension;
 }
 
+// What a file begins with, up to `n` bytes ("" when it cannot be read).
+std::string head(const std::string& path, std::size_t n) {
+  std::ifstream in(path, std::ios::binary);
+  std::string bytes(n, '\0');
+  in.read(bytes.data(), static_cast<std::streamsize>(n));
+  bytes.resize(static_cast<std::size_t>(std::max<std::streamsize>(0, in.gcount())));
+  return bytes;
+}
+
+bool exists(const std::string& path) {
+  std::error_code error;
+  return std::filesystem::exists(path, error);
+}
+
+bool samePath(const std::string& a, const std::string& b) {
+  std::error_code error;
+  return !a.empty() && !b.empty() && (a == b || std::filesystem::equivalent(a, b, error));
+}
+
+// Files Save as and Export never write over: anything but a Continuum document (Save as) or a PNG (Export),
+// so that a slip of the name cannot destroy another kind of file.
+bool isDocumentFile(const std::string& path) {
+  return head(path, 4096).find("\"continuum-document\"") != std::string::npos;
+}
+
+bool isPngFile(const std::string& path) {
+  return head(path, 8) == std::string("\x89PNG\r\n\x1a\n", 8);
+}
+
 std::string folderOf(const std::string& path) {
   if (path.empty()) return std::filesystem::current_path().string();
   std::error_code error;
@@ -48,11 +78,21 @@ std::string folderOf(const std::string& path) {
 
 }  // namespace
 
+std::optional<std::string> Editor::refusedTarget(const std::string& path, bool document) const {
+  if (document) {
+    if (imported_ && samePath(path, importedFrom_))
+      return "That is the file this document was imported from: choose another name";
+    if (!samePath(path, path_) && exists(path) && !isDocumentFile(path))
+      return fileName(path) + " exists and is not a Continuum document: it is not written over";
+  } else if (exists(path) && !isPngFile(path)) {
+    return fileName(path) + " exists and is not a PNG: it is not written over";
+  }
+  return std::nullopt;
+}
+
 bool Editor::saveTo(const std::string& path) {
-  std::error_code sameFileError;
-  if (imported_ && !importedFrom_.empty() &&
-      (path == importedFrom_ || std::filesystem::equivalent(path, importedFrom_, sameFileError))) {
-    post("That is the file this document was imported from: choose another name", Severity::Error);
+  if (const auto refused = refusedTarget(path, true)) {
+    post(*refused, Severity::Error);
     return false;
   }
   if (auto saved = core::saveDocument(controller_.document(), path); !saved) {
@@ -91,6 +131,10 @@ void Editor::requestExport() {
 }
 
 bool Editor::exportPng(const std::string& path) {
+  if (const auto refused = refusedTarget(path, false)) {
+    post(*refused, Severity::Error);
+    return false;
+  }
   ExportRequest request;
   request.document = controller_.document();
   request.document.view = toWorldRect(view_.visibleWorld());
@@ -130,18 +174,33 @@ void Editor::drawNameDialog() {
   nameField_.copy(buffer, n);
   buffer[n] = '\0';
   ImGui::SetNextItemWidth(480.0f * metrics_.scale);
-  const bool entered = ImGui::InputText("##path", buffer, sizeof buffer, ImGuiInputTextFlags_EnterReturnsTrue);
+  bool entered = ImGui::InputText("##path", buffer, sizeof buffer, ImGuiInputTextFlags_EnterReturnsTrue);
+  // Enter with the field no longer active (it lets go of the keyboard on Enter) answers the question too.
+  entered = entered || (!ImGui::IsItemActive() && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter), false));
   nameField_ = buffer;
-  const bool clicked = ImGui::Button(nameDialog_ == NameDialog::SaveAs ? "Save" : "Export");
+  // A file that exists is replaced only when asked twice: the button then says so.
+  const bool saveAs = nameDialog_ == NameDialog::SaveAs;
+  const bool replacing = !replaceAsked_.empty() && replaceAsked_ == nameField_;
+  if (replacing) {
+    ImGui::PushStyleColor(ImGuiCol_Text, toImVec4(colours::kWarning));
+    ImGui::Text("%s exists. Press Replace (or Enter) to write over it.", fileName(nameField_).c_str());
+    ImGui::PopStyleColor();
+  }
+  const bool clicked = ImGui::Button(replacing ? "Replace" : saveAs ? "Save" : "Export");
   ImGui::SameLine();
   const bool browse = ImGui::Button("Browse\u2026");
   ImGui::SameLine();
   const bool cancelled = ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape));
   bool close = cancelled;
   if ((entered || clicked) && !nameField_.empty()) {
-    close = nameDialog_ == NameDialog::SaveAs ? saveTo(nameField_) : exportPng(nameField_);
+    if (const auto refused = refusedTarget(nameField_, saveAs)) {
+      post(*refused, Severity::Error);
+    } else if (!replacing && exists(nameField_) && !(saveAs && samePath(nameField_, path_))) {
+      replaceAsked_ = nameField_;
+    } else {
+      close = saveAs ? saveTo(nameField_) : exportPng(nameField_);
+    }
   } else if (browse) {
-    const bool saveAs = nameDialog_ == NameDialog::SaveAs;
     browserPurpose_ = saveAs ? BrowserPurpose::SaveAs : BrowserPurpose::Export;
     FileBrowserRequest request;
     request.mode = BrowseMode::Save;
@@ -154,6 +213,7 @@ void Editor::drawNameDialog() {
   }
   if (close) {
     nameDialog_ = NameDialog::None;
+    replaceAsked_.clear();
     ImGui::CloseCurrentPopup();
   }
   ImGui::EndPopup();

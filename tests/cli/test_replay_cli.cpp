@@ -442,4 +442,46 @@ TEST_F(ReplayTest, FileMenuKeysNewAndExportPng) {
   EXPECT_LT(static_cast<double>(total) / (800.0 * 600 * 3), 0.05);
 }
 
+TEST_F(ReplayTest, SaveAsAndExportNeverWriteOverAnotherKindOfFileAndAskBeforeReplacing) {
+  auto contents = [&](const std::string& name) {
+    std::ifstream in(path(name), std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  };
+  const std::string original = contents("doc.continuum.json");
+  auto dialog = [&](const std::string& key, const std::string& name, int enters) {
+    std::string events = R"({"key": "Ctrl+A"}, {"key": "Shift+C"}, {"key": ")" + key + R"("}, {"wait": 0.1},
+        {"text": ")" + path(name) +
+                         R"("})";
+    // The field takes the keyboard again a frame after the question: a wait before each further Enter.
+    for (int i = 0; i < enters; ++i)
+      events += i == 0 ? R"(, {"key": "Enter"})" : R"(, {"wait": 0.1}, {"key": "Enter"})";
+    events += R"(, {"key": "Escape"})";
+    return replay(script(events));
+  };
+  // Export PNG onto the document itself: refused, the document untouched.
+  ProcessResult r = dialog("Ctrl+Shift+E", "doc.continuum.json", 2);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.err.find("is not a PNG"), std::string::npos) << r.err;
+  EXPECT_EQ(contents("doc.continuum.json"), original);
+  // Save as onto a file that is not a document: refused.
+  write("notes.txt", "my notes");
+  r = dialog("Ctrl+Shift+S", "notes.txt", 2);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.err.find("is not a Continuum document"), std::string::npos) << r.err;
+  EXPECT_EQ(contents("notes.txt"), "my notes");
+  // Save as onto another document: the first Enter asks, so nothing is written yet; a second one replaces it.
+  write("other.continuum.json", original);
+  r = dialog("Ctrl+Shift+S", "other.continuum.json", 1);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(contents("other.continuum.json"), original) << r.err;
+  r = dialog("Ctrl+Shift+S", "other.continuum.json", 2);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.err.find("Saved other.continuum.json"), std::string::npos) << r.err;
+  auto saved = continuum::core::loadDocument(path("other.continuum.json"));
+  ASSERT_TRUE(saved.ok()) << saved.error().message;
+  EXPECT_EQ(saved->curves[0].knots[1].mode, continuum::core::KnotMode::C0);
+}
+
 }  // namespace
