@@ -71,7 +71,8 @@ class Editor {
   void setPresentation(bool on);
   /// Opens `path` (Ctrl+O's browser, a file dropped on the window, the recent files): asks first when there
   /// are unsaved changes. A file that cannot be opened changes nothing and says why.
-  void requestOpen(const std::string& path);
+  /// `asCopy` (a bundled example): Save asks for a name, as for an import, so the original stays as it is.
+  void requestOpen(const std::string& path, bool asCopy = false);
   /// Ctrl+N: an empty untitled document (asks first when there are unsaved changes).
   void requestNew();
   /// Writes the canvas as `continuum render DOC --editor-style` draws it at the canvas's size and view
@@ -158,7 +159,7 @@ class Editor {
   std::optional<std::string> refusedTarget(const std::string& path, bool document) const;
   void requestOpenDialog();
   void drawUnsavedQuestion();
-  void openNow(const std::string& path);
+  void openNow(const std::string& path, bool asCopy);
   void newNow();
   void requestExport();
   void drawFileBrowser();
@@ -219,6 +220,7 @@ class Editor {
   struct PendingAction {
     enum class Kind { Quit, New, Open } kind = Kind::Quit;
     std::string path;
+    bool asCopy = false;
   };
   std::optional<PendingAction> pending_;
   bool pendingOpened_ = false;

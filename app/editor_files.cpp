@@ -120,6 +120,11 @@ void Editor::requestSaveAs() {
   // An import is offered beside its input, as a document: "points.json" -> "points.continuum.json".
   std::string suggestion = path_.empty() ? std::string("untitled.continuum.json") : path_;
   if (imported_ && !path_.empty()) suggestion = replaceExtension(suggestion, ".continuum.json");
+  // A copy (a bundled example) is offered in the working directory, never over the original.
+  if (imported_ && samePath(suggestion, importedFrom_)) {
+    std::error_code error;
+    suggestion = (std::filesystem::current_path(error) / fileName(suggestion)).string();
+  }
   nameField_ = suggestion;
   nameDialogOpened_ = false;
 }
@@ -263,12 +268,12 @@ void Editor::requestNew() {
   }
 }
 
-void Editor::requestOpen(const std::string& path) {
+void Editor::requestOpen(const std::string& path, bool asCopy) {
   if (controller_.dirty()) {
-    pending_ = PendingAction{PendingAction::Kind::Open, path};
+    pending_ = PendingAction{PendingAction::Kind::Open, path, asCopy};
     pendingOpened_ = false;
   } else {
-    openNow(path);
+    openNow(path, asCopy);
   }
 }
 
@@ -282,7 +287,7 @@ void Editor::newNow() {
   post("New document", Severity::Info);
 }
 
-void Editor::openNow(const std::string& path) {
+void Editor::openNow(const std::string& path, bool asCopy) {
   // A broken file changes nothing: the document stays as it was, and the message says why.
   const core::Result<std::string> text = core::readFile(path);
   core::Result<core::OpenedInput> opened =
@@ -292,10 +297,11 @@ void Editor::openNow(const std::string& path) {
     return;
   }
   const core::WorldRect view = opened->document.view;
-  setDocument(std::move(opened->document), path, opened->imported);
+  setDocument(std::move(opened->document), path, opened->imported || asCopy);
   requestView(view);
-  rememberFile(path);
+  if (!asCopy) rememberFile(path);
   post(opened->imported ? "Imported " + fileName(path) + " (Save will ask for a document name)"
+       : asCopy         ? "Opened a copy of " + fileName(path) + " (Save will ask for a name)"
                         : "Opened " + fileName(path),
        Severity::Info);
 }
@@ -346,7 +352,7 @@ void Editor::drawUnsavedQuestion() {
       newNow();
       break;
     case PendingAction::Kind::Open:
-      openNow(action.path);
+      openNow(action.path, action.asCopy);
       break;
   }
 }

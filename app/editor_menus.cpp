@@ -123,7 +123,7 @@ void Editor::drawMenus() {
       const std::vector<std::filesystem::path> found = examples();
       if (found.empty()) ImGui::TextDisabled("The examples folder was not found");
       for (const std::filesystem::path& path : found)
-        if (ImGui::MenuItem(path.filename().string().c_str())) requestOpen(path.string());
+        if (ImGui::MenuItem(path.filename().string().c_str())) requestOpen(path.string(), true);
       ImGui::EndMenu();
     }
     ImGui::Separator();
@@ -143,10 +143,11 @@ void Editor::drawMenus() {
     if (ImGui::BeginMenu("History", c.history().size() > 0)) {
       const std::vector<std::string> labels = c.history().labels();
       const std::size_t done = c.history().position();
-      // Newest first, as far back as a menu can usefully show.
+      // Newest first: the undone entries (what redo brings back) above the line, the done ones below.
       for (std::size_t i = labels.size(); i-- > 0 && labels.size() - i <= 30;) {
-        ImGui::MenuItem(labels[i].c_str(), nullptr, false, false);
-        if (i + 1 == done) ImGui::Separator();
+        if (i + 1 == done && done < labels.size()) ImGui::Separator();
+        const std::string label = i < done ? labels[i] : labels[i] + " (undone)";
+        ImGui::MenuItem(label.c_str(), nullptr, false, false);
       }
       ImGui::EndMenu();
     }
