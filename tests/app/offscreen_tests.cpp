@@ -637,6 +637,14 @@ TEST_F(OffscreenEditorTest, OpeningABrokenFileChangesNothingAndUnsavedChangesAsk
   EXPECT_FALSE(editor().askingToQuit());
   EXPECT_EQ(editor().path(), kExample);
   EXPECT_FALSE(editor().document().caption.empty());
+  EXPECT_FALSE(editor().imported());
+  // An example opened as a copy (File > Open example): saving it asks for a name instead of writing over
+  // the bundled file, and the bundled file's own name is refused.
+  editor().requestOpen(kExample, true);
+  offscreen_->frame();
+  EXPECT_TRUE(editor().imported());
+  EXPECT_FALSE(editor().saveTo(kExample));
+  EXPECT_NE(editor().message().text.find("imported from"), std::string::npos) << editor().message().text;
 }
 
 TEST_F(OffscreenEditorTest, TheCanvasIsDrawnByTheSceneRenderer) {
