@@ -305,6 +305,8 @@ void Editor::handleKeys() {
       requestOpenDialog();
     } else if (m.ctrl && !m.alt && !m.super && m.shift && keyName == "E") {
       requestExport();
+    } else if (m.ctrl && !m.alt && !m.super && !m.shift && (keyName == "PageDown" || keyName == "PageUp")) {
+      stepLectureFigure(keyName == "PageDown" ? 1 : -1);
     } else if (m.ctrl && !m.alt && !m.super && m.shift && keyName == "K") {
       togglePlot();
     } else if (press.key == keys_.escape && noCommand && showHelp_) {
@@ -501,6 +503,7 @@ void Editor::drawHelp() {
         {"Fit all / fit selection", "Home, Shift+1 / Shift+2"},
         {"Zoom 100 % (1 unit = 100 px)", "Shift+0"},
         {"Presentation mode (hides panels)", "F5"},
+        {"Next / previous figure of the lecture", "Ctrl+PageDown / Ctrl+PageUp"},
         {"UI scale, theme (lecture hall)", "View menu; --ui-scale, --theme"},
         {"This help", "?"},
         {"Quit", "Ctrl+Q"},

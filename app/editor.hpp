@@ -175,6 +175,10 @@ class Editor {
   void drawContinuity();
   void drawCurveList();
   void fitSelection();
+  /// The lecture's figures (app/editor_menus.cpp): which one is open, open one (as a copy), step on or back.
+  std::optional<int> lectureFigure() const;
+  void openLectureFigure(int index);
+  void stepLectureFigure(int step);
   void toggleHelp() { showHelp_ = !showHelp_; }
   void togglePlot();
   void zoomBy(double factor);

@@ -68,6 +68,21 @@ std::filesystem::path examplesFolder() {
 #endif
 }
 
+// The lecture's figures, in the order the lecture shows them (Lecture menu, Ctrl+PageDown / Ctrl+PageUp).
+struct Figure {
+  const char* file;
+  const char* title;
+};
+constexpr Figure kLectureFigures[] = {
+    {"lecture-continuity.continuum.json", "Parametric and geometric continuity"},
+    {"joint-modes.continuum.json", "The joint rules: one joint in each mode"},
+    {"c1-unequal.continuum.json", "C\u00b9 with unequal intervals"},
+    {"g2-not-c1.continuum.json", "G\u00b2 without C\u00b9"},
+    {"circle-bessel-vs-natural.continuum.json", "The circle: Bessel and natural ends"},
+    {"parameterizations.continuum.json", "Five parameterizations of one data set"},
+    {"closed-n3.continuum.json", "A closed curve through three knots"},
+};
+
 std::vector<std::filesystem::path> examples() {
   std::vector<std::filesystem::path> out;
   std::error_code error;
@@ -82,6 +97,29 @@ std::vector<std::filesystem::path> examples() {
 }
 
 }  // namespace
+
+std::optional<int> Editor::lectureFigure() const {
+  const std::string& shown = imported_ && !importedFrom_.empty() ? importedFrom_ : path_;
+  for (int i = 0; i < static_cast<int>(std::size(kLectureFigures)); ++i)
+    if (std::filesystem::path(shown).filename() == kLectureFigures[i].file) return i;
+  return std::nullopt;
+}
+
+void Editor::openLectureFigure(int index) {
+  const std::filesystem::path folder = examplesFolder();
+  const int n = static_cast<int>(std::size(kLectureFigures));
+  if (folder.empty() || index < 0 || index >= n) {
+    post("The lecture's figures were not found (assets/examples)", Severity::Error);
+    return;
+  }
+  requestOpen((folder / kLectureFigures[index].file).string(), true);
+}
+
+void Editor::stepLectureFigure(int step) {
+  const int n = static_cast<int>(std::size(kLectureFigures));
+  const std::optional<int> current = lectureFigure();
+  openLectureFigure(current ? std::clamp(*current + step, 0, n - 1) : 0);
+}
 
 void Editor::drawTopBar() {
   const render::ScreenRect& r = layout_.topBar;
@@ -301,6 +339,18 @@ void Editor::drawMenus() {
         styleRequest_ = StyleRequest{metrics_.scale, Theme::HighContrast};
       ImGui::EndMenu();
     }
+    ImGui::EndMenu();
+  }
+
+  if (ImGui::BeginMenu("Lecture")) {
+    const std::optional<int> current = lectureFigure();
+    for (int i = 0; i < static_cast<int>(std::size(kLectureFigures)); ++i) {
+      const std::string label = std::to_string(i + 1) + ". " + kLectureFigures[i].title;
+      if (ImGui::MenuItem(label.c_str(), nullptr, current == i)) openLectureFigure(i);
+    }
+    ImGui::Separator();
+    if (ImGui::MenuItem("Next figure", "Ctrl+PageDown")) stepLectureFigure(1);
+    if (ImGui::MenuItem("Previous figure", "Ctrl+PageUp")) stepLectureFigure(-1);
     ImGui::EndMenu();
   }
 

@@ -82,12 +82,14 @@ KeyCodes glfwKeyCodes() {
     name += std::to_string(f);
     k.names.emplace_back(GLFW_KEY_F1 + f - 1, std::move(name));
   }
-  const std::pair<int, const char*> named[] = {
-      {GLFW_KEY_ESCAPE, "Escape"},       {GLFW_KEY_ENTER, "Enter"},   {GLFW_KEY_TAB, "Tab"},
-      {GLFW_KEY_BACKSPACE, "Backspace"}, {GLFW_KEY_DELETE, "Delete"}, {GLFW_KEY_LEFT, "Left"},
-      {GLFW_KEY_RIGHT, "Right"},         {GLFW_KEY_UP, "Up"},         {GLFW_KEY_DOWN, "Down"},
-      {GLFW_KEY_HOME, "Home"},           {GLFW_KEY_END, "End"},       {GLFW_KEY_SPACE, "Space"},
-      {GLFW_KEY_GRAVE_ACCENT, "`"}};
+  const std::pair<int, const char*> named[] = {{GLFW_KEY_ESCAPE, "Escape"},  {GLFW_KEY_ENTER, "Enter"},
+                                               {GLFW_KEY_TAB, "Tab"},        {GLFW_KEY_BACKSPACE, "Backspace"},
+                                               {GLFW_KEY_DELETE, "Delete"},  {GLFW_KEY_LEFT, "Left"},
+                                               {GLFW_KEY_RIGHT, "Right"},    {GLFW_KEY_UP, "Up"},
+                                               {GLFW_KEY_DOWN, "Down"},      {GLFW_KEY_HOME, "Home"},
+                                               {GLFW_KEY_END, "End"},        {GLFW_KEY_SPACE, "Space"},
+                                               {GLFW_KEY_PAGE_UP, "PageUp"}, {GLFW_KEY_PAGE_DOWN, "PageDown"},
+                                               {GLFW_KEY_GRAVE_ACCENT, "`"}};
   for (const auto& [c, n] : named) k.names.emplace_back(c, n);
   return k;
 }

@@ -27,7 +27,8 @@ struct KeyCodes {
   int space, escape, home, f5, q, digit0, digit1;
   int grave;  ///< Backtick: held, it makes a handle drag free (the no-Alt alternative).
   /// Every key the editor names, as (code, name): "A" ... "Z", "0" ... "9", "Escape", "Enter", "Tab",
-  /// "Backspace", "Delete", "Left", "Right", "Up", "Down", "Home", "End", "Space", "F1" ... "F12", "`".
+  /// "Backspace", "Delete", "Left", "Right", "Up", "Down", "Home", "End", "PageUp", "PageDown", "Space", "F1" ...
+  /// "F12", "`".
   std::vector<std::pair<int, std::string>> names;
 
   /// The name of a code; "" for a key the editor has no name for.

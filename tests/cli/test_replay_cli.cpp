@@ -484,4 +484,39 @@ TEST_F(ReplayTest, SaveAsAndExportNeverWriteOverAnotherKindOfFileAndAskBeforeRep
   EXPECT_EQ(saved->curves[0].knots[1].mode, continuum::core::KnotMode::C0);
 }
 
+TEST_F(ReplayTest, TheLectureKeysStepThroughTheFiguresInOrder) {
+  const std::string examples = CONTINUUM_EXAMPLES_DIR;
+  auto captionOf = [&](const std::string& file) {
+    auto doc = continuum::core::loadDocument(examples + "/" + file);
+    EXPECT_TRUE(doc.ok()) << file;
+    return doc.ok() ? doc->caption : std::string();
+  };
+  auto run = [&](const std::string& events) {
+    write("events.json", R"({"format": "continuum-events", "version": 1, "events": [)" + events + "]}");
+    return runProcess(
+        kExe, {"replay", examples + "/lecture-continuity.continuum.json", path("events.json"), "-o", path("out.json")});
+  };
+  // From the first figure, Ctrl+PageDown opens the second (the joint rules), twice the third.
+  ProcessResult r = run(R"({"key": "Ctrl+PageDown"})");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(written()["caption"], captionOf("joint-modes.continuum.json")) << r.err;
+  r = run(R"({"key": "Ctrl+PageDown"}, {"key": "Ctrl+PageDown"})");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(written()["caption"], captionOf("c1-unequal.continuum.json")) << r.err;
+  // Ctrl+PageUp goes back, and not before the first.
+  r = run(R"({"key": "Ctrl+PageDown"}, {"key": "Ctrl+PageUp"}, {"key": "Ctrl+PageUp"})");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(written()["caption"], captionOf("lecture-continuity.continuum.json")) << r.err;
+  // A figure opens as a copy: the bundled file is never written (Ctrl+S asks for a name instead).
+  const std::string before = captionOf("joint-modes.continuum.json");
+  r = run(R"({"key": "Ctrl+PageDown"}, {"key": "Ctrl+A"}, {"key": "Shift+C"}, {"key": "Ctrl+S"}, {"key": "Escape"})");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  auto bundled = continuum::core::loadDocument(examples + "/joint-modes.continuum.json");
+  ASSERT_TRUE(bundled.ok());
+  bool notAllC0 = false;
+  for (const auto& k : bundled->curves[0].knots) notAllC0 = notAllC0 || k.mode != continuum::core::KnotMode::C0;
+  EXPECT_TRUE(notAllC0) << "the bundled example was written over";
+  EXPECT_EQ(bundled->caption, before);
+}
+
 }  // namespace
