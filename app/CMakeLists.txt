@@ -30,6 +30,7 @@ add_library(continuum_editor STATIC
   editor_files.cpp
   editor_frame.cpp
   editor_menus.cpp
+  editor_overlays.cpp
   editor_panels.cpp
   editor_plot.cpp
   editor_widgets.cpp

@@ -131,6 +131,10 @@ struct Controller::Drag {
 };
 
 Controller::Controller(double uiScale) : uiScale_(uiScale) {}
+
+const core::Document* Controller::dragStart() const {
+  return drag_ && drag_->kind == Drag::Kind::Points && drag_->moved ? &drag_->before : nullptr;
+}
 Controller::~Controller() = default;
 Controller::Controller(Controller&&) noexcept = default;
 Controller& Controller::operator=(Controller&&) noexcept = default;

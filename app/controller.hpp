@@ -149,6 +149,9 @@ class Controller {
   /// The curve the pen appends to, if any.
   std::optional<std::int64_t> penCurve() const { return penCurve_; }
   bool dragging() const;
+  /// While points are being dragged: the document as it was when the button went down (for the influence
+  /// tint: how far each segment has moved in this drag). None otherwise.
+  const core::Document* dragStart() const;
   bool gridOn() const { return grid_; }
   bool snapping() const { return snap_; }
   /// Snapping and nudging step in world units for `view` (the grid's minor spacing, about 25 px).

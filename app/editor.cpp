@@ -394,6 +394,7 @@ void Editor::drawCanvasOverlay() {
   const render::ScreenRect& c = layout_.canvas;
   list.PushClipRect(ImVec2(static_cast<float>(c.x), static_cast<float>(c.y)),
                     ImVec2(static_cast<float>(c.x + c.width), static_cast<float>(c.y + c.height)), false);
+  drawInfluenceTint(list);
   drawCaption(list);
   drawPlotMarker(list);
   if (presentation_) drawPresentationMessage(list);

@@ -168,6 +168,7 @@ class Editor {
   void drawToolbar();
   void drawPlot();
   void drawPlotMarker(ImDrawList& list) const;
+  void drawInfluenceTint(ImDrawList& list) const;
   const core::Curve* plottedCurve() const;
   void drawCaption(ImDrawList& list) const;
   void drawKnotInspector();
@@ -234,6 +235,7 @@ class Editor {
   Theme theme_ = Theme::Light;
   std::optional<StyleRequest> styleRequest_;
   bool showPlot_ = false;
+  bool influence_ = false;  ///< The influence tint while dragging.
   std::optional<PanelTab> pendingTab_;
   // The curvature plot: its samples (kept up to date incrementally), its widget state, the curve a click on it
   // chose, the point it pins, and where its cursor is on the canvas this frame.
