@@ -40,6 +40,7 @@ add_library(continuum_editor STATIC
   keys.cpp
   offscreen.cpp
   options.cpp
+  overlay_scene.cpp
   recent_files.cpp
   scene_builder.cpp
   scene_cache.cpp

@@ -1,5 +1,7 @@
 #include "app/scene_builder.hpp"
 
+#include "app/overlay_scene.hpp"
+
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -897,6 +899,7 @@ render::Scene SceneBuilder::build(const std::optional<SceneView>& view) const {
       scene.curves.push_back(std::move(*stroke));
     }
   }
+  if (options_.editorStyle) appendOverlays(doc_, options_, view, scene);
   return scene;
 }
 

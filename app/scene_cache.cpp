@@ -1,5 +1,7 @@
 #include "app/scene_cache.hpp"
 
+#include "app/overlay_scene.hpp"
+
 #include <algorithm>
 #include <chrono>
 
@@ -263,6 +265,7 @@ void SceneCache::assemble(const core::Document& doc) {
   scene_.combTeeth.resize(teethSets);
   scene_.ticks.resize(tickSets);
   scene_.curves.resize(curves);
+  if (options_.editorStyle) appendOverlays(doc, options_, options_.view, scene_);
 }
 
 const render::Scene& SceneCache::update(const core::Document& doc, const SceneOptions& options,

@@ -90,12 +90,40 @@ struct WorldRect {
 /// of version 1, docs/cli.md).
 inline constexpr std::size_t kMaxCaptionBytes = 500;
 
+/// Which curves of a time-series plot the editor shows under the canvas (the overlays' `plots`).
+struct OverlayPlots {
+  bool speed = false;      ///< ‖x′(t)‖ against t.
+  bool curvature = false;  ///< κ(t) against t.
+  bool arcLength = false;  ///< κ against arc length.
+  bool operator==(const OverlayPlots&) const = default;
+};
+
+/// What the canvas draws over the curves to show their continuity (FORMAT.md extension of version 1,
+/// docs/cli.md `overlays`), and where the parameter cursor is. Ids that name no curve or knot are kept as they
+/// are and draw nothing. Not part of any curve: editing and undo leave it as it is, like the view.
+struct OverlaySettings {
+  std::optional<std::int64_t> curve;  ///< The curve the cursor runs on.
+  double t = 0.0;                     ///< The cursor, a global parameter of that curve.
+  bool particle = false;     ///< The particle at x(t), its velocity and acceleration arrows, the osculating circle.
+  bool decasteljau = false;  ///< De Casteljau's polygons at the cursor, on the segment under it.
+  bool hodograph = false;    ///< The hodograph of that segment in an inset.
+  std::optional<std::int64_t> construction;  ///< The knot whose joint constructions are drawn.
+  bool parameterizations = false;            ///< An interpolate curve under the other four parameterizations too.
+  bool influence = false;                    ///< Segments tinted by how far a drag moved them.
+  OverlayPlots plots;
+  std::optional<double> velocityScale;      ///< World units per (world units per unit t), > 0; none = auto.
+  std::optional<double> accelerationScale;  ///< The same per unit t²; none = auto.
+  bool operator==(const OverlaySettings&) const = default;
+};
+
 struct Document {
   WorldRect view;
   /// One line the editor shows with the document (what an example shows); empty when there is none. At most
   /// kMaxCaptionBytes of UTF-8, without control characters or line breaks. Not part of any curve: editing
   /// and undo leave it as it is.
   std::string caption;
+  /// The continuity overlays and the parameter cursor; the defaults (all off) are not written.
+  OverlaySettings overlays;
   std::vector<Curve> curves;
   bool operator==(const Document&) const = default;
 

@@ -183,9 +183,32 @@ void checkCaption(const std::string& caption) {
   }
 }
 
+/// An overlay id, when set, is a valid id; one that names nothing is not an error (the overlay draws nothing).
+void checkOverlayId(const std::optional<std::int64_t>& id, const char* field) {
+  if (id && (*id < 1 || *id > kMaxId)) {
+    fail(std::string("overlays: ") + field + " must be a positive integer id (got " + std::to_string(*id) + ")");
+  }
+}
+
+void checkOverlayScale(const std::optional<double>& scale, const char* field) {
+  if (!scale) return;
+  checkNumber(*scale, std::string("overlays: ") + field);
+  if (!(*scale > 0.0))
+    fail(std::string("overlays: ") + field + " must be \"auto\" or positive (got " + formatNumber(*scale) + ")");
+}
+
+void checkOverlays(const OverlaySettings& o) {
+  checkOverlayId(o.curve, "curve");
+  checkOverlayId(o.construction, "construction");
+  checkNumber(o.t, "overlays: t");
+  checkOverlayScale(o.velocityScale, "velocity_scale");
+  checkOverlayScale(o.accelerationScale, "acceleration_scale");
+}
+
 void checkDocument(const Document& d) {
   checkView(d.view);
   checkCaption(d.caption);
+  checkOverlays(d.overlays);
   std::unordered_map<std::int64_t, IdPlace> seen;  // id -> where it was first used
   seen.reserve(d.curves.size() + std::accumulate(d.curves.begin(), d.curves.end(), std::size_t{0},
                                                  [](std::size_t n, const Curve& c) { return n + c.knots.size(); }));
@@ -354,6 +377,57 @@ Curve readCurve(const json& value, std::size_t index) {
   return c;
 }
 
+/// An overlay's curve or knot id: absent or null is none.
+std::optional<std::int64_t> readOverlayId(const json& object, const char* key) {
+  const json* v = member(object, key);
+  if (v == nullptr || v->is_null()) return std::nullopt;
+  const std::string what = std::string("overlays: ") + key;
+  if (!v->is_number() || !std::isfinite(v->get<double>()) || v->get<double>() != std::floor(v->get<double>()) ||
+      v->get<double>() < 1.0 || v->get<double>() > static_cast<double>(kMaxId)) {
+    fail(what + " must be a positive integer id (got " + describe(*v) + ")");
+  }
+  return readInteger(*v, what, 1, kMaxId);
+}
+
+/// An arrow scale: "auto" (none) or a positive number.
+std::optional<double> readOverlayScale(const json& object, const char* key) {
+  const json* v = member(object, key);
+  if (v == nullptr) return std::nullopt;
+  const std::string what = std::string("overlays: ") + key;
+  if (v->is_string()) {
+    if (v->get<std::string>() != "auto") fail(what + " must be \"auto\" or a number (got " + describe(*v) + ")");
+    return std::nullopt;
+  }
+  const double x = readNumber(*v, what);
+  if (!(x > 0.0)) fail(what + " must be \"auto\" or positive (got " + describe(*v) + ")");
+  return x;
+}
+
+OverlaySettings readOverlays(const json& value) {
+  requireObject(value, "overlays");
+  OverlaySettings o;
+  const auto flag = [&](const json& object, const char* key, const std::string& where, bool& out) {
+    if (const json* v = member(object, key)) out = readBool(*v, where + key);
+  };
+  o.curve = readOverlayId(value, "curve");
+  if (const json* t = member(value, "t")) o.t = readNumber(*t, "overlays: t");
+  flag(value, "particle", "overlays: ", o.particle);
+  flag(value, "decasteljau", "overlays: ", o.decasteljau);
+  flag(value, "hodograph", "overlays: ", o.hodograph);
+  o.construction = readOverlayId(value, "construction");
+  flag(value, "parameterizations", "overlays: ", o.parameterizations);
+  flag(value, "influence", "overlays: ", o.influence);
+  if (const json* plots = member(value, "plots")) {
+    requireObject(*plots, "overlays: plots");
+    flag(*plots, "speed", "overlays: plots ", o.plots.speed);
+    flag(*plots, "curvature", "overlays: plots ", o.plots.curvature);
+    flag(*plots, "arc_length", "overlays: plots ", o.plots.arcLength);
+  }
+  o.velocityScale = readOverlayScale(value, "velocity_scale");
+  o.accelerationScale = readOverlayScale(value, "acceleration_scale");
+  return o;
+}
+
 WorldRect readView(const json& value) {
   requireObject(value, "view");
   WorldRect v;
@@ -381,6 +455,7 @@ Document readDocument(const json& root) {
   Document d;
   if (const json* view = member(root, "view")) d.view = readView(*view);
   if (const json* caption = member(root, "caption")) d.caption = readString(*caption, "caption");
+  if (const json* overlays = member(root, "overlays")) d.overlays = readOverlays(*overlays);
   const json& curves = requireArray(required(root, "curves", "document"), "curves");
   d.curves.reserve(curves.size());
   for (std::size_t i = 0; i < curves.size(); ++i) d.curves.push_back(readCurve(curves[i], i));
@@ -404,12 +479,35 @@ std::string optionalVec(const std::optional<Vec2>& v) {
   return v ? vec(*v) : "null";
 }
 
+std::string boolean(bool b) {
+  return b ? "true" : "false";
+}
+std::string scaleText(const std::optional<double>& s) {
+  return s ? formatNumber(*s) : std::string("\"auto\"");
+}
+
+/// The overlays on one line, every field written (ids only when set); nothing when they are the defaults.
+std::string writeOverlays(const OverlaySettings& o) {
+  if (o == OverlaySettings{}) return {};
+  std::string out = " \"overlays\": {";
+  if (o.curve) out += "\"curve\": " + std::to_string(*o.curve) + ", ";
+  out += "\"t\": " + formatNumber(o.t) + ", \"particle\": " + boolean(o.particle) +
+         ", \"decasteljau\": " + boolean(o.decasteljau) + ", \"hodograph\": " + boolean(o.hodograph) + ", ";
+  if (o.construction) out += "\"construction\": " + std::to_string(*o.construction) + ", ";
+  out += "\"parameterizations\": " + boolean(o.parameterizations) + ", \"influence\": " + boolean(o.influence) +
+         ", \"plots\": {\"speed\": " + boolean(o.plots.speed) + ", \"curvature\": " + boolean(o.plots.curvature) +
+         ", \"arc_length\": " + boolean(o.plots.arcLength) + "}, \"velocity_scale\": " + scaleText(o.velocityScale) +
+         ", \"acceleration_scale\": " + scaleText(o.accelerationScale) + "},\n";
+  return out;
+}
+
 std::string writeDocument(const Document& d) {
   std::string out;
   out += "{\"format\": \"" + std::string(kFormatName) + "\", \"version\": " + std::to_string(kDocumentVersion) + ",\n";
   if (!d.caption.empty()) out += " \"caption\": " + quote(d.caption) + ",\n";
   out += " \"view\": {\"x0\": " + formatNumber(d.view.x0) + ", \"y0\": " + formatNumber(d.view.y0) +
          ", \"x1\": " + formatNumber(d.view.x1) + ", \"y1\": " + formatNumber(d.view.y1) + "},\n";
+  out += writeOverlays(d.overlays);
   out += " \"curves\": [";
   for (std::size_t ci = 0; ci < d.curves.size(); ++ci) {
     const Curve& c = d.curves[ci];

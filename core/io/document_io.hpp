@@ -18,7 +18,9 @@ inline constexpr int kDocumentVersion = 1;
 /// version, curves; per curve id, kind, knots (and t_close when closed); per knot id, p, t, and for `handles`
 /// curves in, out, mode. Optional with the defaults of document.hpp: view, caption (an extension of version 1:
 /// a string, refused rather than cut when it is longer than kMaxCaptionBytes or holds a control character or
-/// line break: "caption must be one line without control characters (got \"a\nb\")"), closed,
+/// line break: "caption must be one line without control characters (got \"a\nb\")"), overlays (an extension of
+/// version 1: OverlaySettings, every field optional; "overlays: velocity_scale must be \"auto\" or positive (got
+/// -1)"; ids that name nothing are kept), closed,
 /// interpolation, comb, style; an `interpolate` curve's knots may omit in/out (then set to p) and mode (then
 /// c2).
 Result<Document> parseDocument(std::string_view json);
@@ -27,13 +29,15 @@ Result<Document> parseDocument(std::string_view json);
 /// and unique (curves and knots share one space), at least 2 knots (3 when closed), t strictly increasing,
 /// t_close > last t when closed, every number finite with |x| <= 1e15, view x0 < x1 and y0 < y1, comb scale
 /// positive and density in [1, 4096], style width positive and color "#rrggbb", the caption valid UTF-8 of at
-/// most kMaxCaptionBytes without control characters or line breaks.
+/// most kMaxCaptionBytes without control characters or line breaks, the overlays' ids positive and at most
+/// kMaxId, their t finite and their scales positive.
 Status validateDocument(const Document& d);
 
 /// The document as JSON text (shortest round-trip numbers; parseDocument(serialize(d)) == d), one knot per
 /// line. Refuses (with validateDocument's message) a document the reader would refuse, e.g. one holding a
 /// non-finite number, instead of writing `null`. An open curve's t_close is written when it is not 0, the
-/// caption when it is not empty (on its own line after the version).
+/// caption when it is not empty (on its own line after the version), the overlays when they are not the defaults
+/// (on one line after the view, every field but unset ids).
 Result<std::string> serializeDocument(const Document& d);
 
 /// Load / save a document file. loadDocument's parse errors are prefixed with the path; it reads documents

@@ -274,6 +274,109 @@ TEST(DocumentIoCaption, TheWriterRefusesWhatTheReaderWould) {
   EXPECT_TRUE(serializeDocument(d).ok());
 }
 
+// ---- the overlays (an extension of version 1) ---------------------------------------------------------------
+
+TEST(DocumentIoOverlays, RoundTripEveryField) {
+  const std::string overlays =
+      R"("overlays": {"curve": 4, "t": 1.25, "particle": true, "decasteljau": true, "hodograph": false,
+      "construction": 6, "parameterizations": true, "influence": true,
+      "plots": {"speed": true, "curvature": false, "arc_length": true},
+      "velocity_scale": 0.5, "acceleration_scale": "auto"}, )";
+  const auto d = parseDocument(docWith(kThreeKnots, "", overlays));
+  ASSERT_TRUE(d.ok()) << d.error().message;
+  const OverlaySettings& o = d->overlays;
+  EXPECT_EQ(o.curve, std::optional<std::int64_t>(4));
+  EXPECT_EQ(o.t, 1.25);
+  EXPECT_TRUE(o.particle && o.decasteljau && !o.hodograph && o.parameterizations && o.influence);
+  EXPECT_EQ(o.construction, std::optional<std::int64_t>(6));
+  EXPECT_TRUE(o.plots.speed && !o.plots.curvature && o.plots.arcLength);
+  EXPECT_EQ(o.velocityScale, std::optional<double>(0.5));
+  EXPECT_FALSE(o.accelerationScale);
+  const auto text = serializeDocument(*d);
+  ASSERT_TRUE(text.ok()) << text.error().message;
+  // One line after the view, every field written.
+  EXPECT_CONTAINS(*text,
+                  "},\n \"overlays\": {\"curve\": 4, \"t\": 1.25, \"particle\": true, \"decasteljau\": true, "
+                  "\"hodograph\": false, \"construction\": 6, \"parameterizations\": true, \"influence\": true, "
+                  "\"plots\": {\"speed\": true, \"curvature\": false, \"arc_length\": true}, \"velocity_scale\": 0.5, "
+                  "\"acceleration_scale\": \"auto\"},\n \"curves\": [");
+  const auto back = parseDocument(*text);
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  EXPECT_EQ(*back, *d);
+  EXPECT_EQ(*serializeDocument(*back), *text);
+}
+
+TEST(DocumentIoOverlays, AbsentEmptyOrDefaultIsNotWrittenAndPartialKeepsTheDefaults) {
+  const auto plain = parseDocument(docWith(kThreeKnots));
+  ASSERT_TRUE(plain.ok());
+  for (const std::string& top : {std::string(), std::string(R"("overlays": {}, )"),
+                                 std::string(R"("overlays": {"t": 0, "particle": false, "velocity_scale": "auto",
+                                                "curve": null, "plots": {}}, )")}) {
+    SCOPED_TRACE(top);
+    const auto d = parseDocument(docWith(kThreeKnots, "", top));
+    ASSERT_TRUE(d.ok()) << d.error().message;
+    EXPECT_EQ(d->overlays, OverlaySettings{});
+    EXPECT_EQ(*d, *plain);
+    EXPECT_EQ(serializeDocument(*d)->find("overlays"), std::string::npos);
+  }
+  const auto partial = parseDocument(docWith(kThreeKnots, "", R"("overlays": {"particle": true}, )"));
+  ASSERT_TRUE(partial.ok());
+  OverlaySettings expected;
+  expected.particle = true;
+  EXPECT_EQ(partial->overlays, expected);
+  // Ids that name nothing are kept (the overlay draws nothing), not refused.
+  const auto nowhere = parseDocument(docWith(kThreeKnots, "", R"("overlays": {"curve": 99, "construction": 98}, )"));
+  ASSERT_TRUE(nowhere.ok()) << nowhere.error().message;
+  EXPECT_EQ(nowhere->overlays.curve, std::optional<std::int64_t>(99));
+  EXPECT_CONTAINS(*serializeDocument(*nowhere), "\"curve\": 99, ");
+  // Unknown fields inside are ignored, as everywhere.
+  EXPECT_TRUE(parseDocument(docWith(kThreeKnots, "", R"("overlays": {"comb_for_later": 3}, )")).ok());
+}
+
+TEST(DocumentIoOverlays, WrongTypesAndValuesAreRefusedByName) {
+  const std::pair<std::string, std::string> cases[] = {
+      {R"("overlays": 3)", "overlays must be an object (got 3)"},
+      {R"("overlays": {"particle": 1})", "overlays: particle must be true or false (got 1)"},
+      {R"("overlays": {"t": "0.5"})", R"(overlays: t must be a number (got "0.5"))"},
+      {R"("overlays": {"t": 1e16})", "overlays: t must be finite and at most 1e15 in magnitude (got 1e+16)"},
+      {R"("overlays": {"curve": 1.5})", "overlays: curve must be a positive integer id (got 1.5)"},
+      {R"("overlays": {"curve": "4"})", R"(overlays: curve must be a positive integer id (got "4"))"},
+      {R"("overlays": {"construction": 0})", "overlays: construction must be a positive integer id (got 0)"},
+      {R"("overlays": {"plots": true})", "overlays: plots must be an object (got true)"},
+      {R"("overlays": {"plots": {"arc_length": "yes"}})",
+       R"(overlays: plots arc_length must be true or false (got "yes"))"},
+      {R"("overlays": {"velocity_scale": -1})", R"(overlays: velocity_scale must be "auto" or positive (got -1))"},
+      {R"("overlays": {"acceleration_scale": 0})",
+       R"(overlays: acceleration_scale must be "auto" or positive (got 0))"},
+      {R"("overlays": {"acceleration_scale": "big"})",
+       R"(overlays: acceleration_scale must be "auto" or a number (got "big"))"},
+  };
+  for (const auto& [top, message] : cases) {
+    SCOPED_TRACE(top);
+    const std::string got = refusal(docWith(kThreeKnots, "", top + ", "));
+    if (top.find("1e16") != std::string::npos) {
+      EXPECT_CONTAINS(got, "overlays: t must be finite and at most 1e15 in magnitude");
+    } else {
+      EXPECT_EQ(got, message);
+    }
+  }
+}
+
+TEST(DocumentIoOverlays, TheWriterRefusesWhatTheReaderWould) {
+  Document d = *parseDocument(docWith(kThreeKnots));
+  d.overlays.t = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(serializeDocument(d).error().message,
+            "overlays: t must be finite and at most 1e15 in magnitude (got infinity)");
+  d.overlays.t = 0.5;
+  d.overlays.velocityScale = -2.0;
+  EXPECT_EQ(validateDocument(d).error().message, R"(overlays: velocity_scale must be "auto" or positive (got -2))");
+  d.overlays.velocityScale = std::nullopt;
+  d.overlays.curve = 0;
+  EXPECT_EQ(validateDocument(d).error().message, "overlays: curve must be a positive integer id (got 0)");
+  d.overlays.curve = kMaxId;
+  EXPECT_TRUE(serializeDocument(d).ok());
+}
+
 // ---- refusals: each names what is wrong and where ----------------------------------------------------------
 
 TEST(DocumentIoRefuse, OtherFormat) {
