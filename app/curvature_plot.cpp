@@ -12,6 +12,7 @@
 #include <glm/geometric.hpp>
 
 #include "app/scene_builder.hpp"
+#include "core/continuity.hpp"
 #include "core/curvature.hpp"
 
 namespace continuum::app {
@@ -44,6 +45,23 @@ std::optional<double> kappaOf(const core::Bezier2& b, double u) {
   const std::optional<double> k = core::curvature(b, u);
   if (k && std::isfinite(*k)) return k;
   return std::nullopt;
+}
+
+/// ‖x′(t)‖ = ‖y′(u)‖ / Δ (MATH.md §2), none where it is not finite (Δ not positive, or an overflow). At an end
+/// the derivative is the exact 3 (p₁ − p₀) or 3 (p₃ − p₂): 0 exactly at a retracted handle.
+std::optional<double> speedOf(const core::CubicBezier2& c, double u, double dt) {
+  const double v = glm::length(core::derivative(c, u, 1)) / dt;
+  if (dt > 0.0 && std::isfinite(v)) return v;
+  return std::nullopt;
+}
+
+/// "C" or "G" with the order as a superscript; "gap" for -1.
+std::string orderLabel(const char* letter, int r) {
+  if (r < 0) return "gap";
+  static const char* const kSuperscripts[] = {"\u2070", "\u00b9", "\u00b2"};
+  std::string text = letter;
+  text += kSuperscripts[std::min(r, 2)];
+  return text;
 }
 
 int roundedWidth(int widthPx) {
@@ -201,6 +219,10 @@ void PlotSeries::sampleSegment(int i, const core::Bezier2& b, double whole, doub
   g.kappaStart = kappaOf(b, 0.0);
   g.kappaEnd = kappaOf(b, 1.0);
   g.kappaLo = g.kappaHi = 0.0;
+  const double dt = g.t1 - g.t0;
+  g.speedStart = speedOf(g.bezier, 0.0, dt);
+  g.speedEnd = speedOf(g.bezier, 1.0, dt);
+  g.speedHi = 0.0;
   const bool exactEnds = g.kappaStart && g.kappaEnd;
   double previous = 0.0, local = 0.0;
   for (int j = 0; j <= m; ++j) {
@@ -223,6 +245,11 @@ void PlotSeries::sampleSegment(int i, const core::Bezier2& b, double whole, doub
       g.kappaLo = std::min(g.kappaLo, *sample.kappa);
       g.kappaHi = std::max(g.kappaHi, *sample.kappa);
     }
+    sample.speed = sample.inset ? speedOf(g.bezier, sample.u, dt)
+                   : j == 0     ? g.speedStart
+                   : j == m     ? g.speedEnd
+                                : speedOf(g.bezier, sample.u, dt);
+    if (sample.speed) g.speedHi = std::max(g.speedHi, *sample.speed);
     sample.t = j == 0 && !sample.inset ? g.t0 : j == m && !sample.inset ? g.t1 : g.t0 + sample.u * (g.t1 - g.t0);
     if (sample.u > previous) {
       // One interval over the whole segment is its length, measured above.
@@ -243,12 +270,13 @@ void PlotSeries::finish(int from) {
   // The last sample of a segment ends where the next begins: the same sum, so the same bits.
   for (std::size_t k = first_[from]; k < samples_.size(); ++k) samples_[k].s = s0_[samples_[k].segment] + localS_[k];
   for (PlotJoint& j : joints_) j.s = j.closing ? s0_[n] : s0_[j.knot];
-  double lo = 0.0, hi = 0.0;
+  double lo = 0.0, hi = 0.0, fastest = 0.0;
   core::Vec2 boxLo{0.0}, boxHi{0.0};
   for (int i = 0; i < n; ++i) {
     const Segment& g = segments_[i];
     lo = std::min(lo, g.kappaLo);
     hi = std::max(hi, g.kappaHi);
+    fastest = std::max(fastest, g.speedHi);
     boxLo = i == 0 ? g.lo : glm::min(boxLo, g.lo);
     boxHi = i == 0 ? g.hi : glm::max(boxHi, g.hi);
   }
@@ -258,6 +286,9 @@ void PlotSeries::finish(int from) {
   } else {
     range_ = extent > 0.0 ? KappaRange{-1.0 / extent, 1.0 / extent} : KappaRange{};
   }
+  // 1.05 of a finite double may overflow: then the greatest double.
+  const double top = 1.05 * fastest;
+  speedRange_ = KappaRange{0.0, fastest > 0.0 ? (std::isfinite(top) ? top : std::numeric_limits<double>::max()) : 1.0};
 }
 
 void PlotSeries::setJoint(int index) {
@@ -272,13 +303,30 @@ void PlotSeries::setJoint(int index) {
   j.s = s0_[left + 1];
   j.before = a.kappaEnd;
   j.after = b.kappaStart;
+  const double extent = std::max(a.extent, b.extent);
   if (!j.before || !j.after) {
     j.jump = true;
-    return;
+  } else {
+    const double floor = std::max({std::abs(*j.before), std::abs(*j.after), extent > 0.0 ? 1.0 / extent : 0.0});
+    j.jump = std::abs(*j.after - *j.before) > kPlotJumpRelative * floor;
   }
-  const double extent = std::max(a.extent, b.extent);
-  const double floor = std::max({std::abs(*j.before), std::abs(*j.after), extent > 0.0 ? 1.0 / extent : 0.0});
-  j.jump = std::abs(*j.after - *j.before) > kPlotJumpRelative * floor;
+  j.speedBefore = a.speedEnd;
+  j.speedAfter = b.speedStart;
+  if (!j.speedBefore || !j.speedAfter) {
+    j.speedJump = true;
+  } else {
+    const double dt = std::max(a.t1 - a.t0, b.t1 - b.t0);
+    const double floor = std::max({*j.speedBefore, *j.speedAfter, dt > 0.0 ? extent / dt : 0.0});
+    j.speedJump = std::abs(*j.speedAfter - *j.speedBefore) > kPlotJumpRelative * floor;
+  }
+  if (classify_) {
+    const core::JointReport r = core::classifyJoint(toBezier(a.bezier), a.t1 - a.t0, toBezier(b.bezier), b.t1 - b.t0);
+    j.C = r.C;
+    j.G = r.G;
+  } else {
+    j.C.reset();
+    j.G.reset();
+  }
 }
 
 double PlotSeries::abscissa(PlotAxis axis, core::SplineParam p) const {
@@ -324,6 +372,20 @@ std::optional<double> PlotSeries::kappa(core::SplineParam p) const {
   return kappaOf(toBezier(segments_[i].bezier), std::clamp(p.u, 0.0, 1.0));
 }
 
+std::optional<double> PlotSeries::speed(core::SplineParam p) const {
+  if (empty()) return std::nullopt;
+  const int i = std::clamp(p.segment, 0, segmentCount() - 1);
+  const Segment& g = segments_[i];
+  return speedOf(g.bezier, std::clamp(p.u, 0.0, 1.0), g.t1 - g.t0);
+}
+
+std::string continuityLabel(const PlotJoint& joint) {
+  if (!joint.C || !joint.G) return {};
+  // A gap is one word: neither order holds.
+  if (*joint.C < 0) return "gap";
+  return orderLabel("C", *joint.C) + orderLabel("G", *joint.G);
+}
+
 // ---- Layout ----
 
 double PlotMapping::x(double abscissa) const {
@@ -338,9 +400,11 @@ double PlotMapping::abscissaAt(double px) const {
   return a0 + (px - frame.x0) / frame.width() * (a1 - a0);
 }
 
-PlotMapping plotMapping(const PlotSeries& series, PlotAxis axis, KappaRange range, PlotFrame frame) {
+PlotMapping plotMapping(const PlotSeries& series, PlotAxis axis, KappaRange range, PlotFrame frame,
+                        PlotQuantity quantity) {
   PlotMapping m;
   m.axis = axis;
+  m.quantity = quantity;
   std::tie(m.a0, m.a1) = series.domain(axis);
   if (!(m.a1 > m.a0)) m.a1 = m.a0 + 1.0;
   m.kappa = range;
@@ -445,19 +509,21 @@ PlotPicture layoutPlot(const PlotSeries& series, const PlotMapping& mapping, con
   const double yLow = f.y0 - f.height(), yHigh = f.y1 + f.height();
   // PlotMapping::x and y with their quotients taken once (this runs over every sample, every frame).
   const double kx = f.width() / (mapping.a1 - mapping.a0), ky = f.height() / (mapping.kappa.hi - mapping.kappa.lo);
-  auto yOf = [&](const std::optional<double>& kappa) {
-    return clampTo(f.y1 - (kappa.value_or(0.0) - mapping.kappa.lo) * ky, yLow, yHigh);
+  auto yOf = [&](const std::optional<double>& value) {
+    return clampTo(f.y1 - (value.value_or(0.0) - mapping.kappa.lo) * ky, yLow, yHigh);
   };
+  const PlotQuantity q = mapping.quantity;
   auto xOf = [&](double abscissa) { return clampTo(f.x0 + (abscissa - mapping.a0) * kx, f.x0, f.x1); };
 
   const std::vector<PlotSample>& samples = series.samples();
   ColumnReducer reducer(picture);
   for (const PlotSample& sample : samples) {
-    if (!sample.kappa) {
+    const std::optional<double>& value = sample.value(q);
+    if (!value) {
       reducer.breakRun();
       continue;
     }
-    reducer.add(xOf(sample.abscissa(mapping.axis)), yOf(sample.kappa));
+    reducer.add(xOf(sample.abscissa(mapping.axis)), yOf(value));
   }
   reducer.end();
 
@@ -472,10 +538,10 @@ PlotPicture layoutPlot(const PlotSeries& series, const PlotMapping& mapping, con
     const PlotSample& before = joint.closing ? samples.back() : samples[series.firstSample(right) - 1];
     PlotJointMark mark;
     mark.joint = static_cast<int>(ji);
-    mark.yBefore = yOf(before.kappa);
-    mark.yAfter = yOf(after.kappa);
-    mark.jump = joint.jump;
-    mark.undefined = !joint.before || !joint.after;
+    mark.yBefore = yOf(before.value(q));
+    mark.yAfter = yOf(after.value(q));
+    mark.jump = joint.jumps(q);
+    mark.undefined = !joint.valueBefore(q) || !joint.valueAfter(q);
     if (joint.closing) {
       mark.x = f.x1;
       picture.joints.push_back(mark);
@@ -492,15 +558,28 @@ PlotPicture layoutPlot(const PlotSeries& series, const PlotMapping& mapping, con
     }
   }
 
-  // A line across the plot for each joint with room about it; where joints crowd, their markers only.
-  for (std::size_t k = 0; k < picture.joints.size(); ++k) {
-    PlotJointMark& m = picture.joints[k];
-    const bool edge = joints[m.joint].closing;
-    const bool roomBefore = k == 0 || joints[picture.joints[k - 1].joint].closing ||
-                            m.x - picture.joints[k - 1].x >= options.jointLineSpacingPx;
-    const bool roomAfter = k + 1 == picture.joints.size() || joints[picture.joints[k + 1].joint].closing ||
-                           picture.joints[k + 1].x - m.x >= options.jointLineSpacingPx;
-    m.line = edge || (roomBefore && roomAfter);
+  // A line across the plot for each joint with room about it (a closing joint's marks on the edges leave the
+  // others room); where joints crowd, their markers only. The (C, G) label wants more room, and the closing
+  // joint's labels take theirs. In order of x the marks are as pushed, but for the closing joint's second one
+  // (at the left edge, pushed last).
+  const std::size_t count = picture.joints.size();
+  std::vector<std::size_t> order(count);
+  for (std::size_t k = 0; k < count; ++k) order[k] = k;
+  if (count > 1 && joints[picture.joints.back().joint].closing)
+    std::rotate(order.begin(), order.end() - 1, order.end());
+  auto room = [&](std::size_t i, float spacing, bool closingCounts) {
+    const PlotJointMark& m = picture.joints[order[i]];
+    auto apart = [&](std::size_t other) {
+      return (!closingCounts && joints[picture.joints[other].joint].closing) ||
+             std::abs(m.x - picture.joints[other].x) >= spacing;
+    };
+    return (i == 0 || apart(order[i - 1])) && (i + 1 == count || apart(order[i + 1]));
+  };
+  for (std::size_t i = 0; i < count; ++i) {
+    PlotJointMark& m = picture.joints[order[i]];
+    const PlotJoint& joint = joints[m.joint];
+    m.line = joint.closing || room(i, options.jointLineSpacingPx, false);
+    m.label = m.line && joint.C && joint.G && room(i, options.jointLabelSpacingPx, true);
   }
 
   const int xCount = std::max(1, static_cast<int>(f.width() / std::max(options.xTickSpacingPx, 1.0f)));
@@ -522,8 +601,8 @@ std::string formatValue(double v) {
   return buffer;
 }
 
-std::string formatKappa(const std::optional<double>& kappa) {
-  return kappa ? formatValue(*kappa) : std::string("undefined");
+std::string formatOptional(const std::optional<double>& value) {
+  return value ? formatValue(*value) : std::string("undefined");
 }
 
 ImU32 colour(render::Rgb c, float alpha = 1.0f) {
@@ -553,19 +632,47 @@ std::string compactReadout(const std::string& text) {
 
 }  // namespace
 
-std::string plotReadout(const PlotSeries& series, core::SplineParam p, const PlotJoint* joint) {
+std::string plotReadout(const PlotSeries& series, core::SplineParam p, const PlotJoint* joint, PlotQuantity quantity) {
   std::string text = "t = ";
   text += formatValue(series.abscissa(PlotAxis::T, p));
   text += "   s = ";
   text += formatValue(series.abscissa(PlotAxis::ArcLength, p));
+  const bool speed = quantity == PlotQuantity::Speed;
+  const char* name = speed ? "|x\u2032" : "\u03ba";
+  const char* close = speed ? "|" : "";
   if (joint) {
-    text += "   \u03ba\u207b = ";
-    text += formatKappa(joint->before);
-    text += "   \u03ba\u207a = ";
-    text += formatKappa(joint->after);
+    text += "   ";
+    text += name;
+    text += "\u207b";
+    text += close;
+    text += " = ";
+    text += formatOptional(joint->valueBefore(quantity));
+    text += "   ";
+    text += name;
+    text += "\u207a";
+    text += close;
+    text += " = ";
+    text += formatOptional(joint->valueAfter(quantity));
+    if (speed) {
+      // |x'+| / |x'-|, as core::JointReport::speedRatio: undefined where |x'-| is 0.
+      const std::optional<double>& a = joint->speedBefore;
+      const std::optional<double>& b = joint->speedAfter;
+      std::optional<double> ratio;
+      if (a && b && *a > 0.0 && std::isfinite(*b / *a)) ratio = *b / *a;
+      text += "   ratio = ";
+      text += formatOptional(ratio);
+    }
+    const std::string label = continuityLabel(*joint);
+    if (!label.empty()) {
+      text += "   ";
+      text += label;
+    }
   } else {
-    text += "   \u03ba = ";
-    text += formatKappa(series.kappa(p));
+    text += "   ";
+    text += name;
+    text += close;
+    text += " = ";
+    text += formatOptional(series.value(quantity, p));
   }
   return text;
 }
@@ -585,7 +692,7 @@ PlotResult drawCurvaturePlot(const char* id, const PlotSeries& series, PlotState
   const float lineHeight = ImGui::GetTextLineHeightWithSpacing();
   const bool rows = height >= ImGui::GetFrameHeightWithSpacing() + 4.0f * lineHeight;
   if (rows) {
-    ImGui::TextUnformatted("\u03ba against");
+    ImGui::TextUnformatted(state.quantity == PlotQuantity::Speed ? "|x\u2032| against" : "\u03ba against");
     ImGui::SameLine();
     int axis = state.axis == PlotAxis::T ? 0 : 1;
     bool toggled = ImGui::RadioButton("t", &axis, 0);
@@ -604,15 +711,21 @@ PlotResult drawCurvaturePlot(const char* id, const PlotSeries& series, PlotState
   result.clicked = ImGui::IsItemActivated();
 
   const float font = ImGui::GetFontSize(), pad = 4.0f * scale;
-  const bool hold = input.holdRange && state.lastRange && state.lastRangeCurve == series.curveId();
-  const KappaRange range = hold ? *state.lastRange : series.kappaRange();
+  const PlotQuantity quantity = state.quantity;
+  const bool hold = input.holdRange && state.lastRange && state.lastRangeCurve == series.curveId() &&
+                    state.lastRangeQuantity == quantity;
+  const KappaRange range = hold ? *state.lastRange : series.range(quantity);
   state.lastRange = range;
   state.lastRangeCurve = series.curveId();
+  state.lastRangeQuantity = quantity;
   PlotLayoutOptions options;
   options.jointSpacingPx *= scale;
   options.jointLineSpacingPx *= scale;
   options.xTickSpacingPx *= scale;
   options.yTickSpacingPx *= scale;
+  // A (C, G) label's room: the widest one, "C²G²", and a gap on each side.
+  const float labelWidth = ImGui::CalcTextSize("C\u00b2G\u00b2").x;
+  options.jointLabelSpacingPx = labelWidth + 2.0f * pad;
   // Room for the labels only when the plot stays readable beside them.
   const bool labels = width >= 12.0f * font && areaHeight >= 5.0f * font;
   PlotFrame frame{origin.x + 1.0f, origin.y + 1.0f, origin.x + width - 1.0f, origin.y + areaHeight - 1.0f};
@@ -620,7 +733,7 @@ PlotResult drawCurvaturePlot(const char* id, const PlotSeries& series, PlotState
     frame.y0 = origin.y + 0.5f * font + pad;
     frame.y1 = origin.y + areaHeight - font - pad;
     frame.x1 = origin.x + width - pad;
-    float widest = 0.0f;  // Of the κ labels, which depend on the frame's height only.
+    float widest = 0.0f;  // Of the value labels, which depend on the frame's height only.
     for (double v :
          niceTicks(range.lo, range.hi, std::max(1, static_cast<int>(frame.height() / options.yTickSpacingPx))))
       widest = std::max(widest, ImGui::CalcTextSize(formatValue(v).c_str()).x);
@@ -629,7 +742,7 @@ PlotResult drawCurvaturePlot(const char* id, const PlotSeries& series, PlotState
   frame.x1 = std::max(frame.x1, frame.x0 + 1.0f);
   frame.y1 = std::max(frame.y1, frame.y0 + 1.0f);
   state.widthPx = std::max(1, static_cast<int>(frame.width()));
-  const PlotMapping mapping = plotMapping(series, state.axis, range, frame);
+  const PlotMapping mapping = plotMapping(series, state.axis, range, frame, quantity);
   const PlotPicture picture = layoutPlot(series, mapping, options);
 
   // The cursor: where the pointer is over the plot (snapped to a joint nearby), else the canvas's marker.
@@ -669,6 +782,21 @@ PlotResult drawCurvaturePlot(const char* id, const PlotSeries& series, PlotState
     list.AddTriangleFilled(at(m.x - marker, frame.y1), at(m.x + marker, frame.y1), at(m.x, frame.y1 - 1.5f * marker),
                            colour(c.joint));
   }
+  // The joints' (C, G) where they have room, at the top of their lines, inside the frame, under the polyline
+  // (which may pass there) on a patch of the background that hides the grid; only on a plot tall enough to
+  // leave the curve most of its height.
+  if (frame.height() >= 3.0f * font && frame.width() >= labelWidth + 2.0f * pad) {
+    for (const PlotJointMark& m : picture.joints) {
+      if (!m.label) continue;
+      const std::string text = continuityLabel(series.joints()[m.joint]);
+      const ImVec2 size = ImGui::CalcTextSize(text.c_str());
+      const float x =
+          std::clamp(m.x - 0.5f * size.x, frame.x0 + 1.0f, std::max(frame.x0 + 1.0f, frame.x1 - 1.0f - size.x));
+      const float y = frame.y0 + 1.0f;
+      list.AddRectFilled(at(x - 1.0f, y), at(x + size.x + 1.0f, y + size.y), colour(c.background, 0.85f));
+      list.AddText(at(x, y), colour(c.text), text.c_str());
+    }
+  }
   std::vector<ImVec2> points;
   for (std::size_t r = 0; r + 1 < picture.runs.size(); ++r) {
     const int from = picture.runs[r], to = picture.runs[r + 1];
@@ -685,8 +813,9 @@ PlotResult drawCurvaturePlot(const char* id, const PlotSeries& series, PlotState
     if (!m.jump) continue;
     list.AddLine(at(m.x, m.yBefore), at(m.x, m.yAfter), colour(c.jump), thick);
     const PlotJoint& j = series.joints()[m.joint];
-    for (const auto& [y, kappa] : {std::pair{m.yBefore, j.before}, std::pair{m.yAfter, j.after}}) {
-      if (kappa)
+    for (const auto& [y, value] :
+         {std::pair{m.yBefore, j.valueBefore(quantity)}, std::pair{m.yAfter, j.valueAfter(quantity)}}) {
+      if (value)
         list.AddCircleFilled(at(m.x, y), dot, colour(c.jump));
       else
         list.AddCircle(at(m.x, y), dot, colour(c.jump), 0, thin);
@@ -694,7 +823,7 @@ PlotResult drawCurvaturePlot(const char* id, const PlotSeries& series, PlotState
   }
   if (cursor) {
     list.AddLine(at(cursorX, frame.y0), at(cursorX, frame.y1), colour(c.cursor), thin);
-    const std::optional<double> k = cursorJoint ? std::nullopt : series.kappa(*cursor);
+    const std::optional<double> k = cursorJoint ? std::nullopt : series.value(quantity, *cursor);
     if (k) list.AddCircleFilled(at(cursorX, clampTo(mapping.y(*k), frame.y0, frame.y1)), dot, colour(c.cursor));
   }
   list.PopClipRect();
@@ -725,7 +854,7 @@ PlotResult drawCurvaturePlot(const char* id, const PlotSeries& series, PlotState
 
   // The readout, in a shorter form where the long one does not fit.
   if (rows && cursor) {
-    std::string text = plotReadout(series, *cursor, cursorJoint);
+    std::string text = plotReadout(series, *cursor, cursorJoint, quantity);
     if (ImGui::CalcTextSize(text.c_str()).x > width) text = compactReadout(text);
     ImGui::TextUnformatted(text.c_str());
   } else if (rows) {

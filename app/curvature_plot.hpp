@@ -1,25 +1,31 @@
-// The editor's curvature plot (MATH.md §7, issue 12): the signed curvature κ of one curve against its global
-// parameter t or against its arc length s, its joints marked, a curvature jump drawn as a vertical step at
-// its joint, and a cursor linked both ways to a marker on the canvas. Three parts, each usable alone:
-//  - PlotSeries: κ sampled along the curve, its joints with their one-sided curvatures κ⁻ and κ⁺, and the
-//    maps between an abscissa of the plot and a place on the curve (segment and u, the point). update()
-//    follows the document's curve and resamples only the segments that changed, so that it can run every
-//    frame, a drag included;
-//  - layoutPlot: what is drawn, in screen pixels, for one frame rectangle: the κ polyline reduced to at most
-//    four vertices per pixel column (so that drawing costs the plot's width, not the curve's length), the
-//    joint marks, the ticks;
+// The editor's curve plots (MATH.md §7, issues 12 and 13): a quantity of one curve, its signed curvature κ or
+// its speed ‖x′(t)‖, against its global parameter t or against its arc length s; its joints marked with their
+// measured (C, G), a jump of the quantity drawn as a vertical step at its joint, and a cursor linked both ways
+// to a marker on the canvas. Three parts, each usable alone:
+//  - PlotSeries: κ and the speed sampled along the curve (once, for every plot of it), its joints with their
+//    one-sided values κ⁻, κ⁺ and ‖x′⁻‖, ‖x′⁺‖ and their (C, G) (core::classifyJoint), and the maps between an
+//    abscissa of the plot and a place on the curve (segment and u, the point). update() follows the
+//    document's curve and resamples (and classifies) only the segments (joints) that changed, so that it can
+//    run every frame, a drag included;
+//  - layoutPlot: what is drawn, in screen pixels, for one frame rectangle and quantity: the polyline reduced
+//    to at most four vertices per pixel column (so that drawing costs the plot's width, not the curve's
+//    length), the joint marks, the ticks;
 //  - drawCurvaturePlot: the ImGui widget, which draws a PlotPicture and reports what the pointer did.
 //
 // Units and spaces: t is the knots' own parameter (core::Knot::t, then Curve::tClose); s is arc length from
-// the curve's first knot in world units; κ is in 1 / world units, positive where the curve turns left. Screen
-// pixels are ImGui's (y down). A place on the curve is a core::SplineParam of core::toSpline's segments:
-// segment j runs from knot j to knot j + 1 (a closed curve's last one back to knot 0).
+// the curve's first knot in world units; κ is in 1 / world units, positive where the curve turns left; the
+// speed ‖x′(t)‖ is in world units per unit of t (‖y′(u)‖ / Δ of the segment, MATH.md §2). Screen pixels are
+// ImGui's (y down). A place on the curve is a core::SplineParam of core::toSpline's segments: segment j runs
+// from knot j to knot j + 1 (a closed curve's last one back to knot 0).
 //
 // Each frame the plot is shown, the editor
 //   series.update(curve, state.widthPx);  // compares the knots (O(n)), resamples what changed
 //   input.marker = <the canvas's hit on this curve: segment and u>;  input.holdRange = <a drag is on>;
 //   const PlotResult r = drawCurvaturePlot("curvature plot", series, state, input, width, height);
 //   if (r.hovered) <mark series.point(*r.hovered) on the canvas>;
+// Several plots of one series (speed against t, κ against t, κ against s, stacked) are several calls in one
+// window, each with its own id and PlotState (PlotState::quantity, PlotState::axis), the same series and the
+// same marker; PlotState::widthPx of any of them (they share a width) is what update() wants.
 // (docs/performance.md, "Curvature plot", has what each step costs on a 10⁴-knot curve.)
 //
 // Includes no GL, GLFW or ImGui header (only curvature_plot.cpp includes ImGui).
@@ -41,12 +47,19 @@ namespace continuum::app {
 
 enum class PlotAxis { T, ArcLength };
 
+/// What a plot shows against its axis: the signed curvature κ, or the speed ‖x′(t)‖ in the global t.
+enum class PlotQuantity { Curvature, Speed };
+
 /// A joint's κ⁻ and κ⁺ count as different (a jump, drawn in the jump colour) when they differ by more than
 /// this times max(|κ⁻|, |κ⁺|, 1 / e), e the larger extent of the two segments' control points (the floor keeps
 /// a rounding difference of two values near zero from counting). A correct C² fit's relative curvature residuals
 /// are a few 1e-8 (core/tolerances.hpp), far below it; a step of 1e-4 of the larger |κ| is less than a pixel
 /// on any plot whose range holds that κ, so every jump that can be seen is marked, and some that cannot.
 inline constexpr double kPlotJumpRelative = 1e-4;
+/// The speed's rule is the same with the floor e / Δ, Δ the longer of the two segments' intervals (the speed
+/// that crosses the segments' extent in one interval): ‖x′⁻‖ and ‖x′⁺‖ differ when they differ by more than
+/// kPlotJumpRelative times max(‖x′⁻‖, ‖x′⁺‖, e / Δ). A C¹ joint's speeds agree to rounding; a G¹ joint whose
+/// handle lengths are not in the ratio of the intervals jumps. A retracted handle's side is 0 exactly.
 
 /// A κ range narrower than this over the curve's extent is rounding (κ of a straight curve comes out as
 /// about 1e-16 / extent): the plot shows it flat at 0 rather than magnify the noise to its full height.
@@ -58,7 +71,7 @@ inline constexpr double kPlotPixelsPerInterval = 2.0;
 /// At most this many sample intervals in one segment (a curve of one segment on a very wide plot).
 inline constexpr int kPlotMaxIntervals = 256;
 
-/// κ at one place on the curve.
+/// κ and the speed at one place on the curve.
 struct PlotSample {
   int segment = 0;
   double u = 0.0;  ///< Local parameter in the segment.
@@ -66,12 +79,17 @@ struct PlotSample {
   double s = 0.0;  ///< Arc length from the curve's start, world units.
   /// None where κ is undefined even after moving inside: a segment whose control points all coincide.
   std::optional<double> kappa;
+  /// ‖x′(t)‖ at u (world units per unit of t): ‖y′(u)‖ / Δ, 0 exactly at the end of a retracted handle. None
+  /// only where that quotient is not a finite number.
+  std::optional<double> speed;
   /// Moved core::kRetractedEndInset inside from an end where a retracted handle leaves κ undefined (MATH.md
   /// §2: plots stop just inside the segment there). Its κ is large (κ grows like 1/u towards such an end); the
-  /// κ range leaves it out, so that it is drawn running off the plot.
+  /// κ range leaves it out, so that it is drawn running off the plot. Its speed is the speed at its u (small:
+  /// the speed goes to 0 like u there).
   bool inset = false;
 
   double abscissa(PlotAxis axis) const { return axis == PlotAxis::T ? t : s; }
+  const std::optional<double>& value(PlotQuantity q) const { return q == PlotQuantity::Curvature ? kappa : speed; }
 };
 
 /// A joint: where two segments meet at a knot.
@@ -84,11 +102,29 @@ struct PlotJoint {
   std::optional<double> before;  ///< κ⁻, at the end of the segment ending here; none at a retracted handle.
   std::optional<double> after;   ///< κ⁺, at the start of the segment starting here; none at a retracted handle.
   bool jump = false;             ///< κ⁻ and κ⁺ differ (kPlotJumpRelative), or one of them is undefined.
+  /// ‖x′⁻‖ = ‖y′₋(1)‖ / Δ₋ at the end of the segment ending here and ‖x′⁺‖ = ‖y′₊(0)‖ / Δ₊ at the start of the
+  /// one starting here (exact end derivatives, MATH.md §2); 0 exactly at a retracted handle. None only where
+  /// the quotient is not finite.
+  std::optional<double> speedBefore, speedAfter;
+  bool speedJump = false;  ///< ‖x′⁻‖ and ‖x′⁺‖ differ (kPlotJumpRelative, the speed's floor), or one is undefined.
+  /// The joint's measured (C, G), core::classifyJoint of its two segments at kDefaultJointTolerance (the
+  /// inspector's and `check`'s numbers); -1 for a gap. None when the series does not classify its joints.
+  std::optional<int> C, G;
 
   double abscissa(PlotAxis axis) const { return axis == PlotAxis::T ? t : s; }
+  const std::optional<double>& valueBefore(PlotQuantity q) const {
+    return q == PlotQuantity::Curvature ? before : speedBefore;
+  }
+  const std::optional<double>& valueAfter(PlotQuantity q) const {
+    return q == PlotQuantity::Curvature ? after : speedAfter;
+  }
+  bool jumps(PlotQuantity q) const { return q == PlotQuantity::Curvature ? jump : speedJump; }
 };
 
-/// A range of κ (1 / world units), lo < hi.
+/// "C¹G²" for a joint's (C, G) (superscripts 0, 1, 2; "gap" for -1); empty when it has none.
+std::string continuityLabel(const PlotJoint& joint);
+
+/// A range of the plotted quantity (κ in 1 / world units, or the speed), lo < hi.
 struct KappaRange {
   double lo = -1.0;
   double hi = 1.0;
@@ -104,11 +140,16 @@ class PlotSeries {
     int segmentsResampled = 0;  ///< Segments sampled again (all of them when rebuilt).
   };
 
+  /// `classifyJoints`: fill PlotJoint::C and G (about 1 µs a joint, only for the joints whose segments
+  /// changed); without it they stay none.
+  explicit PlotSeries(bool classifyJoints = true) : classify_(classifyJoints) {}
+
   /// Follows `curve`. `widthPx` (>= 1) is the width of the plot in pixels; the sample density follows it,
   /// rounded up to a power of two so that a plot resized by a few pixels keeps its samples. Samples everything
   /// again on the first call, for another curve (by id), another segment count, a change of `closed` or of
   /// the rounded width; otherwise only the segments whose Bezier points or knot parameters changed (compared
-  /// bit for bit with the knots, without building the spline), each with as many samples as its share of
+  /// bit for bit with the knots, without building the spline), and the joints at their ends, each with as
+  /// many samples as its share of
   /// the plot wants. A segment gets ceil(share * rounded width / kPlotPixelsPerInterval) intervals, 1 ...
   /// kPlotMaxIntervals, where share is the larger of its shares of t and of the arc length; so a curve of n
   /// segments has at most 2n + (rounded width) samples.
@@ -134,6 +175,10 @@ class PlotSeries {
   /// kPlotFlatRelative / e, e the extent of the curve's control points (a straight curve, whose κ is rounding),
   /// [-1 / e, 1 / e] instead (the κ of a circle as large as the curve); [-1, 1] without samples or extent.
   KappaRange kappaRange() const { return range_; }
+  /// The speed range of the plot: [0, 1.05 × the greatest speed of the samples]; [0, 1] when that is 0 (every
+  /// control point coincides) or there are no samples.
+  KappaRange speedRange() const { return speedRange_; }
+  KappaRange range(PlotQuantity q) const { return q == PlotQuantity::Curvature ? range_ : speedRange_; }
 
   // ---- Between the plot and the canvas. A SplineParam is clamped to the curve (segment to 0 ... n - 1, u to
   // [0, 1]); an abscissa to the domain. ----
@@ -149,6 +194,11 @@ class PlotSeries {
   core::Vec2 point(core::SplineParam p) const;
   /// κ at p; none where undefined (core::curvature).
   std::optional<double> kappa(core::SplineParam p) const;
+  /// ‖x′(t)‖ at p; none where not finite.
+  std::optional<double> speed(core::SplineParam p) const;
+  std::optional<double> value(PlotQuantity q, core::SplineParam p) const {
+    return q == PlotQuantity::Curvature ? kappa(p) : speed(p);
+  }
 
  private:
   struct Segment {
@@ -160,6 +210,8 @@ class PlotSeries {
     double length = 0.0;                         ///< Arc length, the sum of its sample intervals' lengths.
     std::optional<double> kappaStart, kappaEnd;  ///< Exact one-sided κ at u = 0 and 1.
     double kappaLo = 0.0, kappaHi = 0.0;         ///< Of its samples that are neither undefined nor inset, and 0.
+    std::optional<double> speedStart, speedEnd;  ///< Exact one-sided speeds at u = 0 and 1.
+    double speedHi = 0.0;                        ///< The greatest speed of its samples, and 0.
   };
 
   void rebuild(const core::Curve& curve, int density);
@@ -177,6 +229,7 @@ class PlotSeries {
   /// Joint `index` from its two segments (index j - 1 is the joint at knot j, n - 1 the closing joint).
   void setJoint(int index);
 
+  bool classify_ = true;
   std::int64_t curveId_ = 0;
   bool closed_ = false;
   int density_ = 0;  ///< The rounded width the samples were chosen for; 0 before the first update.
@@ -187,6 +240,7 @@ class PlotSeries {
   std::vector<int> first_;      ///< segmentCount() + 1 entries.
   std::vector<PlotJoint> joints_;
   KappaRange range_;
+  KappaRange speedRange_{0.0, 1.0};
 };
 
 // ---- What is drawn ----
@@ -198,23 +252,25 @@ struct PlotFrame {
   float height() const { return y1 - y0; }
 };
 
-/// Plot values to the frame's pixels and back: abscissa a0 at the left edge and a1 at the right, κ range lo
-/// at the bottom and hi at the top.
+/// Plot values to the frame's pixels and back: abscissa a0 at the left edge and a1 at the right, the range of
+/// the quantity (`kappa`, whichever quantity it is) lo at the bottom and hi at the top.
 struct PlotMapping {
   PlotAxis axis = PlotAxis::T;
+  PlotQuantity quantity = PlotQuantity::Curvature;
   double a0 = 0.0, a1 = 1.0;
   KappaRange kappa;
   PlotFrame frame;
 
   double x(double abscissa) const;
-  /// Not clamped: a κ beyond the range lies outside the frame.
-  double y(double kappa) const;
+  /// Not clamped: a value beyond the range lies outside the frame.
+  double y(double value) const;
   double abscissaAt(double x) const;
 };
 
-/// The mapping of `series` along `axis` onto `frame` with κ range `range` (a domain of width 0 is widened to
-/// [a0, a0 + 1]).
-PlotMapping plotMapping(const PlotSeries& series, PlotAxis axis, KappaRange range, PlotFrame frame);
+/// The mapping of `series`' `quantity` along `axis` onto `frame` with value range `range` (a domain of width 0
+/// is widened to [a0, a0 + 1]).
+PlotMapping plotMapping(const PlotSeries& series, PlotAxis axis, KappaRange range, PlotFrame frame,
+                        PlotQuantity quantity = PlotQuantity::Curvature);
 
 struct PlotPoint {
   float x = 0.0f;
@@ -223,34 +279,38 @@ struct PlotPoint {
 
 struct PlotTick {
   double value = 0.0;
-  float at = 0.0f;  ///< x (abscissa ticks) or y (κ ticks), pixels.
+  float at = 0.0f;  ///< x (abscissa ticks) or y (value ticks), pixels.
 };
 
-/// A joint as drawn: at x, κ⁻ at yBefore and κ⁺ at yAfter (the samples on either side, as the polyline
-/// draws them, clamped like it).
+/// A joint as drawn: at x, the value before it (κ⁻ or ‖x′⁻‖) at yBefore and after it at yAfter (the samples on
+/// either side, as the polyline draws them, clamped like it).
 struct PlotJointMark {
   int joint = 0;  ///< Index in PlotSeries::joints().
   float x = 0.0f;
   float yBefore = 0.0f;
   float yAfter = 0.0f;
-  bool jump = false;
-  bool undefined = false;  ///< κ⁻ or κ⁺ undefined (a retracted handle).
+  bool jump = false;       ///< The plotted quantity jumps here (PlotJoint::jumps).
+  bool undefined = false;  ///< The value before or after undefined (κ at a retracted handle).
   /// Drawn as a line across the plot (with room about it: PlotLayoutOptions::jointLineSpacingPx), else as its
   /// marker on the bottom edge only.
   bool line = true;
+  /// Its (C, G) label drawn at the top of its line: it has a line, a (C, G), and no other joint drawn within
+  /// PlotLayoutOptions::jointLabelSpacingPx on either side.
+  bool label = false;
 };
 
 struct PlotLayoutOptions {
-  float jointSpacingPx = 8.0f;       ///< Joints closer than this to the last one drawn are left out, but jumps.
-  float jointLineSpacingPx = 16.0f;  ///< A joint this far from the joints drawn beside it gets a line.
-  float xTickSpacingPx = 90.0f;      ///< About this far apart, on 1-2-5 steps.
+  float jointSpacingPx = 8.0f;        ///< Joints closer than this to the last one drawn are left out, but jumps.
+  float jointLineSpacingPx = 16.0f;   ///< A joint this far from the joints drawn beside it gets a line.
+  float jointLabelSpacingPx = 40.0f;  ///< And a (C, G) label this far from them (the widget: the label's width).
+  float xTickSpacingPx = 90.0f;       ///< About this far apart, on 1-2-5 steps.
   float yTickSpacingPx = 36.0f;
 };
 
 /// What the plot draws, in pixels. Every coordinate is finite; ys are clamped to the frame widened by its
 /// height above and below (the drawing clips to the frame).
 struct PlotPicture {
-  /// The κ polyline, in runs (a run breaks only where κ is undefined): run r is points[runs[r] ...
+  /// The polyline of the quantity, in runs (a run breaks only where it is undefined): run r is points[runs[r] ...
   /// runs[r + 1]). Within a pixel column a run keeps its first, least, greatest and last points, so it has
   /// at most 4 points per column; a point equal to the one before it is left out.
   std::vector<PlotPoint> points;
@@ -258,9 +318,10 @@ struct PlotPicture {
   /// The joints drawn, in order; the closing joint twice, at the right edge and then at the left.
   std::vector<PlotJointMark> joints;
   std::vector<PlotTick> xTicks, yTicks;
-  std::optional<float> zeroY;  ///< The line κ = 0, when it lies in the frame.
+  std::optional<float> zeroY;  ///< The line of value 0, when it lies in the frame.
 };
 
+/// The picture of mapping.quantity along mapping.axis.
 PlotPicture layoutPlot(const PlotSeries& series, const PlotMapping& mapping, const PlotLayoutOptions& options = {});
 
 /// Values lo <= v <= hi on a step of 1, 2 or 5 times a power of ten, at most about `count` of them (count >= 1);
@@ -284,17 +345,19 @@ struct PlotColours {
 
 /// What the plot keeps from frame to frame (the editor owns it).
 struct PlotState {
-  PlotAxis axis = PlotAxis::T;
+  PlotAxis axis = PlotAxis::T;                      ///< The user toggles it on the plot's first line.
+  PlotQuantity quantity = PlotQuantity::Curvature;  ///< Set by the editor: which plot this is.
   int widthPx = 400;                    ///< The frame's width at the last draw: pass it to PlotSeries::update.
-  std::optional<KappaRange> lastRange;  ///< The κ range of the last draw,
-  std::int64_t lastRangeCurve = 0;      ///< and the curve it was drawn for (a range is held only for it).
+  std::optional<KappaRange> lastRange;  ///< The value range of the last draw,
+  std::int64_t lastRangeCurve = 0;      ///< and the curve it was drawn for (a range is held only for it)
+  PlotQuantity lastRangeQuantity = PlotQuantity::Curvature;  ///< and the quantity.
 };
 
 struct PlotInput {
   /// Where the canvas points on this curve (the editor's hit test: segment and u), drawn as the cursor when the
   /// pointer is not over the plot.
   std::optional<core::SplineParam> marker;
-  /// Keep the last draw's κ range (while a knot is dragged, so that the plot shows κ change instead of
+  /// Keep the last draw's value range (while a knot is dragged, so that the plot shows κ change instead of
   /// rescaling under the pointer); what leaves it runs off the plot.
   bool holdRange = false;
   float uiScale = 1.0f;
@@ -310,12 +373,14 @@ struct PlotResult {
 };
 
 /// The text under the plot for a cursor at p: "t = …   s = …   κ = …"; with a joint (p at it) its "κ⁻ = …
-/// κ⁺ = …" instead of κ. "undefined" where κ is.
-std::string plotReadout(const PlotSeries& series, core::SplineParam p, const PlotJoint* joint);
+/// κ⁺ = …" instead of κ, then its (C, G) when it has one ("   C¹G¹"). For the speed "|x′| = …", at a joint
+/// "|x′⁻| = …   |x′⁺| = …   ratio = …" (‖x′⁺‖ / ‖x′⁻‖). "undefined" where a value is.
+std::string plotReadout(const PlotSeries& series, core::SplineParam p, const PlotJoint* joint,
+                        PlotQuantity quantity = PlotQuantity::Curvature);
 
-/// Draws the plot into the current ImGui window at the cursor, `width` x `height` screen pixels in all: a
-/// line with the axis toggle (t / arc length), the plot, a line with the cursor's readout. Any size works (a
-/// plot too small for its labels leaves them out). `id` must be unique in the window.
+/// Draws state.quantity's plot into the current ImGui window at the cursor, `width` x `height` screen pixels
+/// in all: a line with the axis toggle (t / arc length), the plot, a line with the cursor's readout. Any size
+/// works (a plot too small for its labels leaves them out). `id` must be unique in the window.
 PlotResult drawCurvaturePlot(const char* id, const PlotSeries& series, PlotState& state, const PlotInput& input,
                              float width, float height);
 

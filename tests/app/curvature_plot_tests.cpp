@@ -1,7 +1,9 @@
-// The curvature plot (app/curvature_plot.hpp) against values known without it: a circle's cubic arcs
+// The curve plots (app/curvature_plot.hpp) against values known without them: a circle's cubic arcs
 // (κ ≈ 1/r, length ≈ 2πr), a parabola's closed forms (κ and arc length), a straight segment's length, the
-// end-curvature formula of MATH.md §2 at a joint with a jump, the knots' own t; then the incremental update
-// against a fresh build, the picture's bounds, and the widget drawn in a headless ImGui context.
+// end-curvature formula of MATH.md §2 at a joint with a jump, the knots' own t; the speed ‖x′(t)‖ of a line
+// (chord / Δ), of (u, u³) (its closed form), at C¹, G¹ and retracted joints (MATH.md §2-3 by hand), and the
+// joints' (C, G) worked out by hand; then the incremental update against a fresh build, the picture's bounds,
+// and the widget drawn in a headless ImGui context for each quantity.
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -11,6 +13,7 @@
 #include <imgui.h>
 
 #include "app/curvature_plot.hpp"
+#include "core/continuity.hpp"
 #include "core/curvature.hpp"
 #include "plot_curves.hpp"
 
@@ -291,7 +294,17 @@ TEST(CurvaturePlot, IncrementalUpdateMatchesAFreshBuild) {
   for (std::size_t k = 0; k < fresh.samples().size(); ++k) {
     EXPECT_EQ(series.samples()[k].u, fresh.samples()[k].u);
     EXPECT_EQ(series.samples()[k].kappa, fresh.samples()[k].kappa);
+    EXPECT_EQ(series.samples()[k].speed, fresh.samples()[k].speed);
   }
+  for (std::size_t i = 0; i < fresh.joints().size(); ++i) {
+    const PlotJoint &a = series.joints()[i], &b = fresh.joints()[i];
+    EXPECT_EQ(a.speedBefore, b.speedBefore);
+    EXPECT_EQ(a.speedAfter, b.speedAfter);
+    EXPECT_EQ(a.speedJump, b.speedJump);
+    EXPECT_EQ(a.C, b.C);
+    EXPECT_EQ(a.G, b.G);
+  }
+  EXPECT_EQ(series.speedRange(), fresh.speedRange());
   EXPECT_EQ(series.kappaRange(), fresh.kappaRange());
   // Stretch one segment a lot: it wants more samples, and the others move along.
   c.knots[10].out += Vec2{3.0, 3.0};
@@ -325,6 +338,209 @@ TEST(CurvaturePlot, AHugeCurveDrawsWithinItsPixels) {
     std::printf("10^4 knots: %zu samples, %zu polyline points, %zu joints drawn\n", series.samples().size(),
                 picture.points.size(), picture.joints.size());
   }
+}
+
+// ---- The speed ‖x′(t)‖ = ‖y′(u)‖ / Δ (MATH.md §2) and the joints' (C, G). ----
+
+TEST(SpeedPlot, StraightSegmentWithUniformHandlesHasChordOverDelta) {
+  // Control points a third of the chord (2.25, 3) apart: y′(u) = 3 (0.75, 1) = (2.25, 3) at every u, of length
+  // 3.75; over Δ = 0.5 the speed is 7.5. The ends are exact (de Casteljau at u = 0 and 1 returns an end point
+  // as it is); inside, (1 − u) a + u a may round by an ulp: 2e-15 relative.
+  const core::Curve c = curveOf({cubic({0, 0}, {0.75, 1}, {1.5, 2}, {2.25, 3})}, {1.0, 1.5});
+  PlotSeries series;
+  series.update(c, 300);
+  ASSERT_GT(series.samples().size(), 10u);
+  for (const PlotSample& s : series.samples()) {
+    ASSERT_TRUE(s.speed);
+    if (s.u == 0.0 || s.u == 1.0) {
+      EXPECT_EQ(*s.speed, 7.5);
+    } else {
+      EXPECT_NEAR(*s.speed, 7.5, 2e-15 * 7.5) << "u " << s.u;
+    }
+  }
+  EXPECT_EQ(series.speed({0, 0.0}), 7.5);
+  EXPECT_EQ(series.speed({0, 1.0}), 7.5);
+  // The range starts at 0 and holds the speed with 5 % above it.
+  EXPECT_EQ(series.speedRange().lo, 0.0);
+  EXPECT_NEAR(series.speedRange().hi, 1.05 * 7.5, 1e-13);
+  EXPECT_EQ(series.range(PlotQuantity::Speed), series.speedRange());
+  EXPECT_EQ(series.range(PlotQuantity::Curvature), series.kappaRange());
+}
+
+TEST(SpeedPlot, CubicMatchesItsClosedFormDerivative) {
+  // y(u) = (u, u³) is the cubic with control points (0, 0), (1/3, 0), (2/3, 0), (1, 1); y′(u) = (1, 3u²), so
+  // over Δ = 2 the speed is sqrt(1 + 9u⁴) / 2.
+  const core::Curve c = curveOf({cubic({0, 0}, {1.0 / 3, 0}, {2.0 / 3, 0}, {1, 1})}, {0.0, 2.0});
+  PlotSeries series;
+  series.update(c, 300);
+  auto speedAt = [](double u) { return std::sqrt(1 + 9 * u * u * u * u) / 2; };
+  for (double u : {0.0, 0.1, 0.37, 0.5, 0.9, 1.0}) {
+    const auto v = series.speed({0, u});
+    ASSERT_TRUE(v);
+    EXPECT_NEAR(*v, speedAt(u), 1e-15 * speedAt(u) + 1e-15) << "u " << u;
+  }
+  for (const PlotSample& s : series.samples()) {
+    ASSERT_TRUE(s.speed);
+    EXPECT_NEAR(*s.speed, speedAt(s.u), 2e-15) << "u " << s.u;
+  }
+  // The greatest speed is at u = 1: sqrt(10) / 2.
+  EXPECT_NEAR(series.speedRange().hi, 1.05 * std::sqrt(10.0) / 2, 1e-14);
+  std::printf("(u, u^3): %zu samples checked to 2e-15\n", series.samples().size());
+}
+
+TEST(SpeedPlot, C1JointWithUnequalIntervalsKeepsItsSpeed) {
+  // Δ⁻ = 1, Δ⁺ = 2, handles along +x of lengths 1 and 2 (in the ratio of the intervals, MATH.md §3): ‖x′⁻‖ =
+  // 3·1/1 = 3 = 3·2/2 = ‖x′⁺‖. Accelerations 6 (0, 1) / 1 and 6 (−1, 1) / 4 differ: not C². κ⁻ = (2/3)·1/1²,
+  // κ⁺ = (2/3)·1/2² (e = 1 above the tangent on both sides): not G². So (C, G) = (1, 1).
+  const core::Curve c =
+      curveOf({cubic({0, 0}, {1, 1}, {2, 0}, {3, 0}), cubic({3, 0}, {5, 0}, {6, 1}, {7, 1})}, {0, 1, 3});
+  PlotSeries series;
+  series.update(c, 400);
+  ASSERT_EQ(series.joints().size(), 1u);
+  const PlotJoint& j = series.joints()[0];
+  EXPECT_EQ(j.speedBefore, 3.0);
+  EXPECT_EQ(j.speedAfter, 3.0);
+  EXPECT_FALSE(j.speedJump);
+  EXPECT_TRUE(j.jump);  // κ does jump.
+  EXPECT_EQ(j.C, 1);
+  EXPECT_EQ(j.G, 1);
+  EXPECT_EQ(continuityLabel(j), "C\u00b9G\u00b9");
+  // No step on the speed plot: the two samples at the joint are one point.
+  const PlotFrame frame{0, 0, 400, 200};
+  const PlotMapping m = plotMapping(series, PlotAxis::T, series.speedRange(), frame, PlotQuantity::Speed);
+  const PlotPicture picture = layoutPlot(series, m);
+  expectFinite(picture, frame);
+  ASSERT_EQ(picture.joints.size(), 1u);
+  EXPECT_FALSE(picture.joints[0].jump);
+  EXPECT_EQ(picture.joints[0].yBefore, picture.joints[0].yAfter);
+  EXPECT_NEAR(picture.joints[0].yBefore, m.y(3.0), 1e-3);
+  EXPECT_TRUE(picture.joints[0].label);
+}
+
+TEST(SpeedPlot, G1JointJumpsInSpeedByTheHandRatio) {
+  // As above with the right handle of length 1 over Δ⁺ = 2: ‖x′⁺‖ = 3·1/2 = 1.5 against ‖x′⁻‖ = 3, ratio 1/2;
+  // velocities differ (C⁰), tangents agree, and κ⁺ = (2/3)·1/1² = κ⁻: G² without C¹.
+  const core::Curve c =
+      curveOf({cubic({0, 0}, {1, 1}, {2, 0}, {3, 0}), cubic({3, 0}, {4, 0}, {5, 1}, {6, 1})}, {0, 1, 3});
+  PlotSeries series;
+  series.update(c, 400);
+  ASSERT_EQ(series.joints().size(), 1u);
+  const PlotJoint& j = series.joints()[0];
+  EXPECT_EQ(j.speedBefore, 3.0);
+  EXPECT_EQ(j.speedAfter, 1.5);
+  EXPECT_TRUE(j.speedJump);
+  EXPECT_FALSE(j.jump);
+  EXPECT_EQ(j.C, 0);
+  EXPECT_EQ(j.G, 2);
+  EXPECT_EQ(continuityLabel(j), "C\u2070G\u00b2");
+  EXPECT_NE(plotReadout(series, {1, 0.0}, &j, PlotQuantity::Speed).find("ratio = 0.5   C\u2070G\u00b2"),
+            std::string::npos);
+  // A vertical step from 3 to 1.5 at the joint, in the jump colour, on either axis.
+  const PlotFrame frame{10, 20, 410, 220};
+  for (PlotAxis axis : {PlotAxis::T, PlotAxis::ArcLength}) {
+    const PlotMapping m = plotMapping(series, axis, series.speedRange(), frame, PlotQuantity::Speed);
+    EXPECT_EQ(m.kappa.lo, 0.0);
+    const PlotPicture picture = layoutPlot(series, m);
+    expectFinite(picture, frame);
+    ASSERT_EQ(picture.joints.size(), 1u);
+    const PlotJointMark& mark = picture.joints[0];
+    EXPECT_TRUE(mark.jump);
+    EXPECT_FALSE(mark.undefined);
+    EXPECT_NEAR(mark.yBefore, m.y(3.0), 1e-3);
+    EXPECT_NEAR(mark.yAfter, m.y(1.5), 1e-3);
+    ASSERT_TRUE(picture.zeroY);
+    EXPECT_EQ(*picture.zeroY, frame.y1);  // The range starts at 0: its line is the bottom edge.
+  }
+}
+
+TEST(SpeedPlot, RetractedHandleHasSpeedZeroAtItsEnd) {
+  // Knot 1's out handle on the knot: y′₊(0) = 3 (b₁ − b₀) = 0, so ‖x′⁺‖ = 0 exactly (defined, unlike κ⁺);
+  // ‖x′⁻‖ = 3 ‖(3, 0) − (2, 1)‖ = 3√2. The tangents (1, −1)/√2 and (1, 2)/√5 differ: (C, G) = (0, 0).
+  const core::Curve c =
+      curveOf({cubic({0, 0}, {1, 1}, {2, 1}, {3, 0}), cubic({3, 0}, {3, 0}, {4, 2}, {5, 0})}, {0, 1, 2});
+  PlotSeries series;
+  series.update(c, 300);
+  const PlotJoint& j = series.joints()[0];
+  ASSERT_TRUE(j.speedAfter);
+  EXPECT_EQ(*j.speedAfter, 0.0);
+  EXPECT_NEAR(*j.speedBefore, 3 * std::sqrt(2.0), 1e-14);
+  EXPECT_TRUE(j.speedJump);
+  EXPECT_FALSE(j.after);  // κ⁺ undefined.
+  EXPECT_EQ(series.speed({1, 0.0}), 0.0);
+  EXPECT_EQ(j.C, 0);
+  EXPECT_EQ(j.G, 0);
+  // The inset sample's speed is the speed at its u: y′(u) = 6u(1 − u)(1, 2) + 3u²(1, −2) there.
+  const PlotSample& inset = series.samples()[series.firstSample(1)];
+  ASSERT_TRUE(inset.inset && inset.speed);
+  const double u = inset.u;
+  EXPECT_NEAR(*inset.speed, std::hypot(6 * u * (1 - u) + 3 * u * u, 12 * u * (1 - u) - 6 * u * u), 1e-15);
+  // A retracted handle at the end of a segment too: b₂ = b₃.
+  const core::Curve d =
+      curveOf({cubic({0, 0}, {1, 1}, {3, 0}, {3, 0}), cubic({3, 0}, {4, 0}, {5, 1}, {6, 0})}, {0, 1, 2});
+  series.update(d, 300);
+  EXPECT_EQ(series.joints()[0].speedBefore, 0.0);
+  EXPECT_EQ(series.joints()[0].speedAfter, 3.0);
+  EXPECT_EQ(series.samples()[series.firstSample(1) - 1].u, 1.0 - core::kRetractedEndInset);
+  const PlotFrame frame{0, 0, 300, 100};
+  for (PlotAxis axis : {PlotAxis::T, PlotAxis::ArcLength}) {
+    const PlotPicture picture =
+        layoutPlot(series, plotMapping(series, axis, series.speedRange(), frame, PlotQuantity::Speed));
+    expectFinite(picture, frame);
+    ASSERT_EQ(picture.runs.size(), 2u);  // One run: the speed is defined everywhere.
+    EXPECT_FALSE(picture.joints.at(0).undefined);
+    EXPECT_TRUE(picture.joints.at(0).jump);
+  }
+}
+
+TEST(SpeedPlot, JointLabelsMatchTheClassifier) {
+  // Hand-built joints, (C, G) by hand from the derivatives (MATH.md §1-3), then against core::classifyJoint of
+  // the same segments. Knot 1, a corner: velocities (3, 0) and (0, 3), C⁰G⁰. Knot 2, straight on: velocities
+  // (0, 3) on both sides, accelerations 0 on both: C²G². Knot 3: velocities (0, 3) on both, accelerations 0
+  // and 6 (1, 0), κ⁻ = 0 and κ⁺ ≠ 0: C¹G¹. Knot 4: x′⁻ = (0, 3) / 1 and x′⁺ = (0, 1.5) / 2, tangents (0, 1) on
+  // both sides, κ⁻ = (4/3)·0.5 / 1³ = 2/3 and κ⁺ = (4/3)·0.0625 / 0.5³ = 2/3 (signed areas of the end
+  // triangles, MATH.md §2): C⁰G².
+  const std::vector<core::CubicBezier2> segments = {
+      cubic({0, 0}, {1, 0}, {2, 0}, {3, 0}), cubic({3, 0}, {3, 1}, {3, 2}, {3, 3}),
+      cubic({3, 3}, {3, 4}, {3, 5}, {3, 6}), cubic({3, 6}, {3, 7}, {4, 8}, {4, 9}),
+      cubic({4, 9}, {4, 9.5}, {3.75, 10}, {5, 11})};
+  const std::vector<double> t = {0, 1, 2, 3, 4, 6};
+  const core::Curve c = curveOf(segments, t);
+  PlotSeries series;
+  series.update(c, 800);
+  ASSERT_EQ(series.joints().size(), 4u);
+  const std::vector<std::pair<int, int>> byHand = {{0, 0}, {2, 2}, {1, 1}, {0, 2}};
+  for (std::size_t k = 0; k < byHand.size(); ++k) {
+    const PlotJoint& j = series.joints()[k];
+    EXPECT_EQ(j.C, byHand[k].first) << "knot " << j.knot;
+    EXPECT_EQ(j.G, byHand[k].second) << "knot " << j.knot;
+  }
+  for (std::size_t k = 0; k < series.joints().size(); ++k) {
+    const PlotJoint& j = series.joints()[k];
+    auto bezier = [](const core::CubicBezier2& b) { return core::Bezier2{{b.p[0], b.p[1], b.p[2], b.p[3]}}; };
+    const core::JointReport r =
+        core::classifyJoint(bezier(segments[k]), t[k + 1] - t[k], bezier(segments[k + 1]), t[k + 2] - t[k + 1]);
+    EXPECT_EQ(j.C, r.C) << "knot " << j.knot;
+    EXPECT_EQ(j.G, r.G) << "knot " << j.knot;
+  }
+  EXPECT_EQ(continuityLabel(series.joints()[0]), "C\u2070G\u2070");
+  EXPECT_EQ(continuityLabel(series.joints()[1]), "C\u00b2G\u00b2");
+  EXPECT_EQ(continuityLabel(series.joints()[3]), "C\u2070G\u00b2");
+  // Room for every label on 800 px (joints 133 px apart); none where the room asked for is wider.
+  const PlotFrame frame{0, 0, 800, 200};
+  const PlotPicture roomy = layoutPlot(series, plotMapping(series, PlotAxis::T, series.kappaRange(), frame));
+  ASSERT_EQ(roomy.joints.size(), 4u);
+  for (const PlotJointMark& m : roomy.joints) EXPECT_TRUE(m.label) << "joint " << m.joint;
+  PlotLayoutOptions wide;
+  wide.jointLabelSpacingPx = 1000.0f;
+  const PlotPicture crowded = layoutPlot(series, plotMapping(series, PlotAxis::T, series.kappaRange(), frame), wide);
+  for (const PlotJointMark& m : crowded.joints) EXPECT_FALSE(m.label) << "joint " << m.joint;
+  // A series told not to classify has none, and no labels.
+  PlotSeries bare(false);
+  bare.update(c, 800);
+  EXPECT_FALSE(bare.joints()[0].C);
+  EXPECT_EQ(continuityLabel(bare.joints()[0]), "");
+  const PlotPicture unlabelled = layoutPlot(bare, plotMapping(bare, PlotAxis::T, bare.kappaRange(), frame));
+  for (const PlotJointMark& m : unlabelled.joints) EXPECT_FALSE(m.label);
 }
 
 TEST(CurvaturePlot, NiceTicks) {
@@ -372,6 +588,37 @@ class HeadlessImGui {
     return r;
   }
 
+  /// One frame with three plots of `series` stacked in one window, each `h` high at (10, 10 + i h), the
+  /// pointer at `mouse`.
+  std::vector<PlotResult> stacked(const PlotSeries& series, std::vector<PlotState>& states, const PlotInput& input,
+                                  float w, float h, ImVec2 mouse, bool down) {
+    ImGuiIO& io = ImGui::GetIO();
+    io.MousePos = mouse;
+    io.MouseDown[0] = down;
+    ImGui::NewFrame();
+    ImGui::SetNextWindowPos(ImVec2(0, 0));
+    ImGui::SetNextWindowSize(ImVec2(1200, 800));
+    ImGui::Begin("panel", nullptr, ImGuiWindowFlags_NoDecoration);
+    std::vector<PlotResult> results;
+    const char* ids[] = {"speed plot", "curvature plot", "curvature along s"};
+    for (std::size_t i = 0; i < states.size(); ++i) {
+      ImGui::SetCursorScreenPos(ImVec2(10, 10 + static_cast<float>(i) * h));
+      results.push_back(drawCurvaturePlot(ids[i % 3], series, states[i], input, w, h));
+    }
+    ImGui::End();
+    ImGui::Render();
+    return results;
+  }
+
+  /// Every vertex of the last frame's draw data is at a finite position.
+  static bool finiteDrawData() {
+    const ImDrawData* data = ImGui::GetDrawData();
+    for (int l = 0; l < data->CmdListsCount; ++l)
+      for (const ImDrawVert& v : data->CmdLists[l]->VtxBuffer)
+        if (!std::isfinite(v.pos.x) || !std::isfinite(v.pos.y)) return false;
+    return true;
+  }
+
  private:
   ImGuiContext* context_ = nullptr;
 };
@@ -388,12 +635,18 @@ TEST(CurvaturePlotWidget, DrawsAtAnySizeAndReportsThePointer) {
   int vertices = 0;
   const ImVec2 away(1100, 700);
   for (const auto& [w, h] : {std::pair{60.0f, 40.0f}, std::pair{700.0f, 300.0f}, std::pair{1.0f, 1.0f}}) {
-    for (PlotAxis axis : {PlotAxis::T, PlotAxis::ArcLength}) {
-      state.axis = axis;
-      imgui.frame(series, state, input, w, h, away, false, vertices);
-      EXPECT_GT(vertices, 0) << w << "x" << h;
+    for (PlotQuantity q : {PlotQuantity::Curvature, PlotQuantity::Speed}) {
+      for (PlotAxis axis : {PlotAxis::T, PlotAxis::ArcLength}) {
+        state.axis = axis;
+        state.quantity = q;
+        imgui.frame(series, state, input, w, h, away, false, vertices);
+        EXPECT_GT(vertices, 0) << w << "x" << h;
+        EXPECT_TRUE(HeadlessImGui::finiteDrawData()) << w << "x" << h;
+        EXPECT_EQ(*state.lastRange, series.range(q));
+      }
     }
   }
+  state.quantity = PlotQuantity::Curvature;
   // Big: the frame's width is what the series should sample for next.
   imgui.frame(series, state, input, 700, 300, away, false, vertices);
   EXPECT_GT(state.widthPx, 500);
@@ -419,10 +672,50 @@ TEST(CurvaturePlotWidget, DrawsAtAnySizeAndReportsThePointer) {
   // A huge curve, drawn at the big size.
   PlotSeries huge;
   huge.update(plot_curves::interpolatedCurve(plot_curves::spiralPoints(10000)), state.widthPx);
-  imgui.frame(huge, state, input, 700, 300, ImVec2(360, 160), false, vertices);
-  EXPECT_GT(vertices, 0);
-  EXPECT_LT(vertices, 65536);
-  std::printf("10^4 knots drawn with %d vertices\n", vertices);
+  for (PlotQuantity q : {PlotQuantity::Curvature, PlotQuantity::Speed}) {
+    state.quantity = q;
+    imgui.frame(huge, state, input, 700, 300, ImVec2(360, 160), false, vertices);
+    EXPECT_GT(vertices, 0);
+    EXPECT_LT(vertices, 65536);
+    EXPECT_TRUE(HeadlessImGui::finiteDrawData());
+    std::printf("10^4 knots drawn with %d vertices (%s)\n", vertices, q == PlotQuantity::Speed ? "speed" : "kappa");
+  }
+}
+
+TEST(CurvaturePlotWidget, ThreeStackedPlotsShareTheCursor) {
+  // Speed against t, κ against t, κ against s: one series, three states, one window. The pointer over the
+  // middle plot: only it reports a place; a press there clicks it alone.
+  const core::Curve c =
+      curveOf({cubic({0, 0}, {1, 1}, {2, 0}, {3, 0}), cubic({3, 0}, {4, 0}, {5, 1}, {6, 1})}, {0, 1, 3});
+  PlotSeries series;
+  series.update(c, 600);
+  HeadlessImGui imgui;
+  std::vector<PlotState> states(3);
+  states[0].quantity = PlotQuantity::Speed;
+  states[2].axis = PlotAxis::ArcLength;
+  PlotInput input;
+  input.marker = SplineParam{0, 0.25};
+  const ImVec2 middle(360, 10 + 200 + 100);
+  std::vector<PlotResult> r = imgui.stacked(series, states, input, 700, 200, middle, false);
+  r = imgui.stacked(series, states, input, 700, 200, middle, false);
+  ASSERT_EQ(r.size(), 3u);
+  EXPECT_FALSE(r[0].hovered);
+  ASSERT_TRUE(r[1].hovered);
+  EXPECT_FALSE(r[2].hovered);
+  EXPECT_TRUE(HeadlessImGui::finiteDrawData());
+  r = imgui.stacked(series, states, input, 700, 200, middle, true);
+  EXPECT_FALSE(r[0].clicked);
+  EXPECT_TRUE(r[1].clicked);
+  EXPECT_FALSE(r[2].clicked);
+  // Each held its own range: the speed's starts at 0.
+  EXPECT_EQ(*states[0].lastRange, series.speedRange());
+  EXPECT_EQ(*states[1].lastRange, series.kappaRange());
+  EXPECT_EQ(states[0].lastRange->lo, 0.0);
+  // Away from all three: none reports a place; they share a width, the one to sample for.
+  r = imgui.stacked(series, states, input, 700, 200, ImVec2(-1, -1), false);
+  for (const PlotResult& each : r) EXPECT_FALSE(each.hovered);
+  EXPECT_EQ(states[0].widthPx, states[1].widthPx);
+  EXPECT_GT(states[0].widthPx, 500);
 }
 
 TEST(CurvaturePlotWidget, HoldsTheRangeWhileAsked) {
@@ -455,8 +748,13 @@ TEST(CurvaturePlotWidget, ReadoutNamesTheValues) {
   PlotSeries series;
   series.update(c, 400);
   EXPECT_EQ(plotReadout(series, {0, 0.5}, nullptr), "t = 0.5   s = 1.5   \u03ba = 0");
+  // The joint: velocities 3 (1, 0) on both sides (Δ = 1), accelerations 0 and 6 (0, 1), κ 0 and 2/3: C¹G¹.
   EXPECT_EQ(plotReadout(series, {1, 0.0}, &series.joints()[0]),
-            "t = 1   s = 3   \u03ba\u207b = 0   \u03ba\u207a = 0.66667");
+            "t = 1   s = 3   \u03ba\u207b = 0   \u03ba\u207a = 0.66667   C\u00b9G\u00b9");
+  // Speed: 3 at u = 0.5 of the straight segment, 3 on both sides of the joint, ratio 1.
+  EXPECT_EQ(plotReadout(series, {0, 0.5}, nullptr, PlotQuantity::Speed), "t = 0.5   s = 1.5   |x\u2032| = 3");
+  EXPECT_EQ(plotReadout(series, {1, 0.0}, &series.joints()[0], PlotQuantity::Speed),
+            "t = 1   s = 3   |x\u2032\u207b| = 3   |x\u2032\u207a| = 3   ratio = 1   C\u00b9G\u00b9");
   const core::Curve r =
       curveOf({cubic({0, 0}, {1, 1}, {2, 1}, {3, 0}), cubic({3, 0}, {3, 0}, {4, 2}, {5, 0})}, {0, 1, 2});
   series.update(r, 400);

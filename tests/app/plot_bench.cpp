@@ -1,9 +1,10 @@
 // plot_bench [N] [WIDTH]: what the curvature plot (app/curvature_plot.hpp) costs per frame on a C² curve of N
 // knots (default 10^4, the spiral of make_edit_bench_inputs.py) in a plot WIDTH pixels wide (default 600):
-// the first build of its PlotSeries, an update when nothing changed, an update after a drag's move of one
-// knot with its handles (2 segments change) and of a re-solved run of 128 knots (the C² drag's changed range),
-// layoutPlot along t and along the arc length, and the whole widget in a headless ImGui frame (NewFrame to
-// Render, no GL). Prints medians. Not a test: timings depend on the machine and its load.
+// the first build of its PlotSeries (with its joints classified, and without), an update when nothing changed,
+// an update after a drag's move of one knot with its handles (2 segments change) and of a re-solved run of 128
+// knots (the C² drag's changed range), layoutPlot of κ along t and along the arc length and of the speed along
+// t, and the whole widget in a headless ImGui frame (NewFrame to Render, no GL), alone and as the editor's
+// three stacked plots. Prints medians. Not a test: timings depend on the machine and its load.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -49,6 +50,10 @@ int main(int argc, char** argv) {
     app::PlotSeries fresh;
     fresh.update(curve, width);
   });
+  const double buildBare = medianMicros(9, [&] {
+    app::PlotSeries fresh(false);
+    fresh.update(curve, width);
+  });
   series.update(curve, width);
   const double unchanged = medianMicros(101, [&] { series.update(curve, width); });
 
@@ -83,6 +88,10 @@ int main(int argc, char** argv) {
   const double layoutS = medianMicros(51, [&] {
     app::layoutPlot(series, app::plotMapping(series, app::PlotAxis::ArcLength, series.kappaRange(), frame));
   });
+  const double layoutSpeed = medianMicros(51, [&] {
+    app::layoutPlot(series,
+                    app::plotMapping(series, app::PlotAxis::T, series.speedRange(), frame, app::PlotQuantity::Speed));
+  });
 
   ImGui::CreateContext();
   ImGuiIO& io = ImGui::GetIO();
@@ -107,16 +116,37 @@ int main(int argc, char** argv) {
     ImGui::Render();
     vertices = ImGui::GetDrawData()->TotalVtxCount;
   });
+  // The editor's three plots, stacked in one window: speed against t, κ against t, κ against s.
+  std::vector<app::PlotState> states(3);
+  states[0].quantity = app::PlotQuantity::Speed;
+  states[2].axis = app::PlotAxis::ArcLength;
+  io.DisplaySize = ImVec2(static_cast<float>(width) + 100.0f, 700.0f);
+  int stackedVertices = 0;
+  const double stacked = medianMicros(51, [&] {
+    ImGui::NewFrame();
+    ImGui::SetNextWindowPos(ImVec2(0, 0));
+    ImGui::SetNextWindowSize(io.DisplaySize);
+    ImGui::Begin("panel", nullptr, ImGuiWindowFlags_NoDecoration);
+    const char* ids[] = {"speed", "kappa", "kappa along s"};
+    for (int i = 0; i < 3; ++i)
+      app::drawCurvaturePlot(ids[i], series, states[i], input, static_cast<float>(width) + 60.0f, 200.0f);
+    ImGui::End();
+    ImGui::Render();
+    stackedVertices = ImGui::GetDrawData()->TotalVtxCount;
+  });
   ImGui::DestroyContext();
 
   std::printf("curve: %d knots, plot %d px wide: %zu samples, %zu joints, %zu polyline points (t)\n", n, width,
               series.samples().size(), series.joints().size(), points);
   std::printf("build (first update)           %9.1f us\n", build);
+  std::printf("build, joints not classified   %9.1f us\n", buildBare);
   std::printf("update, nothing changed        %9.1f us\n", unchanged);
   std::printf("update, one knot moved         %9.1f us  (%d segments resampled)\n", moveOne, resampledOne);
   std::printf("update, 128 knots rewritten    %9.1f us  (%d segments resampled)\n", moveRun, resampled);
   std::printf("layoutPlot along t             %9.1f us\n", layoutT);
   std::printf("layoutPlot along arc length    %9.1f us\n", layoutS);
+  std::printf("layoutPlot, speed along t      %9.1f us\n", layoutSpeed);
   std::printf("widget frame (ImGui, no GL)    %9.1f us  (%d vertices)\n", widget, vertices);
+  std::printf("three stacked plots, one frame %9.1f us  (%d vertices)\n", stacked, stackedVertices);
   return 0;
 }
