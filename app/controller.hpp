@@ -80,6 +80,8 @@ class Controller {
   const core::Document& document() const { return doc_; }
   /// Changes the stored view (not an undoable change: panning is not undone).
   void setDocumentView(const core::WorldRect& view) { doc_.view = view; }
+  /// Changes the overlays and the parameter cursor (stored in the document, not undone, like the view).
+  void setOverlays(const core::OverlaySettings& overlays) { doc_.overlays = overlays; }
 
   // ---- Input. `view` maps the pointer's screen position (pixels, y down) to world units. -----------------
   /// `time` is the editor's clock in seconds (double-clicks).

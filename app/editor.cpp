@@ -31,7 +31,10 @@ Editor::Editor(UiMetrics metrics, KeyCodes keys)
       controller_(metrics.scale),
       browser_(std::make_unique<FileBrowser>()),
       plotSeries_(std::make_unique<PlotSeries>()),
-      plotState_(std::make_unique<PlotState>()) {
+      plotState_(std::make_unique<PlotState>()),
+      stackedStates_(std::make_unique<std::array<PlotState, 3>>()) {
+  (*stackedStates_)[0].quantity = PlotQuantity::Speed;
+  (*stackedStates_)[2].axis = PlotAxis::ArcLength;
   message_ = {"Ready. Press ? for the keys.", Severity::Info, 0.0};
   pendingView_ = controller_.document().view;
 }
@@ -96,14 +99,15 @@ std::string Editor::title() const {
 void Editor::buildFrame() {
   ImGuiIO& io = ImGui::GetIO();
   time_ += io.DeltaTime;
-  layout_ = computeLayout(io.DisplaySize.x, io.DisplaySize.y, presentation_, metrics_, showPlot_);
+  layout_ = computeLayout(io.DisplaySize.x, io.DisplaySize.y, presentation_, metrics_, plotPanelShown());
   applyPendingView();
 
   handleCanvasInput();
   handleKeys();
+  advanceCursor(io.DeltaTime);
   keepViewStorable();
   // The layout may have changed by a key (F5); draw with the current one.
-  layout_ = computeLayout(io.DisplaySize.x, io.DisplaySize.y, presentation_, metrics_, showPlot_);
+  layout_ = computeLayout(io.DisplaySize.x, io.DisplaySize.y, presentation_, metrics_, plotPanelShown());
   applyPendingView();  // Fit all and fit selection asked for by a key of this frame show in it.
 
   takeControllerStatus();
@@ -114,7 +118,7 @@ void Editor::buildFrame() {
   if (!presentation_) {
     drawTopBar();
     drawSidePanel();
-    if (showPlot_) drawPlot();
+    if (plotPanelShown()) drawPlot();
     drawStatusBar();
   }
   drawCanvasOverlay();
@@ -217,11 +221,17 @@ void Editor::handleCanvasInput() {
   cursorWorld_ = overCanvas ? std::optional<core::Vec2>(view_.toWorld(mouse)) : std::nullopt;
 }
 
-void Editor::togglePlot() {
-  // The canvas grows or shrinks by the plot's height: what was in sight stays in sight (fitted into the new
-  // canvas), so that nothing slips under the plot while the lecturer talks.
+void Editor::keepSight() {
+  // The canvas grows or shrinks by the plot panel's height: what was in sight stays in sight (fitted into the
+  // new canvas), so that nothing slips under the plot while the lecturer talks.
   if (!pendingFitAll_ && !pendingView_ && view_.canvas().width > 0.0 && view_.canvas().height > 0.0)
     pendingView_ = toWorldRect(view_.visibleWorld());
+}
+
+void Editor::togglePlot() {
+  if (!controller_.document().overlays.plots.speed && !controller_.document().overlays.plots.curvature &&
+      !controller_.document().overlays.plots.arcLength)
+    keepSight();
   showPlot_ = !showPlot_;
   post(showPlot_ ? "Curvature plot shown" : "Curvature plot hidden", Severity::Info);
 }
@@ -305,6 +315,13 @@ void Editor::handleKeys() {
       requestOpenDialog();
     } else if (m.ctrl && !m.alt && !m.super && m.shift && keyName == "E") {
       requestExport();
+    } else if (m.ctrl && !m.alt && !m.super && !m.shift && keyName.size() == 1 && keyName[0] >= '1' &&
+               keyName[0] <= '7') {
+      toggleOverlay(keyName[0] - '0');
+    } else if (m.ctrl && !m.alt && !m.super && !m.shift && keyName == "P") {
+      if (!playing_ && !cursorOverlayOn()) toggleOverlay(1);
+      playing_ = !playing_;
+      post(playing_ ? "Playing the particle (Ctrl+P pauses)" : "Paused", Severity::Info);
     } else if (m.ctrl && !m.alt && !m.super && !m.shift && (keyName == "PageDown" || keyName == "PageUp")) {
       stepLectureFigure(keyName == "PageDown" ? 1 : -1);
     } else if (m.ctrl && !m.alt && !m.super && m.shift && keyName == "K") {
@@ -326,6 +343,9 @@ void Editor::handleKeys() {
       view_.zoomAt(zoomAnchor(), 1.0 / kKeyZoomStep);
     } else if (c == '?') {
       showHelp_ = !showHelp_;
+    } else if (c == '[' || c == ']' || c == '{' || c == '}') {
+      // The parameter cursor: a step of 1/200 of the curve's range, ten with Shift's braces.
+      stepCursor((c == '[' || c == '{' ? -1.0 : 1.0) * (c == '{' || c == '}' ? 0.05 : 0.005));
     } else {
       controller_.typed(c);
     }
@@ -397,6 +417,8 @@ void Editor::drawCanvasOverlay() {
   drawInfluenceTint(list);
   drawCaption(list);
   drawPlotMarker(list);
+  drawOverlayNumbers(list);
+  drawHodographInset(list);
   if (presentation_) drawPresentationMessage(list);
   list.PopClipRect();
 }
@@ -505,6 +527,13 @@ void Editor::drawHelp() {
         {"Zoom 100 % (1 unit = 100 px)", "Shift+0"},
         {"Presentation mode (hides panels)", "F5"},
         {"Next / previous figure of the lecture", "Ctrl+PageDown / Ctrl+PageUp"},
+        {"Particle with x\u2032, x\u2033 and the osculating circle", "Ctrl+1"},
+        {"De Casteljau / hodograph at the cursor", "Ctrl+2 / Ctrl+3"},
+        {"Joint construction at the selected knot", "Ctrl+4"},
+        {"Parameterizations side by side / influence tint", "Ctrl+5 / Ctrl+6"},
+        {"Speed and curvature plots (stacked)", "Ctrl+7"},
+        {"Play / pause the particle", "Ctrl+P"},
+        {"Step the cursor (ten steps)", "[ and ] ({ and })"},
         {"UI scale, theme (lecture hall)", "View menu; --ui-scale, --theme"},
         {"This help", "?"},
         {"Quit", "Ctrl+Q"},

@@ -11,6 +11,8 @@
 // (!io.WantCaptureMouse) and keys only when no text field has focus (!io.WantCaptureKeyboard).
 #pragma once
 
+#include <array>
+#include <functional>
 #include <iosfwd>
 #include <map>
 #include <memory>
@@ -51,6 +53,8 @@ class Editor {
   static constexpr double kKeyZoomStep = 1.25;
   /// How long a message stays on the canvas in presentation mode (seconds).
   static constexpr double kPresentationMessageSeconds = 6.0;
+  /// Playing at speed 1, the cursor runs over the whole curve in this many seconds.
+  static constexpr double kCursorSecondsPerSweep = 8.0;
 
   Editor(UiMetrics metrics, KeyCodes keys);
   ~Editor();
@@ -96,6 +100,11 @@ class Editor {
   /// Adds `path` to the recent files (when they are kept).
   void rememberFile(const std::string& path);
   bool plotShown() const { return showPlot_; }
+  /// The panel under the canvas: the curvature plot (Ctrl+Shift+K) or the stacked plots the overlays ask for.
+  bool plotPanelShown() const {
+    const core::OverlayPlots& p = controller_.document().overlays.plots;
+    return showPlot_ || p.speed || p.curvature || p.arcLength;
+  }
   /// Where the last frame drew each inspector field (screen coordinates), by name: "x", "y", "in r" (length),
   /// "out θ°" (angle), "t", "Δ before", "Δ after", "start tangent x", ... (what a script or a test clicks).
   const std::map<std::string, render::ScreenRect>& inspectorFields() const { return fieldRects_; }
@@ -169,6 +178,19 @@ class Editor {
   void drawPlot();
   void drawPlotMarker(ImDrawList& list) const;
   void drawInfluenceTint(ImDrawList& list) const;
+  // The parameter cursor and the overlays (app/editor_overlays.cpp).
+  bool cursorOverlayOn() const;
+  /// Changes the document's overlays; gives the cursor a curve when it has none.
+  void setOverlay(const std::function<void(core::OverlaySettings&)>& change);
+  /// Ctrl+1 ... Ctrl+7: particle, de Casteljau, hodograph, joint construction (at the selected knot),
+  /// parameterizations side by side, influence tint, speed and curvature plots.
+  void toggleOverlay(int which);
+  /// Moves the cursor by `fraction` of the curve's parameter range ([ and ] step 1/200, { and } 1/20).
+  void stepCursor(double fraction);
+  void advanceCursor(double seconds);
+  void drawCursorBar();
+  void drawOverlayNumbers(ImDrawList& list) const;
+  void drawHodographInset(ImDrawList& list) const;
   const core::Curve* plottedCurve() const;
   void drawCaption(ImDrawList& list) const;
   void drawKnotInspector();
@@ -182,6 +204,7 @@ class Editor {
   void stepLectureFigure(int step);
   void toggleHelp() { showHelp_ = !showHelp_; }
   void togglePlot();
+  void keepSight();
   void zoomBy(double factor);
   void takeControllerStatus();
   void handleKeys();
@@ -235,12 +258,14 @@ class Editor {
   Theme theme_ = Theme::Light;
   std::optional<StyleRequest> styleRequest_;
   bool showPlot_ = false;
-  bool influence_ = false;  ///< The influence tint while dragging.
+  bool playing_ = false;    ///< The cursor moves on by itself (Ctrl+P).
+  double playSpeed_ = 1.0;  ///< Sweeps of the curve's parameter range per kCursorSecondsPerSweep.
   std::optional<PanelTab> pendingTab_;
   // The curvature plot: its samples (kept up to date incrementally), its widget state, the curve a click on it
   // chose, the point it pins, and where its cursor is on the canvas this frame.
   std::unique_ptr<PlotSeries> plotSeries_;
   std::unique_ptr<PlotState> plotState_;
+  std::unique_ptr<std::array<PlotState, 3>> stackedStates_;  ///< Speed(t), κ(t), κ(s).
   std::optional<std::int64_t> plotCurve_;
   std::optional<std::pair<std::int64_t, core::SplineParam>> plotPinned_;
   std::optional<core::Vec2> plotMarker_;

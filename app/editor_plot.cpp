@@ -26,6 +26,9 @@ const core::Curve* Editor::plottedCurve() const {
 }
 
 void Editor::drawPlot() {
+  // The panel under the canvas: the parameter cursor's bar when a cursor overlay is on, then either the
+  // stacked plots the overlays ask for (speed against t, κ against t, κ against arc length; one shared
+  // cursor) or the curvature plot alone.
   const render::ScreenRect& r = layout_.plot;
   plotMarker_.reset();
   if (r.height <= 0.0 || r.width <= 0.0) return;
@@ -36,25 +39,59 @@ void Editor::drawPlot() {
                                       ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoScrollbar |
                                       ImGuiWindowFlags_NoScrollWithMouse | ImGuiWindowFlags_NoBringToFrontOnFocus;
   if (ImGui::Begin("##curvature plot", nullptr, kFlags)) {
-    const core::Curve* curve = plottedCurve();
+    const core::Document& doc = controller_.document();
+    const core::OverlaySettings& o = doc.overlays;
+    if (cursorOverlayOn()) drawCursorBar();
+    // The cursor's curve when the cursor is on, else the plotted one.
+    const core::Curve* curve = nullptr;
+    if (cursorOverlayOn() && o.curve)
+      if (const auto at = core::findCurve(doc, *o.curve)) curve = &doc.curves[static_cast<std::size_t>(*at)];
+    if (!curve) curve = plottedCurve();
     if (!curve || curve->knots.size() < 2) {
       *plotSeries_ = PlotSeries{};
       ImGui::TextDisabled("Curvature plot: no curve to plot.");
     } else {
-      plotSeries_->update(*curve, plotState_->widthPx);
+      std::vector<PlotState*> plots;
+      if (o.plots.speed) plots.push_back(&(*stackedStates_)[0]);
+      if (o.plots.curvature) plots.push_back(&(*stackedStates_)[1]);
+      if (o.plots.arcLength) plots.push_back(&(*stackedStates_)[2]);
+      if (plots.empty()) plots.push_back(plotState_.get());
+      plotSeries_->update(*curve, plots.front()->widthPx);
       PlotInput in;
       in.uiScale = metrics_.scale;
       in.holdRange = controller_.dragging();
       const Hit& h = controller_.hover();
-      if (h.kind == Hit::Kind::Curve && h.curve == curve->id) in.marker = core::SplineParam{h.segment, h.u};
-      if (!in.marker && plotPinned_ && plotPinned_->first == curve->id) in.marker = plotPinned_->second;
-      const ImVec2 avail = ImGui::GetContentRegionAvail();
-      const PlotResult result = drawCurvaturePlot("curvature plot", *plotSeries_, *plotState_, in, avail.x, avail.y);
-      if (result.hovered) {
-        plotMarker_ = plotSeries_->point(*result.hovered);
-        if (result.clicked) {
-          plotPinned_ = std::make_pair(curve->id, *result.hovered);
-          plotCurve_ = curve->id;
+      const core::BezierSpline2 spline = core::toSpline(*curve);
+      if (h.kind == Hit::Kind::Curve && h.curve == curve->id) {
+        in.marker = core::SplineParam{h.segment, h.u};
+      } else if (cursorOverlayOn() && o.curve == curve->id && !spline.segments.empty()) {
+        in.marker = core::locate(spline, o.t);
+      } else if (plotPinned_ && plotPinned_->first == curve->id) {
+        in.marker = plotPinned_->second;
+      }
+      std::optional<PlotResult> result;
+      for (std::size_t i = 0; i < plots.size(); ++i) {
+        const ImVec2 avail = ImGui::GetContentRegionAvail();
+        const float height = avail.y / static_cast<float>(plots.size() - i);
+        const char* ids[] = {"plot a", "plot b", "plot c"};
+        const PlotResult one = drawCurvaturePlot(ids[i], *plotSeries_, *plots[i], in, avail.x, height);
+        if (one.hovered && !result) result = one;
+      }
+      if (result) {
+        plotMarker_ = plotSeries_->point(*result->hovered);
+        if (result->clicked) {
+          if (cursorOverlayOn() && !spline.segments.empty()) {
+            // A click on a plot moves the parameter cursor there.
+            const double t = core::globalParameter(spline, *result->hovered);
+            const std::int64_t id = curve->id;
+            setOverlay([&](core::OverlaySettings& s) {
+              s.curve = id;
+              s.t = t;
+            });
+          } else {
+            plotPinned_ = std::make_pair(curve->id, *result->hovered);
+            plotCurve_ = curve->id;
+          }
         }
       } else if (in.marker) {
         plotMarker_ = plotSeries_->point(*in.marker);
@@ -66,7 +103,7 @@ void Editor::drawPlot() {
 
 void Editor::drawPlotMarker(ImDrawList& list) const {
   // The plot's cursor on the canvas: a ring at the point of the curve the plot points at.
-  if (!plotMarker_ || !showPlot_ || presentation_) return;
+  if (!plotMarker_ || !plotPanelShown() || presentation_) return;
   const core::Vec2 s = view_.toScreen(*plotMarker_);
   const float radius = 6.0f * metrics_.scale;
   const ImVec2 c(static_cast<float>(s.x), static_cast<float>(s.y));
