@@ -120,19 +120,20 @@ class OverlayPainter {
 
 void paintParticle(OverlayPainter& painter, const core::CursorKinematics& c, double sv, double sa) {
   namespace colours = overlay_colours;
+  // At a joint the t⁺ set first, so that t⁻ stays visible where the two overlap (a G¹ joint's velocities).
   const int sides = c.atJoint ? 2 : 1;
-  for (int side = 0; side < sides; ++side) {
+  for (int side = sides - 1; side >= 0; --side) {
     const core::Kinematics& k = side == 0 ? c.before : c.after;
     if (k.centre && k.radius) {
       painter.circle(*k.centre, *k.radius, colours::kCircle[side]);
       painter.glyph(*k.centre, render::GlyphShape::HandleDot, 6.0f, colours::kCircle[side]);
     }
   }
-  for (int side = 0; side < sides; ++side) {
+  for (int side = sides - 1; side >= 0; --side) {
     const core::Kinematics& k = side == 0 ? c.before : c.after;
     painter.arrow(k.position, k.position + sa * k.acceleration, colours::kAcceleration[side]);
   }
-  for (int side = 0; side < sides; ++side) {
+  for (int side = sides - 1; side >= 0; --side) {
     const core::Kinematics& k = side == 0 ? c.before : c.after;
     painter.arrow(k.position, k.position + sv * k.velocity, colours::kVelocity[side]);
   }
@@ -165,8 +166,9 @@ void paintConstruction(OverlayPainter& painter, const core::JointConstruction& j
   render::SegmentSet& frame = painter.segments(colours::kAFrame, kConstructionWidthPx);
   frame.a = {j.before1, j.before2, j.after2, j.after1};
   frame.b = {j.before2, j.dBefore, j.after1, j.dAfter};
-  painter.glyph(j.dBefore, render::GlyphShape::Circle, 8.0f, colours::kDBefore);
+  // The ring first: when the joint is C² the disc sits in its middle.
   painter.glyph(j.dAfter, render::GlyphShape::Ring, 14.0f, colours::kDAfter);
+  painter.glyph(j.dBefore, render::GlyphShape::Circle, 8.0f, colours::kDBefore);
 }
 
 /// The strokes of an interpolate curve under every parameterization but its own, before the curves.

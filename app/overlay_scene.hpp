@@ -42,7 +42,7 @@ inline constexpr render::Rgba kDeCasteljau[3] = {
 inline constexpr render::Rgba kDeCasteljauPoint{0.10f, 0.10f, 0.10f, 1.0f};
 inline constexpr render::Rgba kC1Handles{0.15f, 0.62f, 0.20f, 1.0f};
 inline constexpr render::Rgba kAFrame{0.85f, 0.42f, 0.00f, 1.0f};
-inline constexpr render::Rgba kDBefore{0.85f, 0.42f, 0.00f, 1.0f};  ///< The disc at d⁻.
+inline constexpr render::Rgba kDBefore{0.85f, 0.10f, 0.45f, 1.0f};  ///< The disc at d⁻.
 inline constexpr render::Rgba kDAfter{0.10f, 0.32f, 0.85f, 1.0f};   ///< The ring at d⁺ (around the disc when equal).
 inline constexpr render::Rgba kTriangles{0.55f, 0.20f, 0.70f, 1.0f};
 /// Uniform, chordal, centripetal, Foley, affine (core::Parameterization's order).

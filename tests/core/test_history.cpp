@@ -147,6 +147,30 @@ TEST(History, TheCaptionIsNotPartOfHistory) {
   EXPECT_EQ(d.caption, "changed between undo and redo");
 }
 
+TEST(History, TheOverlaysAreNotPartOfHistory) {
+  // The cursor and the overlay toggles are not part of any curve: moving the cursor records nothing, and undo
+  // and redo leave the overlays as they stand, like the view.
+  History h;
+  const Document before = threeCurves();
+  Document cursor = before;
+  cursor.overlays.curve = 10;
+  cursor.overlays.t = 0.75;
+  cursor.overlays.particle = true;
+  EXPECT_FALSE(h.record("Cursor", before, cursor, ids({10})));
+  Document after = cursor;
+  after.curves[0].knots[1].p.y = 0.5;
+  ASSERT_TRUE(h.record("Move knot 12", cursor, after, ids({10})));
+  Document d = after;
+  d.overlays.t = 0.25;
+  ASSERT_TRUE(h.undo(d));
+  EXPECT_TRUE(sameCurves(d.curves, before.curves));
+  EXPECT_EQ(d.overlays.t, 0.25);
+  EXPECT_TRUE(d.overlays.particle);
+  ASSERT_TRUE(h.redo(d));
+  EXPECT_TRUE(sameCurves(d.curves, after.curves));
+  EXPECT_EQ(d.overlays.t, 0.25);
+}
+
 TEST(History, ASignOfZeroIsAChange) {
   History h;
   Document before = threeCurves();

@@ -248,6 +248,45 @@ TEST(RenderGolden, StrokeWidths) {
   expectMatchesGolden({"strokes", dataDir() + "/strokes.continuum.json", {"--editor-style", "--size", "480x360"}});
 }
 
+// The continuity overlays (docs/cli.md `overlays`) as the editor's canvas draws them, one picture each.
+std::string overlayDoc(const char* name) {
+  return dataDir() + "/overlay_" + name + ".continuum.json";
+}
+const std::vector<std::string> kOverlayOptions{"--editor-style", "--size", "480x360"};
+
+// The particle on y = x² at t = 0.5: velocity (blue) and acceleration (orange) arrows with explicit scales,
+// the osculating circle of radius √2 and its centre (-1/2, 5/4).
+TEST(RenderGolden, OverlayParticle) {
+  expectMatchesGolden({"overlay_particle", overlayDoc("parabola"), kOverlayOptions});
+}
+
+// The particle at a G² joint that is not C¹: both one-sided sets, t⁻ (dark blue, orange) over t⁺ (cyan,
+// brown); the velocity doubles along one direction, the two osculating circles coincide.
+TEST(RenderGolden, OverlayParticleAtAJoint) {
+  expectMatchesGolden({"overlay_particle_joint", overlayDoc("particle_joint"), kOverlayOptions});
+}
+
+// De Casteljau at u = 0.4: the control polygon (grey), levels 1 (teal) and 2 (purple) with their points, and
+// the point on the curve (black diamond).
+TEST(RenderGolden, OverlayDeCasteljau) {
+  expectMatchesGolden({"overlay_decasteljau", overlayDoc("decasteljau"), kOverlayOptions});
+}
+
+// The joint constructions at a C¹-only joint: the handles (green), the G² triangles (purple), the A-frame
+// legs (orange) ending at d⁻ (pink disc) and d⁺ (blue ring) apart; and at a C² joint, the disc inside the ring.
+TEST(RenderGolden, OverlayConstructionC1) {
+  expectMatchesGolden({"overlay_construction_c1", overlayDoc("aframe_c1"), kOverlayOptions});
+}
+TEST(RenderGolden, OverlayConstructionC2) {
+  expectMatchesGolden({"overlay_construction_c2", overlayDoc("aframe_c2"), kOverlayOptions});
+}
+
+// One data set interpolated chordally (the curve, black) and under uniform (red), centripetal (blue), Foley
+// (orange) and affine (purple).
+TEST(RenderGolden, OverlayParameterizations) {
+  expectMatchesGolden({"overlay_parameterizations", overlayDoc("parameterizations"), kOverlayOptions});
+}
+
 // The thresholds have teeth: the legend moved by 2 px, or with its G1 glyph in C2's colour, fails them; moved
 // by 1/16 px (more than any rounding difference between drivers) it passes them.
 TEST(RenderGolden, ThresholdsCatchA2PxShiftAndAWrongGlyphColour) {
