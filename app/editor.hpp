@@ -136,6 +136,8 @@ class Editor {
   const render::Scene& scene() const { return sceneCache_.scene(); }
   /// The layout of the last frame built.
   const Layout& layout() const { return layout_; }
+  /// The toolbar's rows of buttons in the last frame (computeLayout's toolbarRows).
+  int toolbarRows() const { return toolbarRows_; }
   const UiMetrics& metrics() const { return metrics_; }
   const KeyCodes& keys() const { return keys_; }
   bool presentation() const { return presentation_; }
@@ -258,6 +260,10 @@ class Editor {
   Theme theme_ = Theme::Light;
   std::optional<StyleRequest> styleRequest_;
   bool showPlot_ = false;
+  int toolbarRows_ = 1;
+  /// The last view asked for (requestView) and the View it gave.
+  std::optional<std::pair<core::WorldRect, render::View>>
+      shownRequest_;        ///< The toolbar's rows in the last frame (it wraps when the window is narrow).
   bool playing_ = false;    ///< The cursor moves on by itself (Ctrl+P).
   double playSpeed_ = 1.0;  ///< Sweeps of the curve's parameter range per kCursorSecondsPerSweep.
   std::optional<PanelTab> pendingTab_;

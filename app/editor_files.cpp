@@ -79,6 +79,11 @@ std::string folderOf(const std::string& path) {
 }  // namespace
 
 std::optional<std::string> Editor::refusedTarget(const std::string& path, bool document) const {
+  // Only a regular file is ever replaced (and only a regular file is read to see what it is: opening a FIFO
+  // would wait for a writer).
+  std::error_code error;
+  if (exists(path) && !std::filesystem::is_regular_file(path, error))
+    return fileName(path) + " exists and is not a regular file: it is not written over";
   if (document) {
     if (imported_ && samePath(path, importedFrom_))
       return "That is the file this document was imported from: choose another name";

@@ -368,41 +368,60 @@ void Editor::drawToolbar() {
   const bool hasSelection = !c.selection().empty();
   const ImVec4 on = ImGui::GetStyle().Colors[ImGuiCol_ButtonActive];
 
+  // The buttons flow in rows: one that would pass the bar's right edge starts the next row, and the top bar
+  // is given as many rows as the last frame needed (a high UI scale in a narrow window wraps).
+  int rows = 1;
+  bool first = true;
+  float gap = 0.0f;  // The space before the next button: a group's start gets more.
+  auto place = [&](const char* label) {
+    const float width = ImGui::CalcTextSize(label, nullptr, true).x + 2.0f * ImGui::GetStyle().FramePadding.x;
+    if (!first) {
+      ImGui::SameLine(0.0f, gap > 0.0f ? gap : -1.0f);
+      if (ImGui::GetCursorPosX() + width > ImGui::GetWindowContentRegionMax().x) {
+        ImGui::NewLine();
+        ++rows;
+      }
+    }
+    first = false;
+    gap = 0.0f;
+  };
+  const float groupGap = 14.0f * s;
   // A toggle: highlighted while on; its tooltip names the action and the key.
   auto button = [&](const char* label, const char* tip, bool active, bool enabled = true) {
+    place(label);
     if (!enabled) ImGui::BeginDisabled();
     if (active) ImGui::PushStyleColor(ImGuiCol_Button, on);
     const bool pressed = ImGui::Button(label);
     if (active) ImGui::PopStyleColor();
     if (!enabled) ImGui::EndDisabled();
     if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("%s", tip);
-    ImGui::SameLine();
     return pressed;
   };
   if (button("Select", "Select tool (S)", c.tool() == Tool::Select)) c.setTool(Tool::Select);
   if (button("Pen", "Pen: append knots (P)", c.tool() == Tool::Pen)) c.setTool(Tool::Pen);
-  ImGui::SameLine(0.0f, 14.0f * s);
+  gap = groupGap;
   for (const ModeKey& m : kModeKeys) {
     ImGui::PushID(static_cast<int>(m.mode));
     const float h = ImGui::GetFrameHeight();
-    const ImVec2 at = ImGui::GetCursorScreenPos();
     const std::string tip = std::string(modeStyle(m.mode).label) + " (" + m.shortcut + ")";
     const std::string label = std::string("    ") + modeStyle(m.mode).symbol;
-    if (button(label.c_str(), tip.c_str(), shared == m.mode, hasSelection)) c.setMode(m.mode);
+    const bool pressed = button(label.c_str(), tip.c_str(), shared == m.mode, hasSelection);
+    const ImVec2 at = ImGui::GetItemRectMin();
     drawModeIcon(*ImGui::GetWindowDrawList(), ImVec2(at.x + 0.55f * h, at.y + 0.5f * h), m.mode,
                  0.8f * kKnotGlyphSizePx * s);
+    if (pressed) c.setMode(m.mode);
     ImGui::PopID();
   }
-  ImGui::SameLine(0.0f, 14.0f * s);
+  gap = groupGap;
   if (button("Break", "Break the curve at the knot (Shift+B)", false, hasSelection)) c.breakSelection();
   if (button("Join", "Join two end knots (Shift+J)", false, c.selection().size() == 2)) c.joinSelection();
   if (button("Close", "Close or open the curve (Alt+C)", false, hasSelection)) c.toggleClosed();
-  ImGui::SameLine(0.0f, 14.0f * s);
+  gap = groupGap;
   bool combOn = false;
   for (const core::Curve& curve : c.document().curves) combOn = combOn || curve.comb.on;
   if (button("Comb", "Curvature comb (Ctrl+K)", combOn)) c.toggleComb();
   if (button("Plot", "Curvature plot (Ctrl+Shift+K)", showPlot_)) togglePlot();
-  ImGui::SameLine(0.0f, 14.0f * s);
+  gap = groupGap;
   const std::string undo = c.history().undoLabel(), redo = c.history().redoLabel();
   if (button("Undo", undo.empty() ? "Nothing to undo (Ctrl+Z)" : ("Undo " + undo + " (Ctrl+Z)").c_str(), false,
              !undo.empty()))
@@ -410,7 +429,18 @@ void Editor::drawToolbar() {
   if (button("Redo", redo.empty() ? "Nothing to redo (Ctrl+Shift+Z)" : ("Redo " + redo + " (Ctrl+Shift+Z)").c_str(),
              false, !redo.empty()))
     c.redo();
-  ImGui::NewLine();
+  rows = std::min(rows, 4);
+  if (rows != toolbarRows_) {
+    // The canvas moves by the rows' height: a view asked for (--view, a document's own) and not moved since is
+    // shown exactly again; any other keeps what was in sight.
+    if (shownRequest_ && shownRequest_->second.centre() == view_.centre() &&
+        shownRequest_->second.scale() == view_.scale()) {
+      requestView(shownRequest_->first);
+    } else {
+      keepSight();
+    }
+    toolbarRows_ = rows;
+  }
   takeControllerStatus();
 }
 

@@ -117,8 +117,13 @@ std::optional<double> Editor::numberField(const char* label, std::optional<doubl
   if (!enabled) ImGui::BeginDisabled();
   const float full = ImGui::GetWindowContentRegionMax().x - ImGui::GetWindowContentRegionMin().x;
   ImGui::SetNextItemWidth(std::max(40.0f, full * widthFraction));
-  if (ImGui::InputTextWithHint(label, value ? "" : "mixed", buffer, sizeof buffer,
-                               ImGuiInputTextFlags_CharsScientific | ImGuiInputTextFlags_AutoSelectAll))
+  // Any character may be typed (a filter would turn "1,5" into 15 silently); what is not a number is refused
+  // when the field is left.
+  if (ImGui::InputTextWithHint(label,
+                               !enabled ? "\u2014"
+                               : value  ? ""
+                                        : "mixed",
+                               buffer, sizeof buffer, ImGuiInputTextFlags_AutoSelectAll))
     editing_ = std::make_pair(id, std::string(buffer));
   const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
   std::string name = label;
@@ -126,9 +131,15 @@ std::optional<double> Editor::numberField(const char* label, std::optional<doubl
   fieldRects_[name] = render::ScreenRect{lo.x, lo.y, hi.x - lo.x, hi.y - lo.y};
   std::optional<double> commit;
   if (ImGui::IsItemDeactivated() && editing_ && editing_->first == id) {
-    commit = parseField(editing_->second);
-    if (!commit) post("Not a number: '" + editing_->second + "'", Severity::Error);
+    // Escape gives the field back its value (ImGui reverts the text); an emptied field changes nothing.
+    const std::string typed = editing_->second;
     editing_.reset();
+    const bool cancelled = ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false);
+    const bool blank = typed.find_first_not_of(" \t") == std::string::npos;
+    if (!cancelled && !blank) {
+      commit = parseField(typed);
+      if (!commit) post("Not a number within \u00b11e15: '" + typed + "'", Severity::Error);
+    }
   }
   if (!enabled) ImGui::EndDisabled();
   return commit;
@@ -163,11 +174,18 @@ void Editor::drawSidePanel() {
     // gives the designer's words. The mode menus and the inspector's combo name them in full.
     {
       const float icon = kKnotGlyphSizePx * metrics_.scale;
-      const float column = ImGui::GetContentRegionAvail().x / 5.0f;
+      const ImGuiStyle& style = ImGui::GetStyle();
+      float widest = 0.0f;
+      for (core::KnotMode mode : kModes) widest = std::max(widest, ImGui::CalcTextSize(modeStyle(mode).symbol).x);
+      // Five columns where they fit, else as many as do (the rest on the next row).
+      const float entry = ImGui::GetTextLineHeight() + style.ItemSpacing.x + widest + style.ItemSpacing.x;
+      const float avail = ImGui::GetContentRegionAvail().x;
+      const int perRow = std::clamp(static_cast<int>(avail / entry), 1, 5);
+      const float column = std::max(entry, avail / static_cast<float>(perRow));
       const float x0 = ImGui::GetCursorPosX();
       int i = 0;
       for (core::KnotMode mode : kModes) {
-        if (i > 0) ImGui::SameLine(x0 + column * static_cast<float>(i));
+        if (i % perRow != 0) ImGui::SameLine(x0 + column * static_cast<float>(i % perRow));
         ++i;
         ImGui::BeginGroup();
         modeIcon(mode, icon);
@@ -185,7 +203,7 @@ void Editor::drawSidePanel() {
     auto tabFlags = [&](PanelTab tab) {
       return pendingTab_ == tab ? ImGuiTabItemFlags_SetSelected : ImGuiTabItemFlags_None;
     };
-    if (ImGui::BeginTabBar("##panel tabs")) {
+    if (ImGui::BeginTabBar("##panel tabs", ImGuiTabBarFlags_FittingPolicyScroll)) {
       if (ImGui::BeginTabItem("Knot", nullptr, tabFlags(PanelTab::Knot))) {
         drawKnotInspector();
         ImGui::EndTabItem();

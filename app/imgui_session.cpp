@@ -11,10 +11,11 @@ namespace continuum::app {
 
 namespace {
 
-// Latin-1, Greek (kappa, Delta), general punctuation (dashes), super/subscripts (C0 G1 C2), arrows,
-// mathematical operators and geometric shapes. Static: ImGui keeps the pointer for font (re)builds.
-const ImWchar kGlyphRanges[] = {0x0020, 0x00FF, 0x0370, 0x03FF, 0x2000, 0x206F, 0x2070, 0x209F,
-                                0x2190, 0x21FF, 0x2200, 0x22FF, 0x25A0, 0x25FF, 0};
+// Latin-1 and Latin Extended-A and -B (file names and captions in most European languages), combining
+// diacritics, Greek (kappa, Delta), Cyrillic, general punctuation (dashes), super/subscripts (C0 G1 C2),
+// arrows, mathematical operators and geometric shapes. Static: ImGui keeps the pointer for font (re)builds.
+const ImWchar kGlyphRanges[] = {0x0020, 0x024F, 0x0300, 0x036F, 0x0370, 0x03FF, 0x0400, 0x04FF, 0x2000, 0x206F,
+                                0x2070, 0x209F, 0x2190, 0x21FF, 0x2200, 0x22FF, 0x25A0, 0x25FF, 0};
 
 ImVec4 colour(render::Rgb c, float alpha = 1.0f) {
   return ImVec4(c[0] / 255.0f, c[1] / 255.0f, c[2] / 255.0f, alpha);

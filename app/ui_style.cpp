@@ -5,7 +5,8 @@
 
 namespace continuum::app {
 
-Layout computeLayout(double width, double height, bool presentation, const UiMetrics& metrics, bool plot) {
+Layout computeLayout(double width, double height, bool presentation, const UiMetrics& metrics, bool plot,
+                     int toolbarRows) {
   Layout layout;
   if (presentation) {
     layout.canvas = {0.0, 0.0, width, height};
@@ -13,7 +14,7 @@ Layout computeLayout(double width, double height, bool presentation, const UiMet
   }
   // Panels never take more than about half of a small window.
   const double status = std::round(std::min<double>(metrics.statusBarHeight(), 0.25 * height));
-  const double top = std::round(std::min<double>(metrics.topBarHeight(), 0.25 * height));
+  const double top = std::round(std::min<double>(metrics.topBarHeight(std::max(1, toolbarRows)), 0.3 * height));
   const double panel = std::round(std::min<double>(metrics.panelWidth(), 0.45 * width));
   const double bottom = std::max(top, height - status);
   const double canvasWidth = std::max(0.0, width - panel);

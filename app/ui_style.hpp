@@ -44,7 +44,9 @@ struct UiMetrics {
   float fontPx() const { return kBaseFontPx * scale; }
   float panelWidth() const { return kBasePanelWidth * scale; }
   float statusBarHeight() const { return kBaseStatusBarHeight * scale; }
-  float topBarHeight() const { return (kBaseMenuBarHeight + kBaseToolbarHeight) * scale; }
+  float topBarHeight(int toolbarRows = 1) const {
+    return (kBaseMenuBarHeight + kBaseToolbarHeight * static_cast<float>(toolbarRows)) * scale;
+  }
   float menuBarHeight() const { return kBaseMenuBarHeight * scale; }
   float plotHeight() const { return kBasePlotHeight * scale; }
 };
@@ -61,6 +63,8 @@ struct Layout {
   render::ScreenRect statusBar;
 };
 
-Layout computeLayout(double width, double height, bool presentation, const UiMetrics& metrics, bool plot = false);
+/// `toolbarRows`: the toolbar's rows of buttons (it wraps in a narrow window).
+Layout computeLayout(double width, double height, bool presentation, const UiMetrics& metrics, bool plot = false,
+                     int toolbarRows = 1);
 
 }  // namespace continuum::app

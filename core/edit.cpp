@@ -4,6 +4,7 @@
 #include "core/edit.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <map>
 #include <set>
@@ -23,6 +24,13 @@ using detail::intervalOf;
 using detail::segmentCount;
 
 namespace {
+
+// A number in a message: the shortest text that reads back as it.
+std::string shortest(double x) {
+  char buffer[32];
+  const auto r = std::to_chars(buffer, buffer + sizeof buffer, x);
+  return std::string(buffer, r.ptr);
+}
 
 std::string knotName(std::int64_t id) {
   return "knot " + std::to_string(id);
@@ -672,8 +680,8 @@ Result<EditReport> setKnotT(Document& d, std::int64_t knotId, double t) {
   const double leftNew = hasLeft ? intervalOf(c, leftSeg) : 1.0, rightNew = hasRight ? intervalOf(c, j) : 1.0;
   if (!(leftNew > 0.0) || !(rightNew > 0.0) || !acceptable(c.tClose)) {
     const Curve& before = d.curves[loc->curve];
-    const std::string lo = j > 0 ? std::to_string(before.knots[j - 1].t) : c.closed ? "the last t - period" : "-inf";
-    const std::string hi = j + 1 < n ? std::to_string(before.knots[j + 1].t) : c.closed ? "t_close" : "+inf";
+    const std::string lo = j > 0 ? shortest(before.knots[j - 1].t) : c.closed ? "the last t - period" : "-inf";
+    const std::string hi = j + 1 < n ? shortest(before.knots[j + 1].t) : c.closed ? "t_close" : "+inf";
     return Error{knotName(knotId) + ": t must stay strictly between its neighbours' t (" + lo + " < t < " + hi + ")"};
   }
   EnforceRequest request;

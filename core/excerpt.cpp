@@ -33,9 +33,23 @@ std::string excerpt(std::string_view text, std::size_t maxChars) {
   std::size_t cutOut = 0;
   std::size_t i = 0;
   for (; i < text.size(); ++i) {
-    const std::string piece = shown(text[i]);
+    // The line breaks of Unicode beyond ASCII's (NEL U+0085, U+2028, U+2029) are escaped too: a message stays
+    // one line.
+    std::string piece;
+    std::size_t extra = 0;
+    const auto b = [&](std::size_t k) { return i + k < text.size() ? static_cast<unsigned char>(text[i + k]) : 0u; };
+    if (b(0) == 0xC2 && b(1) == 0x85) {
+      piece = "\\u0085";
+      extra = 1;
+    } else if (b(0) == 0xE2 && b(1) == 0x80 && (b(2) == 0xA8 || b(2) == 0xA9)) {
+      piece = b(2) == 0xA8 ? "\\u2028" : "\\u2029";
+      extra = 2;
+    } else {
+      piece = shown(text[i]);
+    }
     if (out.size() + piece.size() > maxChars) break;
     out += piece;
+    i += extra;
     if (i + 1 == text.size() || !continuationByte(text[i + 1])) cutOut = out.size();
   }
   if (i == text.size()) return out;

@@ -231,11 +231,12 @@ Image renderWithExecutable(const std::string& doc, const std::string& extra, con
 // ---- The executable's --offscreen path ----
 
 TEST(OffscreenExecutable, DrawsCurvesPanelsAndBackgroundWhereTheViewSays) {
-  const Image image = renderWithExecutable(kTwoCurves, "", "offscreen_two_curves", 800, 600);
-  ASSERT_EQ(image.width, 800);
-  ASSERT_EQ(image.height, 600);
+  // 1200x800: the toolbar fits in one row (in a narrower window it wraps, and the canvas starts lower).
+  const Image image = renderWithExecutable(kTwoCurves, "", "offscreen_two_curves", 1200, 800);
+  ASSERT_EQ(image.width, 1200);
+  ASSERT_EQ(image.height, 800);
   const core::Document d = load(kTwoCurves);
-  const app::Layout layout = app::computeLayout(800, 600, false, app::UiMetrics{1.0f});
+  const app::Layout layout = app::computeLayout(1200, 800, false, app::UiMetrics{1.0f});
   const render::View view = render::View::fitting(toBox(d.view), layout.canvas);
   expectCurvesDrawn(image, d, view);
   expectBackgroundAtCanvasCorner(image, d, view);
@@ -595,11 +596,14 @@ TEST_F(OffscreenEditorTest, KnotInspectorFieldsAreOneUndoStepEach) {
     EXPECT_NEAR(c.knots[2].t - c.knots[1].t, 2.0, 1e-12);
     EXPECT_EQ(editor().controller().history().size(), entries + 3);
   }
-  // Letters cannot be typed; a number beyond what a double holds is refused with a message, nothing changes.
+  // What is not a number within the documents' range is refused with a message, and nothing changes: beyond
+  // a double, a decimal comma (never read as "15"), hexadecimal, letters.
   const core::Document before = editor().document();
-  type("y", "1e999");
-  EXPECT_EQ(editor().document(), before);
-  EXPECT_EQ(editor().message().severity, app::Severity::Error) << editor().message().text;
+  for (const char* text : {"1e999", "1,5", "0x10", "abc"}) {
+    type("y", text);
+    EXPECT_EQ(editor().document(), before) << text;
+    EXPECT_EQ(editor().message().severity, app::Severity::Error) << text << ": " << editor().message().text;
+  }
   // Ctrl+Z undoes one field at a time: first the last edit.
   editor().keyPressed({*k.code("Z"), {.ctrl = true}, false});
   offscreen_->frame();
@@ -679,7 +683,8 @@ TEST(OffscreenEditorHighDpi, PixelRatioTwoDrawsCanvasAndPanelsAtDoubleResolution
   ASSERT_EQ(image.width, 1200);
   ASSERT_EQ(image.height, 800);
   const app::Editor& editor = offscreen.editor();
-  EXPECT_EQ(editor.layout().canvas, app::computeLayout(600, 400, false, app::UiMetrics{1.0f}).canvas);
+  EXPECT_EQ(editor.layout().canvas,
+            app::computeLayout(600, 400, false, app::UiMetrics{1.0f}, false, editor.toolbarRows()).canvas);
   expectCurvesDrawn(image, editor.document(), editor.view(), kRatio);
   expectPanels(image, editor.layout(), kRatio);
   // Glyphs grow with the ratio: the C0 square (half side 0.41 size) covers a point 0.3 size off its centre
