@@ -3,6 +3,7 @@
 // one undo entry), the curve's settings (kind, interpolation, comb) with the list of curves, the continuity
 // inspector (each joint's measured (C, G) and the numbers behind it, beside the mode its knot asks for,
 // and the modes that could not hold), and the view.
+#include <charconv>
 #include <cinttypes>
 #include <cmath>
 #include <cstdlib>
@@ -83,11 +84,16 @@ std::string optionalNumber(const std::optional<double>& v, int digits = 4) {
 
 // A number as typed in a field: finite and within the range documents hold.
 std::optional<double> parseField(const std::string& text) {
-  if (text.empty()) return std::nullopt;
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  while (end && (*end == ' ' || *end == '\t')) ++end;
-  if (end == text.c_str() || (end && *end != '\0') || !std::isfinite(v) || std::abs(v) > core::kMaxInputMagnitude)
+  // Decimal only (std::from_chars: no hexadecimal, no "inf" or "nan" beyond the finite check), one optional
+  // sign, blanks around.
+  std::size_t first = text.find_first_not_of(" \t"), last = text.find_last_not_of(" \t");
+  if (first == std::string::npos) return std::nullopt;
+  if (text[first] == '+') ++first;
+  if (first > last) return std::nullopt;
+  double v = 0.0;
+  const char* end = text.data() + last + 1;
+  const auto r = std::from_chars(text.data() + first, end, v, std::chars_format::general);
+  if (r.ec != std::errc() || r.ptr != end || !std::isfinite(v) || std::abs(v) > core::kMaxInputMagnitude)
     return std::nullopt;
   return v;
 }
