@@ -99,7 +99,7 @@ std::string Editor::title() const {
 void Editor::buildFrame() {
   ImGuiIO& io = ImGui::GetIO();
   time_ += io.DeltaTime;
-  layout_ = computeLayout(io.DisplaySize.x, io.DisplaySize.y, presentation_, metrics_, plotPanelShown(), toolbarRows_);
+  layout_ = computeLayout(io.DisplaySize.x, io.DisplaySize.y, presentation_, metrics_, plotCount(), toolbarRows_);
   applyPendingView();
 
   handleCanvasInput();
@@ -107,7 +107,7 @@ void Editor::buildFrame() {
   advanceCursor(io.DeltaTime);
   keepViewStorable();
   // The layout may have changed by a key (F5); draw with the current one.
-  layout_ = computeLayout(io.DisplaySize.x, io.DisplaySize.y, presentation_, metrics_, plotPanelShown(), toolbarRows_);
+  layout_ = computeLayout(io.DisplaySize.x, io.DisplaySize.y, presentation_, metrics_, plotCount(), toolbarRows_);
   applyPendingView();  // Fit all and fit selection asked for by a key of this frame show in it.
 
   takeControllerStatus();

@@ -101,9 +101,12 @@ class Editor {
   void rememberFile(const std::string& path);
   bool plotShown() const { return showPlot_; }
   /// The panel under the canvas: the curvature plot (Ctrl+Shift+K) or the stacked plots the overlays ask for.
-  bool plotPanelShown() const {
+  bool plotPanelShown() const { return plotCount() > 0; }
+  /// How many plots the panel stacks: those the overlays ask for, else the curvature plot when shown.
+  int plotCount() const {
     const core::OverlayPlots& p = controller_.document().overlays.plots;
-    return showPlot_ || p.speed || p.curvature || p.arcLength;
+    const int stacked = int(p.speed) + int(p.curvature) + int(p.arcLength);
+    return stacked > 0 ? stacked : showPlot_ ? 1 : 0;
   }
   /// Where the last frame drew each inspector field (screen coordinates), by name: "x", "y", "in r" (length),
   /// "out θ°" (angle), "t", "Δ before", "Δ after", "start tangent x", ... (what a script or a test clicks).

@@ -241,7 +241,7 @@ void Editor::drawCursorBar() {
 }
 
 void Editor::drawOverlayNumbers(ImDrawList& list) const {
-  // The numbers behind the particle and the joint construction, at the canvas's top right: what a lecturer
+  // The numbers behind the particle and the joint construction, at the canvas's bottom left: what a lecturer
   // reads out (visible in presentation mode too).
   const core::Document& doc = controller_.document();
   const core::OverlaySettings& o = doc.overlays;
@@ -280,8 +280,8 @@ void Editor::drawOverlayNumbers(ImDrawList& list) const {
   float width = 0.0f;
   for (const std::string& line : lines) width = std::max(width, ImGui::CalcTextSize(line.c_str()).x);
   const float lineHeight = ImGui::GetTextLineHeightWithSpacing();
-  const float top = static_cast<float>(c.y) + (doc.caption.empty() ? 2 * pad : 2 * pad + lineHeight + 2 * pad);
-  const ImVec2 at(static_cast<float>(c.x + c.width) - width - 3 * pad, top);
+  const float height = lineHeight * static_cast<float>(lines.size());
+  const ImVec2 at(static_cast<float>(c.x) + 2 * pad, static_cast<float>(c.y + c.height) - height - 2 * pad);
   list.AddRectFilled(ImVec2(at.x - pad, at.y - pad),
                      ImVec2(at.x + width + pad, at.y + lineHeight * static_cast<float>(lines.size()) + pad),
                      toImU32(colours::kCanvas, 0.85f));

@@ -5,8 +5,9 @@
 
 namespace continuum::app {
 
-Layout computeLayout(double width, double height, bool presentation, const UiMetrics& metrics, bool plot,
+Layout computeLayout(double width, double height, bool presentation, const UiMetrics& metrics, int plots,
                      int toolbarRows) {
+  const bool plot = plots > 0;
   Layout layout;
   if (presentation) {
     layout.canvas = {0.0, 0.0, width, height};
@@ -18,7 +19,9 @@ Layout computeLayout(double width, double height, bool presentation, const UiMet
   const double panel = std::round(std::min<double>(metrics.panelWidth(), 0.45 * width));
   const double bottom = std::max(top, height - status);
   const double canvasWidth = std::max(0.0, width - panel);
-  const double plotHeight = plot ? std::round(std::min<double>(metrics.plotHeight(), 0.4 * (bottom - top))) : 0.0;
+  // One plot takes kBasePlotHeight; stacked plots more, up to half the height between the bars.
+  const double asked = metrics.plotHeight() * (1.0 + 0.45 * (std::clamp(plots, 1, 3) - 1));
+  const double plotHeight = plot ? std::round(std::min<double>(asked, (plots > 1 ? 0.5 : 0.4) * (bottom - top))) : 0.0;
   layout.topBar = {0.0, 0.0, width, top};
   layout.canvas = {0.0, top, canvasWidth, std::max(0.0, bottom - top - plotHeight)};
   if (plot) layout.plot = {0.0, bottom - plotHeight, canvasWidth, plotHeight};

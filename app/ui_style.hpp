@@ -63,8 +63,9 @@ struct Layout {
   render::ScreenRect statusBar;
 };
 
-/// `toolbarRows`: the toolbar's rows of buttons (it wraps in a narrow window).
-Layout computeLayout(double width, double height, bool presentation, const UiMetrics& metrics, bool plot = false,
+/// `plots`: how many plots are stacked under the canvas (0: no plot panel). `toolbarRows`: the toolbar's rows
+/// of buttons (it wraps in a narrow window).
+Layout computeLayout(double width, double height, bool presentation, const UiMetrics& metrics, int plots = 0,
                      int toolbarRows = 1);
 
 }  // namespace continuum::app

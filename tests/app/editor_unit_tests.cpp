@@ -97,11 +97,15 @@ TEST(Layout, PanelsOnTheRightAndBottomCanvasTheRest) {
   EXPECT_EQ(l.statusBar.y + l.statusBar.height, 800.0);
   EXPECT_EQ(l.plot.height, 0.0);
   // The curvature plot takes the bottom of the canvas's column.
-  const app::Layout withPlot = app::computeLayout(1200, 800, false, m, true);
+  const app::Layout withPlot = app::computeLayout(1200, 800, false, m, 1);
   EXPECT_EQ(withPlot.plot.height, app::kBasePlotHeight);
   EXPECT_EQ(withPlot.plot.y, withPlot.canvas.y + withPlot.canvas.height);
   EXPECT_EQ(withPlot.plot.y + withPlot.plot.height, withPlot.statusBar.y);
   EXPECT_EQ(withPlot.plot.width, withPlot.canvas.width);
+  // Three stacked plots take more, never more than half the height between the bars.
+  const app::Layout stacked = app::computeLayout(1200, 800, false, m, 3);
+  EXPECT_GT(stacked.plot.height, withPlot.plot.height);
+  EXPECT_LE(stacked.plot.height, 0.5 * (stacked.statusBar.y - stacked.topBar.height) + 0.5);
   const app::Layout p = app::computeLayout(1200, 800, true, m);
   EXPECT_EQ(p.canvas, (ScreenRect{0, 0, 1200, 800}));
   EXPECT_EQ(p.panel.width, 0.0);

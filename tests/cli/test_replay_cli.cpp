@@ -519,4 +519,50 @@ TEST_F(ReplayTest, TheLectureKeysStepThroughTheFiguresInOrder) {
   EXPECT_EQ(bundled->caption, before);
 }
 
+// Issue 13: the overlay toggles and the parameter cursor, by key, as stored in the written document.
+TEST_F(ReplayTest, OverlayKeysAndTheParameterCursorAreStoredInTheDocument) {
+  // Knot 11 selected: Ctrl+1 puts the particle on its curve (1, t 0 ... 2) at its start; Ctrl+2, 3, 5, 6 and 7
+  // the other overlays; Ctrl+4 the construction at knot 11. Then ']' steps 1/200 of the range, '}' 1/20.
+  ProcessResult r = replay(script(R"({"down": [500.5, 250.5]}, {"up": [500.5, 250.5]}, {"key": "Ctrl+1"},
+      {"key": "Ctrl+2"}, {"key": "Ctrl+3"}, {"key": "Ctrl+4"}, {"key": "Ctrl+5"}, {"key": "Ctrl+6"},
+      {"key": "Ctrl+7"}, {"text": "]"}, {"text": "]"}, {"text": "}"})"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  json doc = written();
+  const json& o = doc["overlays"];
+  EXPECT_EQ(o["curve"], 1);
+  EXPECT_EQ(o["particle"], true);
+  EXPECT_EQ(o["decasteljau"], true);
+  EXPECT_EQ(o["hodograph"], true);
+  EXPECT_EQ(o["construction"], 11);
+  EXPECT_EQ(o["parameterizations"], true);
+  EXPECT_EQ(o["influence"], true);
+  EXPECT_EQ(o["plots"]["speed"], true);
+  EXPECT_EQ(o["plots"]["curvature"], true);
+  EXPECT_EQ(o["plots"]["arc_length"], true);
+  EXPECT_NEAR(o["t"].get<double>(), 2.0 * (0.005 + 0.005 + 0.05), 1e-12);
+  // '[' and '{' step back, and not before the start of an open curve.
+  r = replay(script(R"({"down": [500.5, 250.5]}, {"up": [500.5, 250.5]}, {"key": "Ctrl+1"}, {"text": "}"},
+      {"text": "["}, {"text": "{"}, {"text": "{"})"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(written()["overlays"]["t"].get<double>(), 0.0);
+  // Ctrl+P plays: 30 frames of 1/60 s at speed 1 move the cursor 0.5 s / 8 s of the range.
+  std::string frames;
+  for (int i = 0; i < 30; ++i) frames += R"(, {"wait": 0.016666666666666666})";
+  r = replay(script(R"({"down": [500.5, 250.5]}, {"up": [500.5, 250.5]}, {"key": "Ctrl+P"})" + frames +
+                    R"(, {"key": "Ctrl+P"}, {"wait": 1})"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  doc = written();
+  EXPECT_EQ(doc["overlays"]["particle"], true) << "Ctrl+P turns the particle on";
+  // The key's own frame and the pause's count too: 32 frames of 1/60 s (the pause stops before its frame's step).
+  const double t = doc["overlays"]["t"].get<double>();
+  EXPECT_GT(t, 2.0 * 30.0 / 60.0 / 8.0 - 1e-9);
+  EXPECT_LT(t, 2.0 * 33.0 / 60.0 / 8.0);
+  // Again: toggles off.
+  r = replay(script(R"({"key": "Ctrl+1"}, {"key": "Ctrl+1"}, {"key": "Ctrl+7"}, {"key": "Ctrl+7"})"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  doc = written();
+  EXPECT_EQ(doc["overlays"]["particle"], false);
+  EXPECT_EQ(doc["overlays"]["plots"]["speed"], false);
+}
+
 }  // namespace
