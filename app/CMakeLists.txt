@@ -37,6 +37,7 @@ add_library(continuum_editor STATIC
   file_listing.cpp
   imgui_session.cpp
   keys.cpp
+  naive_canvas.cpp
   offscreen.cpp
   options.cpp
   recent_files.cpp

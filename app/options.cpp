@@ -85,13 +85,14 @@ core::Result<EditorOptions> parseEditorOptions(std::span<const std::string> args
       inlineValue = arg.substr(eq + 1);
     }
     const bool takesValue = name == "--size" || name == "--view" || name == "--offscreen" || name == "--frames" ||
-                            name == "--ui-scale" || name == "--theme";
-    const bool isFlag = name == "--presentation" || name == "--help";
+                            name == "--ui-scale" || name == "--theme" || name == "--frame-log";
+    const bool isFlag = name == "--presentation" || name == "--help" || name == "--naive-canvas";
     if (!takesValue && !isFlag) return usage("unknown option " + core::excerpt(name));
     if (isFlag) {
       if (inlineValue) return usage(core::excerpt(name) + " takes no value");
       if (name == "--help") options.help = true;
       if (name == "--presentation") options.presentation = true;
+      if (name == "--naive-canvas") options.naiveCanvas = true;
       continue;
     }
     std::string value;
@@ -130,6 +131,9 @@ core::Result<EditorOptions> parseEditorOptions(std::span<const std::string> args
       if (!frames || *frames > 1000)
         return usage("--frames wants a whole number from 1 to 1000, not '" + core::excerpt(value) + "'");
       options.offscreenFrames = *frames;
+    } else if (name == "--frame-log") {
+      if (value.empty()) return usage("--frame-log needs a file name");
+      options.frameLog = value;
     }
   }
   return options;
@@ -153,6 +157,11 @@ std::string editorUsage() {
          "    --offscreen OUT.png [--frames N]\n"
          "                    render N frames (default 3) of the editor offscreen at --size pixels,\n"
          "                    write the last one to OUT.png and exit (1 if no offscreen GL context)\n"
+         "    --naive-canvas  the window draws the canvas as a plain ImGui editor would, every curve as\n"
+         "                    ImGui Bezier curves every frame (the frame-time benchmark's baseline)\n"
+         "    --frame-log FILE\n"
+         "                    the window swaps without waiting for vsync and writes each frame's times\n"
+         "                    (milliseconds: the whole frame, events, CPU work, swap) to FILE at exit\n"
          "  Keys: wheel / Ctrl+wheel / = and - zoom at the cursor; middle-drag or Space+drag pans;\n"
          "        Home or Shift+1 fits all; Shift+0 is 100 % (1 world unit = 100 pixels); F5 presentation;\n"
          "        ? help; Ctrl+Q quits.\n";

@@ -1,5 +1,6 @@
 // The editor's command line (FORMAT.md "The editor's command line"):
 //   continuum [DOC] [--size WxH] [--view x0,y0,x1,y1] [--presentation] [--offscreen OUT.png]
+// and the frame-time benchmark's testing aids, --naive-canvas and --frame-log FILE.
 // Option values may begin with '-' (`--view -1.5,-1,1.5,1`) and `--opt=value` works too. Pure parsing:
 // includes no GL, GLFW or ImGui header.
 #pragma once
@@ -24,6 +25,10 @@ struct EditorOptions {
   std::optional<Theme> theme;
   std::optional<std::string> offscreenPng;  ///< Testing aid: render frames offscreen, write this PNG, exit.
   int offscreenFrames = 3;                  ///< Frames rendered before the PNG is written (layout settles).
+  /// Testing aid (tests/scripts/bench_frames.sh): the window draws the canvas through app::NaiveCanvas.
+  bool naiveCanvas = false;
+  /// Testing aid: the window writes each frame's times to this file at exit, and swaps without vsync.
+  std::optional<std::string> frameLog;
   bool help = false;
 };
 

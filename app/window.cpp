@@ -1,7 +1,10 @@
 #include "app/window.hpp"
 
 #include <algorithm>
+#include <chrono>
+#include <cstdio>
 #include <iostream>
+#include <memory>
 #include <vector>
 
 #define GLFW_INCLUDE_NONE
@@ -13,7 +16,9 @@
 #include "app/editor_frame.hpp"
 #include "app/imgui_session.hpp"
 #include "app/keys.hpp"
+#include "app/naive_canvas.hpp"
 #include "app/recent_files.hpp"
+#include "core/io/file.hpp"
 #include "render/context.hpp"
 #include "render/renderer.hpp"
 
@@ -62,11 +67,48 @@ void installCallbacks(GLFWwindow* window) {
   });
 }
 
+// ---- The frame log (--frame-log) ----
+
+using Clock = std::chrono::steady_clock;
+
+double millisecondsBetween(Clock::time_point from, Clock::time_point to) {
+  return std::chrono::duration<double, std::milli>(to - from).count();
+}
+
+/// One frame of the loop: when it started (milliseconds since the loop did) and how long its parts took.
+struct FrameRecord {
+  double start = 0.0;
+  double events = 0.0, work = 0.0, swap = 0.0;  ///< Waiting for or polling events, the CPU work, the swap.
+  FrameStages stages;                           ///< The work's main parts (seconds).
+  bool dragging = false;                        ///< A drag was in progress at the end of the frame's work.
+};
+
+/// One line per frame; a frame's time runs from its start to the next frame's start (the last one's to
+/// `end`, when the loop ended).
+std::string frameLogText(const std::vector<FrameRecord>& frames, double end, bool naive) {
+  std::string text = "# continuum frame log: canvas ";
+  text += naive ? "naive" : "renderer";
+  text += ", swap interval 0; times in milliseconds\n";
+  text += "# frame start_ms frame_ms events_ms work_ms ui_ms canvas_ms imgui_ms swap_ms dragging\n";
+  char line[256];
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const FrameRecord& f = frames[i];
+    const double next = i + 1 < frames.size() ? frames[i + 1].start : end;
+    std::snprintf(line, sizeof line, "%zu %.3f %.3f %.3f %.3f %.3f %.3f %.3f %.3f %d\n", i, f.start, next - f.start,
+                  f.events, f.work, 1e3 * f.stages.ui, 1e3 * f.stages.canvas, 1e3 * f.stages.imgui, f.swap,
+                  f.dragging ? 1 : 0);
+    text += line;
+  }
+  return text;
+}
+
 }  // namespace
 
 int runWindow(const EditorOptions& options, std::istream& in, std::ostream& err) {
   render::WindowOptions windowOptions;
   windowOptions.size = options.size;
+  // Measuring frames: the swap must not wait for the display's refresh (GlfwContext: glfwSwapInterval(0)).
+  if (options.frameLog) windowOptions.vsync = false;
   auto context = render::GlfwContext::create(windowOptions);
   if (!context) {
     err << "continuum: " << context.error().message << " (no display? `continuum render` draws documents headless)\n";
@@ -82,6 +124,7 @@ int runWindow(const EditorOptions& options, std::istream& in, std::ostream& err)
   const float uiScale = options.uiScale.value_or(std::max(1.0f, window.contentScale() / framebufferScale));
 
   WindowInput input;
+  int code = 0;
   glfwSetWindowUserPointer(window.window(), &input);
   installCallbacks(window.window());
 
@@ -115,8 +158,15 @@ int runWindow(const EditorOptions& options, std::istream& in, std::ostream& err)
     if (session.fontPath().empty()) editor.post("No TTF font found: text uses ImGui's small font", Severity::Warning);
     startEditor(editor, options, in, err);
     std::string title;
+    std::unique_ptr<NaiveCanvas> naive;
+    if (options.naiveCanvas) naive = std::make_unique<NaiveCanvas>();
+    std::vector<FrameRecord> frames;
+    const Clock::time_point loopStart = Clock::now();
 
     while (!editor.quitRequested()) {
+      FrameRecord record;
+      const Clock::time_point frameStart = Clock::now();
+      record.start = millisecondsBetween(loopStart, frameStart);
       // The window's close button asks as Ctrl+Q does when there are unsaved changes.
       if (glfwWindowShouldClose(window.window())) {
         glfwSetWindowShouldClose(window.window(), GLFW_FALSE);
@@ -128,6 +178,8 @@ int runWindow(const EditorOptions& options, std::istream& in, std::ostream& err)
       } else {
         glfwWaitEventsTimeout(kIdleWaitSeconds);
       }
+      const Clock::time_point workStart = Clock::now();
+      record.events = millisecondsBetween(frameStart, workStart);
       input.activeFrames = std::max(0, input.activeFrames - 1);
       for (const KeyPress& press : input.presses) editor.keyPressed(press);
       input.presses.clear();
@@ -136,20 +188,35 @@ int runWindow(const EditorOptions& options, std::istream& in, std::ostream& err)
       // (framebuffer pixels per screen coordinate, > 1 on a high-dpi framebuffer), read by runEditorFrame.
       applyStyleRequest(editor, session);
       ImGui_ImplGlfw_NewFrame();
-      (void)runEditorFrame(editor, **renderer, window.framebufferSize());  // A failure is posted to the editor.
+      // A failure is posted to the editor.
+      (void)runEditorFrame(editor, **renderer, window.framebufferSize(), naive.get(), &record.stages);
+      const Clock::time_point swapStart = Clock::now();
+      record.work = millisecondsBetween(workStart, swapStart);
+      record.dragging = editor.controller().dragging();
       window.present();
+      record.swap = millisecondsBetween(swapStart, Clock::now());
+      if (options.frameLog) frames.push_back(record);
       if (editor.title() != title) {
         title = editor.title();
         window.setTitle(title);
       }
     }
+    const double loopEnd = millisecondsBetween(loopStart, Clock::now());
+    naive.reset();
     renderer->reset();
     session.shutdownRenderer();
     ImGui_ImplGlfw_Shutdown();
+    if (options.frameLog) {
+      if (auto written = core::writeFileAtomic(*options.frameLog, frameLogText(frames, loopEnd, options.naiveCanvas));
+          !written) {
+        err << "continuum: the frame log cannot be written: " << written.error().message << "\n";
+        code = 1;
+      }
+    }
   }
   input.editor = nullptr;
   glfwSetWindowUserPointer(window.window(), nullptr);
-  return 0;
+  return code;
 }
 
 }  // namespace continuum::app

@@ -1,8 +1,8 @@
 # App tests (label app): the editor's pure pieces (command line, layout, palette, scene builder, also
 # through a view, and the scene cache), the
 # editor rendered offscreen (OSMesa) through the executable and in-process, and a window smoke test under Xvfb
-# (these two labelled gl too). Without a GL context or Xvfb the offscreen and window tests skip loudly
-# (exit 77), or fail when CI=true. Rendered PNGs and the screenshot go to ${CMAKE_CURRENT_BINARY_DIR}/output.
+# (these two labelled gl too), and the frame-time benchmark's smoke run. Without a GL context or Xvfb the
+# offscreen and window tests skip loudly (exit 77), or fail when CI=true. Rendered PNGs and the screenshot go to ${CMAKE_CURRENT_BINARY_DIR}/output.
 set(CONTINUUM_APP_OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/output)
 file(MAKE_DIRECTORY ${CONTINUUM_APP_OUTPUT_DIR})
 set(CONTINUUM_APP_TEST_DEFINITIONS
@@ -33,3 +33,11 @@ continuum_test(app_window_edit LABELS app gl
                COMMAND bash ${PROJECT_SOURCE_DIR}/tests/scripts/skip_or_fail.sh app_window_edit
                        bash ${PROJECT_SOURCE_DIR}/tests/scripts/window_edit.sh $<TARGET_FILE:continuum>
                        ${PROJECT_SOURCE_DIR}/tests/data/app/edit-drag.continuum.json ${CONTINUUM_APP_OUTPUT_DIR})
+
+# The frame-time benchmark's smoke run (tests/scripts/bench_frames.sh --quick, docs/performance.md "Editor frame
+# time"): a 200-knot scene dragged once with each canvas; both must log frames during the drag and show the same
+# picture. No timing goal here (the benchmark itself is run by hand).
+continuum_test(app_bench_frames_quick LABELS app gl TIMEOUT 180
+               COMMAND bash ${PROJECT_SOURCE_DIR}/tests/scripts/skip_or_fail.sh app_bench_frames_quick
+                       bash ${PROJECT_SOURCE_DIR}/tests/scripts/bench_frames.sh $<TARGET_FILE:continuum> --quick
+                       --out ${CONTINUUM_APP_OUTPUT_DIR}/bench_frames)

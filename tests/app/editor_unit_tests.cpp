@@ -82,6 +82,29 @@ TEST(EditorOptions, UsageErrorsNameTheProblem) {
   }
 }
 
+// The frame-time benchmark's testing aids (tests/scripts/bench_frames.sh).
+TEST(EditorOptions, NaiveCanvasAndFrameLog) {
+  auto none = parse({});
+  ASSERT_TRUE(none.ok());
+  EXPECT_FALSE(none->naiveCanvas);
+  EXPECT_FALSE(none->frameLog);
+  auto o = parse({"doc.json", "--naive-canvas", "--frame-log", "-frames.log"});
+  ASSERT_TRUE(o.ok()) << o.error().message;
+  EXPECT_TRUE(o->naiveCanvas);
+  EXPECT_EQ(*o->frameLog, "-frames.log");
+  EXPECT_EQ(*parse({"--frame-log=f.log"})->frameLog, "f.log");
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"--naive-canvas=yes"}, "--naive-canvas takes no value"},
+      {{"--frame-log"}, "--frame-log needs a value"},
+      {{"--frame-log="}, "--frame-log needs a file name"},
+  };
+  for (const auto& [args, expected] : cases) {
+    auto e = parse(args);
+    ASSERT_FALSE(e.ok()) << args.front();
+    EXPECT_NE(e.error().message.find(expected), std::string::npos) << e.error().message;
+  }
+}
+
 // ---- Layout ----
 
 TEST(Layout, PanelsOnTheRightAndBottomCanvasTheRest) {
