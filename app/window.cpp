@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <iostream>
 #include <memory>
 #include <vector>
@@ -75,28 +76,35 @@ double millisecondsBetween(Clock::time_point from, Clock::time_point to) {
   return std::chrono::duration<double, std::milli>(to - from).count();
 }
 
-/// One frame of the loop: when it started (milliseconds since the loop did) and how long its parts took.
+/// CPU time of the whole process (every thread: the GL driver's too), milliseconds.
+double processCpuMilliseconds() {
+  return 1e3 * static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
+}
+
+/// One frame of the loop: when it started (milliseconds since the loop did, and of process CPU time) and how
+/// long its parts took.
 struct FrameRecord {
-  double start = 0.0;
+  double start = 0.0, cpuStart = 0.0;
   double events = 0.0, work = 0.0, swap = 0.0;  ///< Waiting for or polling events, the CPU work, the swap.
   FrameStages stages;                           ///< The work's main parts (seconds).
   bool dragging = false;                        ///< A drag was in progress at the end of the frame's work.
 };
 
 /// One line per frame; a frame's time runs from its start to the next frame's start (the last one's to
-/// `end`, when the loop ended).
-std::string frameLogText(const std::vector<FrameRecord>& frames, double end, bool naive) {
+/// `end` and `cpuEnd`, when the loop ended).
+std::string frameLogText(const std::vector<FrameRecord>& frames, double end, double cpuEnd, bool naive) {
   std::string text = "# continuum frame log: canvas ";
   text += naive ? "naive" : "renderer";
   text += ", swap interval 0; times in milliseconds\n";
-  text += "# frame start_ms frame_ms events_ms work_ms ui_ms canvas_ms imgui_ms swap_ms dragging\n";
+  text += "# frame start_ms frame_ms cpu_ms events_ms work_ms ui_ms canvas_ms imgui_ms swap_ms dragging\n";
   char line[256];
   for (std::size_t i = 0; i < frames.size(); ++i) {
     const FrameRecord& f = frames[i];
     const double next = i + 1 < frames.size() ? frames[i + 1].start : end;
-    std::snprintf(line, sizeof line, "%zu %.3f %.3f %.3f %.3f %.3f %.3f %.3f %.3f %d\n", i, f.start, next - f.start,
-                  f.events, f.work, 1e3 * f.stages.ui, 1e3 * f.stages.canvas, 1e3 * f.stages.imgui, f.swap,
-                  f.dragging ? 1 : 0);
+    const double cpuNext = i + 1 < frames.size() ? frames[i + 1].cpuStart : cpuEnd;
+    std::snprintf(line, sizeof line, "%zu %.3f %.3f %.3f %.3f %.3f %.3f %.3f %.3f %.3f %d\n", i, f.start,
+                  next - f.start, cpuNext - f.cpuStart, f.events, f.work, 1e3 * f.stages.ui, 1e3 * f.stages.canvas,
+                  1e3 * f.stages.imgui, f.swap, f.dragging ? 1 : 0);
     text += line;
   }
   return text;
@@ -167,6 +175,7 @@ int runWindow(const EditorOptions& options, std::istream& in, std::ostream& err)
       FrameRecord record;
       const Clock::time_point frameStart = Clock::now();
       record.start = millisecondsBetween(loopStart, frameStart);
+      record.cpuStart = processCpuMilliseconds();
       // The window's close button asks as Ctrl+Q does when there are unsaved changes.
       if (glfwWindowShouldClose(window.window())) {
         glfwSetWindowShouldClose(window.window(), GLFW_FALSE);
@@ -201,13 +210,14 @@ int runWindow(const EditorOptions& options, std::istream& in, std::ostream& err)
         window.setTitle(title);
       }
     }
-    const double loopEnd = millisecondsBetween(loopStart, Clock::now());
+    const double loopEnd = millisecondsBetween(loopStart, Clock::now()), cpuEnd = processCpuMilliseconds();
     naive.reset();
     renderer->reset();
     session.shutdownRenderer();
     ImGui_ImplGlfw_Shutdown();
     if (options.frameLog) {
-      if (auto written = core::writeFileAtomic(*options.frameLog, frameLogText(frames, loopEnd, options.naiveCanvas));
+      if (auto written =
+              core::writeFileAtomic(*options.frameLog, frameLogText(frames, loopEnd, cpuEnd, options.naiveCanvas));
           !written) {
         err << "continuum: the frame log cannot be written: " << written.error().message << "\n";
         code = 1;

@@ -18,7 +18,8 @@
 # which selects the knot) and the last (the release, which records the edit).
 #
 # It prints one line per run (drag frames, median and 90th percentile of the frame time, frames per second =
-# 1000 / median, and the medians of the CPU work, the canvas's CPU part and the swap, in which llvmpipe
+# 1000 / median, and the medians of the process's CPU time per frame, all threads: llvmpipe's too, of the
+# frame's CPU work on the main thread, its canvas and ImGui parts, and of the swap, in which llvmpipe
 # rasterizes) and the ratio naive / ours, over all rounds and per round. --check exits 1 unless ours is at
 # least 5 times faster than naive and at least 30 frames per second. The logs and screenshots stay in DIR
 # (default: a new temporary folder, printed).
@@ -243,8 +244,8 @@ def drag_frames(run):
 
 failed = []
 stats = {}
-print("| run | drag | frames | median | p90 | frames/s | CPU work | canvas CPU | ImGui pass | swap |")
-print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+print("| run | drag | frames | median | p90 | frames/s | process CPU | CPU work | canvas | ImGui pass | swap |")
+print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
 for run in runs:
     frames = drag_frames(run)
     if not frames:
@@ -255,9 +256,9 @@ for run in runs:
     with open("%s/drag-seconds-%s.txt" % (out, run)) as f:
         seconds = f.read().strip()
     stage = lambda name: statistics.median(f[name] for f in frames)
-    print("| %s | %s s | %d | %.1f ms | %.1f ms | %.1f | %.1f ms | %.1f ms | %.1f ms | %.1f ms |" % (
+    print("| %s | %s s | %d | %.1f ms | %.1f ms | %.1f | %.1f ms | %.1f ms | %.1f ms | %.1f ms | %.1f ms |" % (
         run, seconds, len(t), statistics.median(t), percentile(t, 0.9), 1000.0 / statistics.median(t),
-        stage("work_ms"), stage("canvas_ms"), stage("imgui_ms"), stage("swap_ms")))
+        stage("cpu_ms"), stage("work_ms"), stage("canvas_ms"), stage("imgui_ms"), stage("swap_ms")))
 
 summary = {}
 for canvas in ("fast", "naive"):
