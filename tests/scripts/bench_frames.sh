@@ -13,7 +13,8 @@
 # its comb on) with --view fixed so that 1 world unit is 140 px and the origin is at the canvas centre, with
 # --frame-log (which also turns vsync off). Ctrl+Shift+K opens the curvature plot; xdotool then presses knot
 # n/2 (its pixel known from the layout of app/ui_style.hpp at UI scale 1), moves it around a circle of 30 px in
-# many small steps for S seconds (default 3) and releases it; Ctrl+Z makes the document clean again and Ctrl+Q
+# steps of 20 ms for S seconds (default 3), or longer when frames are slow (8 times the time the plot took to
+# show, up to 60 s, so that a naive run has frames to count), and releases it; Ctrl+Z makes the document clean again and Ctrl+Q
 # quits, which writes the log. The frames counted are those during the drag, but for the first (the press,
 # which selects the knot) and the last (the release, which records the edit).
 #
@@ -93,10 +94,10 @@ PY
     asked=$(date +%s.%N)
     xdotool key --clearmodifiers ctrl+shift+k
     wait_for_plot "$out/before-$run.png" || fail "$run: the curvature plot did not open (Ctrl+Shift+K)"
-    # The plot took one or two frames to show (and a screenshot or two): a drag of at least 8 times that has
-    # a few frames to count (a naive frame of the full scene takes seconds). Not in --quick.
+    # The plot took one or two frames to show (and a screenshot or two): a drag of 8 times that, up to a
+    # minute, has a few frames to count (a naive frame of the full scene takes seconds). Not in --quick.
     delay=$(/usr/bin/python3 -c "print('%.2f' % ($(date +%s.%N) - $asked))")
-    seconds=$(/usr/bin/python3 -c "print('%.1f' % max($drag, 0 if $quick else 8 * $delay))")
+    seconds=$(/usr/bin/python3 -c "print('%.1f' % max($drag, 0 if $quick else min(60, 8 * $delay)))")
     settle=$(/usr/bin/python3 -c "print('%.1f' % max(1, 1.5 * $delay))")  # A frame or more.
     echo "$seconds" >"$out/drag-seconds-$run.txt"
     # Press the knot, wait for the press to be seen, then the drag: one xdotool command, a step every 20 ms.
