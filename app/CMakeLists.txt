@@ -39,6 +39,7 @@ add_library(continuum_editor STATIC
   file_listing.cpp
   imgui_session.cpp
   keys.cpp
+  naive_canvas.cpp
   offscreen.cpp
   options.cpp
   overlay_scene.cpp
