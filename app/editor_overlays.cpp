@@ -138,19 +138,29 @@ void Editor::toggleOverlay(int which) {
   const core::OverlaySettings& now = controller_.document().overlays;
   std::string said;
   setOverlay([&](core::OverlaySettings& o) {
+    // The plain toggles: which flag, and what the status line says when it turns on and off.
+    struct Toggle {
+      int key;
+      bool core::OverlaySettings::*flag;
+      const char* on;
+      const char* off;
+    };
+    static constexpr Toggle kToggles[] = {
+        {1, &core::OverlaySettings::particle, "Particle shown (velocity, acceleration, osculating circle)",
+         "Particle hidden"},
+        {2, &core::OverlaySettings::decasteljau, "De Casteljau shown", "De Casteljau hidden"},
+        {3, &core::OverlaySettings::hodograph, "Hodograph shown", "Hodograph hidden"},
+        {5, &core::OverlaySettings::parameterizations, "Parameterizations side by side", "Parameterizations hidden"},
+        {6, &core::OverlaySettings::influence, "Influence tint while dragging on", "Influence tint off"},
+    };
+    for (const Toggle& toggle : kToggles) {
+      if (toggle.key != which) continue;
+      bool& flag = o.*toggle.flag;
+      flag = !flag;
+      said = flag ? toggle.on : toggle.off;
+      return;
+    }
     switch (which) {
-      case 1:
-        o.particle = !o.particle;
-        said = o.particle ? "Particle shown (velocity, acceleration, osculating circle)" : "Particle hidden";
-        break;
-      case 2:
-        o.decasteljau = !o.decasteljau;
-        said = o.decasteljau ? "De Casteljau shown" : "De Casteljau hidden";
-        break;
-      case 3:
-        o.hodograph = !o.hodograph;
-        said = o.hodograph ? "Hodograph shown" : "Hodograph hidden";
-        break;
       case 4:
         // The joint construction at the selected knot; again (or nothing selected) hides it.
         if (selection.size() == 1 && o.construction != *selection.begin()) {
@@ -161,14 +171,6 @@ void Editor::toggleOverlay(int which) {
           said = selection.empty() && !now.construction ? "Joint construction: select a knot first"
                                                         : "Joint construction hidden";
         }
-        break;
-      case 5:
-        o.parameterizations = !o.parameterizations;
-        said = o.parameterizations ? "Parameterizations side by side" : "Parameterizations hidden";
-        break;
-      case 6:
-        o.influence = !o.influence;
-        said = o.influence ? "Influence tint while dragging on" : "Influence tint off";
         break;
       case 7: {
         const bool on = !(o.plots.speed || o.plots.curvature || o.plots.arcLength);
