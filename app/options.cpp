@@ -153,7 +153,7 @@ std::string editorUsage() {
          "    --ui-scale S    text, glyphs and strokes S times larger (0.5 to 4; default: the monitor's\n"
          "                    content scale; 1.5 to 2 for a lecture hall; View > UI scale changes it)\n"
          "    --theme T       light (default) or high-contrast panels (View > Theme)\n"
-         "  Testing aid:\n"
+         "  Testing aids:\n"
          "    --offscreen OUT.png [--frames N]\n"
          "                    render N frames (default 3) of the editor offscreen at --size pixels,\n"
          "                    write the last one to OUT.png and exit (1 if no offscreen GL context)\n"
@@ -161,7 +161,7 @@ std::string editorUsage() {
          "                    ImGui Bezier curves every frame (the frame-time benchmark's baseline)\n"
          "    --frame-log FILE\n"
          "                    the window swaps without waiting for vsync and writes each frame's times\n"
-         "                    (milliseconds: the whole frame, events, CPU work, swap) to FILE at exit\n"
+         "                    (ms: the whole frame, its process CPU, events, CPU work, swap) to FILE at exit\n"
          "  Keys: wheel / Ctrl+wheel / = and - zoom at the cursor; middle-drag or Space+drag pans;\n"
          "        Home or Shift+1 fits all; Shift+0 is 100 % (1 world unit = 100 pixels); F5 presentation;\n"
          "        ? help; Ctrl+Q quits.\n";
