@@ -21,8 +21,11 @@ flat out uint vFlags;
 const vec2 kCorners[4] = vec2[4](vec2(-1.0, -1.0), vec2(1.0, -1.0), vec2(-1.0, 1.0), vec2(1.0, 1.0));
 
 void main() {
-  // The largest shape (the triangle) reaches 1.3 r; the outer halo 7 px beyond it; 1 px of fringe.
-  float extent = 1.3 * aRadius + 7.0 * uPixelRatio + 1.0;
+  // The largest shape (the triangle) reaches 1.3 r; the outer halo of a selected or hovered glyph 7 px beyond
+  // it; 1 px of fringe. Other glyphs get no halo margin: most of a dense canvas's glyphs are neither, and the
+  // margin would make each of their quads several times the area the shape covers (fragments llvmpipe shades).
+  float halo = (aFlags & 768u) != 0u ? 7.0 * uPixelRatio : 0.0;
+  float extent = 1.3 * aRadius + halo + 1.0;
   vec2 corner = kCorners[gl_VertexID];
   vec2 position = aCentre + corner * extent;
   vLocal = vec2(corner.x, -corner.y) * extent;
