@@ -109,7 +109,8 @@ class Editor {
     return stacked > 0 ? stacked : showPlot_ ? 1 : 0;
   }
   /// Where the last frame drew each inspector field (screen coordinates), by name: "x", "y", "in r" (length),
-  /// "out θ°" (angle), "t", "Δ before", "Δ after", "start tangent x", ... (what a script or a test clicks).
+  /// "out θ°" (angle), "t", "Δ before", "Δ after", "start tangent x", ...; the parameter cursor's slider
+  /// "cursor t" and the plots "plot 0", "plot 1", "plot 2" (what a script or a test clicks).
   const std::map<std::string, render::ScreenRect>& inspectorFields() const { return fieldRects_; }
   void setPlotShown(bool on) { showPlot_ = on; }
   /// Shows `text` on the message line.

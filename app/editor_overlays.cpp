@@ -235,6 +235,8 @@ void Editor::drawCursorBar() {
   ImGui::SetNextItemWidth(std::max(60.0f, ImGui::GetContentRegionAvail().x * 0.6f));
   if (ImGui::SliderScalar("t##cursor", ImGuiDataType_Double, &t, &c->t0, &c->t1, "t = %.4f"))
     setOverlay([&](core::OverlaySettings& o) { o.t = t; });
+  const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+  fieldRects_["cursor t"] = render::ScreenRect{lo.x, lo.y, hi.x - lo.x, hi.y - lo.y};
   ImGui::SameLine();
   float speed = static_cast<float>(playSpeed_);
   ImGui::SetNextItemWidth(std::max(40.0f, ImGui::GetContentRegionAvail().x * 0.6f));

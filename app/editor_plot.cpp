@@ -74,7 +74,9 @@ void Editor::drawPlot() {
         const ImVec2 avail = ImGui::GetContentRegionAvail();
         const float height = avail.y / static_cast<float>(plots.size() - i);
         const char* ids[] = {"plot a", "plot b", "plot c"};
+        const ImVec2 at = ImGui::GetCursorScreenPos();
         const PlotResult one = drawCurvaturePlot(ids[i], *plotSeries_, *plots[i], in, avail.x, height);
+        fieldRects_["plot " + std::to_string(i)] = render::ScreenRect{at.x, at.y, avail.x, height};
         if (one.hovered && !result) result = one;
       }
       if (result) {

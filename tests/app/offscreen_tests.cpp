@@ -651,6 +651,40 @@ TEST_F(OffscreenEditorTest, OpeningABrokenFileChangesNothingAndUnsavedChangesAsk
   EXPECT_NE(editor().message().text.find("imported from"), std::string::npos) << editor().message().text;
 }
 
+// Issue 13: the parameter cursor's slider and a click on a plot move the cursor (stored in the document).
+TEST_F(OffscreenEditorTest, TheSliderAndAPlotClickMoveTheParameterCursor) {
+  const app::KeyCodes& k = editor().keys();
+  const core::Curve curve = editor().document().curves[0];
+  editor().controller().select({curve.knots[1].id});
+  editor().keyPressed({*k.code("1"), {.ctrl = true}, false});  // The particle: the cursor on this curve.
+  editor().keyPressed({*k.code("7"), {.ctrl = true}, false});  // The stacked plots, and the cursor's bar.
+  offscreen_->frame();
+  offscreen_->frame();
+  offscreen_->frame();
+  ASSERT_EQ(editor().document().overlays.curve, curve.id);
+  const double t0 = curve.knots.front().t;
+  const double t1 = curve.closed ? curve.tClose : curve.knots.back().t;
+  auto click = [&](Vec2 at) {
+    offscreen_->frame([&](ImGuiIO& io) { io.MousePos = ImVec2(float(at.x), float(at.y)); });
+    offscreen_->frame([&](ImGuiIO& io) { io.MouseDown[ImGuiMouseButton_Left] = true; });
+    offscreen_->frame([&](ImGuiIO& io) { io.MouseDown[ImGuiMouseButton_Left] = false; });
+    offscreen_->frame();
+  };
+  const auto& fields = editor().inspectorFields();
+  ASSERT_TRUE(fields.count("cursor t"));
+  ASSERT_TRUE(fields.count("plot 1"));
+  // Three quarters along the slider: t about three quarters of the way (the grab's width aside).
+  const render::ScreenRect slider = fields.at("cursor t");
+  click({slider.x + 0.75 * slider.width, slider.y + 0.5 * slider.height});
+  EXPECT_NEAR(editor().document().overlays.t, t0 + 0.75 * (t1 - t0), 0.1 * (t1 - t0));
+  // A quarter along the κ(t) plot (its frame leaves room for the axis labels): t about a quarter of the way.
+  const render::ScreenRect plot = editor().inspectorFields().at("plot 1");
+  click({plot.x + 0.25 * plot.width, plot.y + 0.5 * plot.height});
+  EXPECT_NEAR(editor().document().overlays.t, t0 + 0.25 * (t1 - t0), 0.15 * (t1 - t0));
+  // Neither was an edit: nothing to undo, the document clean.
+  EXPECT_FALSE(editor().controller().dirty());
+}
+
 TEST_F(OffscreenEditorTest, TheCanvasIsDrawnByTheSceneRenderer) {
   // The editor-style scene of the document, drawn in the renderer's two draw calls: every curve, and every
   // knot and handle glyph (all inside the document's view).
