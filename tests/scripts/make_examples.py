@@ -77,9 +77,35 @@ def quote(text):
     return json.dumps(text, ensure_ascii=False)
 
 
-def write_document(path, caption, view, curves):
+def boolean(b):
+    return "true" if b else "false"
+
+
+def overlays_line(o):
+    """The overlays on one line as writeOverlays writes them (every field; the ids only when set); nothing for
+    none. `o` holds curve, t, construction and the flags that are on; the rest take their defaults."""
+    if not o:
+        return ""
+    flags = set(o.get("on", ()))
+    plots = set(o.get("plots", ()))
+    assert flags <= {"particle", "decasteljau", "hodograph", "parameterizations", "influence"}, flags
+    assert plots <= {"speed", "curvature", "arc_length"}, plots
+    out = ' "overlays": {"curve": %d, "t": %s, ' % (o["curve"], number(o["t"]))
+    out += '"particle": %s, "decasteljau": %s, "hodograph": %s, ' % tuple(
+        boolean(f in flags) for f in ("particle", "decasteljau", "hodograph"))
+    if o.get("construction") is not None:
+        out += '"construction": %d, ' % o["construction"]
+    out += '"parameterizations": %s, "influence": %s, ' % (boolean("parameterizations" in flags),
+                                                          boolean("influence" in flags))
+    out += '"plots": {"speed": %s, "curvature": %s, "arc_length": %s}, ' % tuple(
+        boolean(p in plots) for p in ("speed", "curvature", "arc_length"))
+    return out + '"velocity_scale": "auto", "acceleration_scale": "auto"},\n'
+
+
+def write_document(path, caption, view, curves, overlays=None):
     out = ['{"format": "continuum-document", "version": 1,\n', ' "caption": %s,\n' % quote(caption),
-           ' "view": {"x0": %s, "y0": %s, "x1": %s, "y1": %s},\n' % tuple(number(v) for v in view), ' "curves": [']
+           ' "view": {"x0": %s, "y0": %s, "x1": %s, "y1": %s},\n' % tuple(number(v) for v in view),
+           overlays_line(overlays), ' "curves": [']
     for ci, c in enumerate(curves):
         out.append("\n" if ci == 0 else ",\n")
         out.append('  {"id": %d, "closed": %s, "kind": "%s",\n' % (c["id"], "true" if c["closed"] else "false",
@@ -208,10 +234,24 @@ def comb_tips(c, per_segment=64):
     return pts
 
 
-def framing(curves, margin=0.08, step=0.25):
-    """The view: the box of every curve, knot, handle and fixed-scale comb tip, with a margin of `margin` of
-    its larger side, rounded outwards to multiples of `step`."""
+def a_frame(c, index):
+    """The C2 A-frame's apexes d- and d+ at knot `index` (MATH.md section 3): d- = b-_2 + (D+/D-)(b-_2 - b-_1),
+    d+ = b+_1 - (D-/D+)(b+_2 - b+_1)."""
+    segs = segments(c)
+    ((_, b1, b2, _), d_before), ((_, a1, a2, _), d_after) = segs[index - 1], segs[index]
+    return b2 + d_after / d_before * (b2 - b1), a1 - d_before / d_after * (a2 - a1)
+
+
+def framing(curves, margin=0.08, step=0.25, overlays=None):
+    """The view: the box of every curve, knot, handle and fixed-scale comb tip (and the A-frame of a joint
+    construction the overlays show), with a margin of `margin` of its larger side, rounded outwards to
+    multiples of `step`."""
     pts = []
+    if overlays and overlays.get("construction") is not None:
+        for c in curves:
+            for i, k in enumerate(c["knots"]):
+                if k["id"] == overlays["construction"]:
+                    pts += list(a_frame(c, i))
     for c in curves:
         pts += comb_tips(c)
         for k in c["knots"]:
@@ -441,8 +481,15 @@ def circle_point(degrees):
     return (math.cos(a), math.sin(a))
 
 
+def at_joint(c, index, plots=()):
+    """Overlays with the particle exactly at knot `index` of curve c (so both one-sided sets show) and that
+    knot's joint constructions."""
+    k = c["knots"][index]
+    return {"curve": c["id"], "t": k["t"], "construction": k["id"], "on": ["particle"], "plots": list(plots)}
+
+
 def examples():
-    """(file name, caption, curves) of every example."""
+    """(file name, caption, curves, overlays) of every example."""
     out = []
 
     ids = Ids()
@@ -454,34 +501,51 @@ def examples():
     kappa = min(abs(k) for k in end_curvatures(bessel))
     out.append(("circle-bessel-vs-natural",
                 "Circle of radius 1, knots every 7.5°: Bessel ends (blue, above) keep the curvature near 1 at the "
-                "end knots (κ = %.3f), natural ends (red, below) force κ = 0 there" % kappa, [bessel, natural]))
+                "end knots (κ = %.3f), natural ends (red, below) force κ = 0 there, as the plots of the red "
+                "curve's κ show" % kappa, [bessel, natural],
+                {"curve": natural["id"], "t": natural["knots"][0]["t"], "plots": ["curvature", "arc_length"]}))
 
     ids = Ids()
     curves = [interpolate_curve(ids, PARAMETERIZATION_POINTS, parameterization=p, color=colour)
               for p, colour in PARAMETERIZATION_COLOURS]
+    chordal = curves[1]
+    assert chordal["parameterization"] == "chordal"
     out.append(("parameterizations",
                 "One data set, five parameterizations: uniform (red), chordal (blue), centripetal (green), "
-                "Foley (purple), affine invariant (orange) — the same knots, five C² curves", curves))
+                "Foley (purple), affine invariant (orange) — the same knots, five C² curves; the plots show "
+                "the chordal curve's κ", curves,
+                {"curve": chordal["id"], "t": chordal["knots"][0]["t"], "on": ["parameterizations"],
+                 "plots": ["curvature", "arc_length"]}))
 
     ids = Ids()
-    out.append(("closed-n3", "A closed C² cubic spline through n = 3 knots: a closed curve needs no end condition",
-                [interpolate_curve(ids, [(-1.0, -0.6), (1.1, -0.35), (0.05, 0.85)], closed=True, comb=True,
-                                   comb_scale=0.15)]))
+    closed = interpolate_curve(ids, [(-1.0, -0.6), (1.1, -0.35), (0.05, 0.85)], closed=True, comb=True,
+                               comb_scale=0.15)
+    out.append(("closed-n3",
+                "A closed C² cubic spline through n = 3 knots: a closed curve needs no end condition; the "
+                "particle at the closing joint has one velocity and one acceleration, and the A-frame closes",
+                [closed], at_joint(closed, 0)))
 
     ids = Ids()
+    modes = joint_modes(ids)
     out.append(("joint-modes",
                 "One joint in each mode, left to right: C⁰ corner, G¹ aligned handles of free lengths, C¹ equal "
-                "handles (equal Δ), G² equal curvature too (C¹, not C²), C² the A-frame", [joint_modes(ids)]))
+                "handles (equal Δ), G² equal curvature too (C¹, not C²), C² the A-frame; at the G² joint the "
+                "particle has one velocity, the A-frame stays open and the triangles' areas are 1 : 1 = a³ : b³",
+                [modes], at_joint(modes, 4)))
 
     ids = Ids()
+    unequal = c1_unequal(ids)
     out.append(("c1-unequal",
                 "C¹ with Δ₀ : Δ₁ = 1 : 2 — the handles are in the ratio of the intervals, so not "
-                "mirror-symmetric; the grey copy below with mirrored handles is only G¹", c1_unequal(ids)))
+                "mirror-symmetric, and the particle at the joint has one velocity; the grey copy below with "
+                "mirrored handles is only G¹", unequal, at_joint(unequal[0], 1, plots=["speed"])))
 
     ids = Ids()
+    g2 = g2_not_c1(ids)
     out.append(("g2-not-c1",
-                "G² without C¹: aligned handles 1 : 2 over equal intervals, so the velocity jumps, yet the "
-                "curvature is continuous and the comb has no step", [g2_not_c1(ids)]))
+                "G² without C¹: aligned handles 1 : 2 over equal intervals, so the particle's speed doubles at "
+                "the joint, yet the curvature is continuous, the comb has no step and the triangles' areas are "
+                "1 : 8 = a³ : b³", [g2], at_joint(g2, 1, plots=["speed", "curvature"])))
     return out
 
 
@@ -496,7 +560,7 @@ EXPECTED = {
 def main():
     out = sys.argv[1] if len(sys.argv) > 1 else DEFAULT_OUT
     os.makedirs(out, exist_ok=True)
-    for name, caption, curves in examples():
+    for name, caption, curves, overlays in examples():
         measured = [joints(c) for c in curves]
         for c, js in zip(curves, measured):
             print("%s, curve %d: %s" % (name, c["id"], " ".join("k%d(C%d,G%d)" % j for j in js)))
@@ -506,9 +570,9 @@ def main():
                     print("  end curvatures %.6f %.6f" % end_curvatures(c))
         if name in EXPECTED:
             assert measured == EXPECTED[name], (name, measured)
-        view = framing(curves)
+        view = framing(curves, overlays=overlays)
         print("  view", view)
-        write_document(os.path.join(out, name + ".continuum.json"), caption, view, curves)
+        write_document(os.path.join(out, name + ".continuum.json"), caption, view, curves, overlays)
     return 0
 
 
