@@ -22,8 +22,11 @@
 
 #include "core/continuity.hpp"
 #include "core/curvature.hpp"
+#include "core/document.hpp"
+#include "core/edit.hpp"
 #include "core/io/document_io.hpp"
 #include "core/io/file.hpp"
+#include "core/kinematics.hpp"
 
 namespace continuum::core {
 namespace {
@@ -407,6 +410,177 @@ TEST(Examples, G2WithoutC1) {
   EXPECT_NEAR(*joint[0].speedRatio, 2.0, 1e-12);
   const Curve& c = e.document.curves[0];
   EXPECT_EQ(c.knots[1].t - c.knots[0].t, c.knots[2].t - c.knots[1].t);
+}
+
+// ---- the overlays each example opens with -----------------------------------------------------------------------
+
+/// Where an example's particle sits, written by hand from its caption: on the curve at `curve` (an index into
+/// the document's curves), exactly at the joint of knot `knot`, with that knot's construction; or, for a plot
+/// only, at the curve's first knot.
+struct Shown {
+  std::size_t curve = 0;
+  std::size_t knot = 0;
+  bool particle = false;  ///< The particle and the construction at that joint.
+  OverlayPlots plots;
+  bool parameterizations = false;
+};
+
+const std::map<std::string, Shown>& expectedOverlays() {
+  static const std::map<std::string, Shown> table = {
+      // "as the plots of the red curve's κ show": the natural arc, the second curve.
+      {"circle-bessel-vs-natural", {1, 0, false, {false, true, true}, false}},
+      // "the plots show the chordal curve's κ": the second curve; the other parameterizations on.
+      {"parameterizations", {1, 0, false, {false, true, true}, true}},
+      // "the particle at the closing joint": knot 0.
+      {"closed-n3", {0, 0, true, {}, false}},
+      // "at the G² joint": the fifth knot, C⁰ G¹ C¹ G² C² from the second.
+      {"joint-modes", {0, 4, true, {}, false}},
+      // "the particle at the joint" of the blue curve, its speed plotted.
+      {"c1-unequal", {0, 1, true, {true, false, false}, false}},
+      // "the particle's speed doubles at the joint", yet the curvature is continuous: both plotted.
+      {"g2-not-c1", {0, 1, true, {true, true, false}, false}},
+  };
+  return table;
+}
+
+TEST(Examples, OverlaysNameAnExistingCurveAndKnotWithTInItsRange) {
+  int withOverlays = 0;
+  for (const Example& e : examples()) {
+    SCOPED_TRACE(e.name);
+    const OverlaySettings& o = e.document.overlays;
+    if (o == OverlaySettings{}) continue;
+    ++withOverlays;
+    ASSERT_TRUE(o.curve.has_value());
+    const auto at = findCurve(e.document, *o.curve);
+    ASSERT_TRUE(at.has_value()) << "curve " << *o.curve;
+    const Curve& c = e.document.curves[static_cast<std::size_t>(*at)];
+    const double t0 = c.knots.front().t, t1 = c.closed ? c.tClose : c.knots.back().t;
+    EXPECT_GE(o.t, t0);
+    EXPECT_LE(o.t, t1);
+    if (o.construction) {
+      const auto knot = findKnot(e.document, *o.construction);
+      ASSERT_TRUE(knot.has_value()) << "knot " << *o.construction;
+      EXPECT_EQ(knot->curve, *at) << "the construction's knot is on the cursor's curve";
+    }
+    // Only what the editor can show: no inset the render leaves out, no tint without a drag.
+    EXPECT_FALSE(o.hodograph);
+    EXPECT_FALSE(o.influence);
+  }
+  EXPECT_EQ(withOverlays, static_cast<int>(expectedOverlays().size()));
+}
+
+TEST(Examples, OverlaysShowWhatTheCaptionsSay) {
+  for (const auto& [name, shown] : expectedOverlays()) {
+    SCOPED_TRACE(name);
+    const Example& e = example(name);
+    const OverlaySettings& o = e.document.overlays;
+    ASSERT_GT(e.document.curves.size(), shown.curve);
+    const Curve& c = e.document.curves[shown.curve];
+    ASSERT_GT(c.knots.size(), shown.knot);
+    const Knot& k = c.knots[shown.knot];
+    EXPECT_EQ(o.curve, c.id);
+    // Exactly the knot's t (as the program derives it for an interpolate curve): both one-sided sets show.
+    EXPECT_EQ(o.t, k.t);
+    EXPECT_EQ(o.particle, shown.particle);
+    if (shown.particle) {
+      EXPECT_EQ(o.construction, k.id);
+      const auto cursor = cursorKinematics(toSpline(c), o.t);
+      EXPECT_TRUE(cursor.atJoint);
+      EXPECT_EQ(cursor.joint, static_cast<int>(shown.knot));
+    } else {
+      EXPECT_FALSE(o.construction.has_value());
+    }
+    EXPECT_EQ(o.plots, shown.plots);
+    EXPECT_EQ(o.parameterizations, shown.parameterizations);
+    if (o.parameterizations) {
+      EXPECT_EQ(c.kind, CurveKind::Interpolate);
+    }
+  }
+}
+
+/// The construction at the knot the overlays show.
+JointConstruction shownConstruction(const std::string& name) {
+  const Example& e = example(name);
+  const OverlaySettings& o = e.document.overlays;
+  EXPECT_TRUE(o.construction.has_value());
+  const auto at = findKnot(e.document, o.construction.value_or(0));
+  EXPECT_TRUE(at.has_value());
+  if (!at) return {};
+  const auto j =
+      jointConstruction(e.document.curves[static_cast<std::size_t>(at->curve)], static_cast<std::size_t>(at->knot));
+  EXPECT_TRUE(j.has_value());
+  return j.value_or(JointConstruction{});
+}
+
+/// A length tolerance: 1e-12 of the extent of a curve's knots and handles.
+double lengthTolerance(const JointConstruction& j) {
+  Box<2> box;
+  for (const Vec2 p : {j.k, j.before1, j.before2, j.after1, j.after2}) box.add(p);
+  return 1e-12 * box.extent();
+}
+
+TEST(Examples, JointModesConstructionAtTheG2Joint) {
+  // "G² equal curvature too (C¹, not C²)", "one velocity, the A-frame stays open and the triangles' areas are
+  // 1 : 1 = a³ : b³".
+  const JointConstruction j = shownConstruction("joint-modes");
+  EXPECT_EQ(j.intervalRatio, 1.0);  // t = 3, 4, 5
+  ASSERT_TRUE(j.lengthRatio && j.areaRatio && j.cubeRatio);
+  EXPECT_NEAR(*j.lengthRatio, 1.0, 1e-12);
+  EXPECT_GT(j.dGap, 0.01);  // open: not C²
+  EXPECT_NEAR(*j.cubeRatio, 1.0, 1e-12);
+  EXPECT_NEAR(*j.areaRatio, *j.cubeRatio, 1e-12);
+  EXPECT_GT(j.areaBefore * j.areaAfter, 0.0);  // one sign, as G² needs
+  // The C² knot next to it closes its A-frame.
+  const Curve& c = example("joint-modes").document.curves[0];
+  const auto c2 = jointConstruction(c, 5);
+  ASSERT_TRUE(c2.has_value());
+  EXPECT_LE(c2->dGap, lengthTolerance(*c2));
+}
+
+TEST(Examples, C1UnequalConstruction) {
+  // "the handles are in the ratio of the intervals": a : b = Δ₀ : Δ₁ = 1 : 2.
+  const JointConstruction j = shownConstruction("c1-unequal");
+  EXPECT_EQ(j.intervalRatio, 0.5);
+  ASSERT_TRUE(j.lengthRatio.has_value());
+  EXPECT_NEAR(*j.lengthRatio, j.intervalRatio, 1e-12);
+  EXPECT_GT(j.dGap, 0.01);  // C¹ only: the A-frame is open
+  // The grey copy: mirrored handles, a : b = 1 against 1 : 2.
+  const auto grey = jointConstruction(example("c1-unequal").document.curves[1], 1);
+  ASSERT_TRUE(grey.has_value() && grey->lengthRatio.has_value());
+  EXPECT_NEAR(*grey->lengthRatio, 1.0, 1e-12);
+  EXPECT_EQ(grey->intervalRatio, 0.5);
+}
+
+TEST(Examples, G2NotC1Construction) {
+  // "aligned handles 1 : 2 over equal intervals", "the triangles' areas are 1 : 8 = a³ : b³".
+  const JointConstruction j = shownConstruction("g2-not-c1");
+  EXPECT_EQ(j.intervalRatio, 1.0);
+  ASSERT_TRUE(j.lengthRatio && j.areaRatio && j.cubeRatio);
+  EXPECT_NEAR(*j.lengthRatio, 0.5, 1e-12);
+  EXPECT_NEAR(*j.cubeRatio, 0.125, 1e-12);
+  EXPECT_NEAR(*j.areaRatio, *j.cubeRatio, 1e-12);
+  EXPECT_GT(j.areaBefore * j.areaAfter, 0.0);
+  // The particle: the speed doubles across the joint, the curvature does not change.
+  const Example& e = example("g2-not-c1");
+  const auto cursor = cursorKinematics(toSpline(e.document.curves[0]), e.document.overlays.t);
+  ASSERT_TRUE(cursor.speedRatio && cursor.before.curvature && cursor.after.curvature);
+  EXPECT_NEAR(*cursor.speedRatio, 2.0, 1e-12);
+  EXPECT_NEAR(*cursor.after.curvature, *cursor.before.curvature, 1e-9 * std::abs(*cursor.before.curvature));
+}
+
+TEST(Examples, ClosedN3ConstructionAtTheClosingJoint) {
+  // "the particle at the closing joint has one velocity and one acceleration, and the A-frame closes".
+  const JointConstruction j = shownConstruction("closed-n3");
+  EXPECT_EQ(j.knot, 0u);
+  ASSERT_TRUE(j.lengthRatio.has_value());
+  EXPECT_NEAR(*j.lengthRatio, j.intervalRatio, 1e-12);
+  EXPECT_LE(j.dGap, lengthTolerance(j));
+  const Example& e = example("closed-n3");
+  const auto cursor = cursorKinematics(toSpline(e.document.curves[0]), e.document.overlays.t);
+  EXPECT_TRUE(cursor.atJoint);
+  EXPECT_LE(glm::length(cursor.after.velocity - cursor.before.velocity), 1e-12 * glm::length(cursor.before.velocity));
+  EXPECT_LE(glm::length(cursor.after.acceleration - cursor.before.acceleration),
+            1e-12 * glm::length(cursor.before.acceleration));
 }
 
 }  // namespace

@@ -243,23 +243,26 @@ def a_frame(c, index):
 
 
 def framing(curves, margin=0.08, step=0.25, overlays=None):
-    """The view: the box of every curve, knot, handle and fixed-scale comb tip (and the A-frame of a joint
-    construction the overlays show), with a margin of `margin` of its larger side, rounded outwards to
-    multiples of `step`."""
-    pts = []
+    """The view: the box of every curve, knot, handle and fixed-scale comb tip, with a margin of `margin` of
+    its larger side, and of the A-frame of a joint construction the overlays show, with a margin of 0.1,
+    rounded outwards to multiples of `step`."""
+    pts, extra = [], []
     if overlays and overlays.get("construction") is not None:
         for c in curves:
             for i, k in enumerate(c["knots"]):
                 if k["id"] == overlays["construction"]:
-                    pts += list(a_frame(c, i))
+                    extra += list(a_frame(c, i))
     for c in curves:
         pts += comb_tips(c)
         for k in c["knots"]:
             pts += [np.array(k["p"]), np.array(k["in"]), np.array(k["out"])]
     lo, hi = np.min(pts, axis=0), np.max(pts, axis=0)
     m = margin * max(hi - lo)
-    return (math.floor((lo[0] - m) / step) * step, math.floor((lo[1] - m) / step) * step,
-            math.ceil((hi[0] + m) / step) * step, math.ceil((hi[1] + m) / step) * step)
+    lo, hi = lo - m, hi + m
+    if extra:
+        lo, hi = np.minimum(lo, np.min(extra, axis=0) - 0.1), np.maximum(hi, np.max(extra, axis=0) + 0.1)
+    return (math.floor(lo[0] / step) * step, math.floor(lo[1] / step) * step, math.ceil(hi[0] / step) * step,
+            math.ceil(hi[1] / step) * step)
 
 
 # ---- MATH.md section 6: parameterizations ------------------------------------------------------------------------
