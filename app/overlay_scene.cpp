@@ -1,6 +1,7 @@
 #include "app/overlay_scene.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <numbers>
 
@@ -33,6 +34,56 @@ std::optional<std::size_t> curveIndex(const core::Document& doc, std::optional<s
   for (std::size_t i = 0; i < doc.curves.size(); ++i)
     if (doc.curves[i].id == *id) return i;
   return std::nullopt;
+}
+
+/// The spline of the overlay's curve and its automatic arrow scales, kept for the last curve asked for (per
+/// thread), compared with it each time bit for bit (every knot's position, handles and t, closed, tClose):
+/// O(n) comparisons instead of building the spline and evaluating the derivatives at every knot each frame
+/// the cursor plays.
+class CurveSummary {
+ public:
+  struct Value {
+    core::BezierSpline2 spline;
+    double velocityScale = 0.0, accelerationScale = 0.0;
+  };
+
+  const Value& of(const core::Curve& curve) {
+    if (!matches(curve)) {
+      knots_ = curve.knots;
+      closed_ = curve.closed;
+      tClose_ = curve.tClose;
+      valid_ = true;
+      value_.spline = core::toSpline(curve);
+      value_.velocityScale = autoScale(value_.spline, 1);
+      value_.accelerationScale = autoScale(value_.spline, 2);
+    }
+    return value_;
+  }
+
+ private:
+  static bool same(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
+  static bool same(Vec2 a, Vec2 b) { return same(a.x, b.x) && same(a.y, b.y); }
+
+  bool matches(const core::Curve& curve) const {
+    if (!valid_ || curve.closed != closed_ || !same(curve.tClose, tClose_) || curve.knots.size() != knots_.size())
+      return false;
+    for (std::size_t i = 0; i < knots_.size(); ++i) {
+      const core::Knot &a = curve.knots[i], &b = knots_[i];
+      if (!same(a.p, b.p) || !same(a.in, b.in) || !same(a.out, b.out) || !same(a.t, b.t)) return false;
+    }
+    return true;
+  }
+
+  bool valid_ = false;
+  bool closed_ = false;
+  double tClose_ = 0.0;
+  std::vector<core::Knot> knots_;
+  Value value_;
+};
+
+const CurveSummary::Value& summaryOf(const core::Curve& curve) {
+  thread_local CurveSummary summary;
+  return summary.of(curve);
 }
 
 /// Draws into one scene: knows the view (if any) and the UI scale.
@@ -171,26 +222,86 @@ void paintConstruction(OverlayPainter& painter, const core::JointConstruction& j
   painter.glyph(j.dBefore, render::GlyphShape::Circle, 8.0f, colours::kDBefore);
 }
 
+bool sameBits(double a, double b) {
+  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+}
+
+/// The Bezier points of an interpolate curve under every parameterization but its own, kept for the last
+/// curve asked for (per thread: `render --jobs` builds scenes on several). What they depend on is compared
+/// with the curve each time (O(n), no solve): the knots' positions and t bit for bit, `closed` and the
+/// interpolation settings. While the parameter cursor plays the curve holds still, and the four or five
+/// re-interpolations (O(n) solves each) are done once instead of every frame.
+class AlternativeCurves {
+ public:
+  struct Alternative {
+    int parameterization = 0;
+    bool closed = false;
+    std::vector<Vec2> bezier;  ///< 3 segments + 1 points, as render::CurveStroke::bezier.
+  };
+
+  const std::vector<Alternative>& of(const core::Curve& curve) {
+    if (!matches(curve)) recompute(curve);
+    return alternatives_;
+  }
+
+ private:
+  bool matches(const core::Curve& curve) const {
+    if (!valid_ || curve.closed != closed_ || !(curve.interpolation == settings_) ||
+        curve.knots.size() != positions_.size())
+      return false;
+    for (std::size_t i = 0; i < curve.knots.size(); ++i) {
+      const core::Knot& k = curve.knots[i];
+      if (!sameBits(k.p.x, positions_[i].x) || !sameBits(k.p.y, positions_[i].y) || !sameBits(k.t, ts_[i]))
+        return false;
+    }
+    return true;
+  }
+
+  void recompute(const core::Curve& curve) {
+    valid_ = true;
+    closed_ = curve.closed;
+    settings_ = curve.interpolation;
+    positions_.resize(curve.knots.size());
+    ts_.resize(curve.knots.size());
+    for (std::size_t i = 0; i < curve.knots.size(); ++i) positions_[i] = curve.knots[i].p, ts_[i] = curve.knots[i].t;
+    alternatives_.clear();
+    for (int p = 0; p < 5; ++p) {
+      const auto parameterization = static_cast<core::Parameterization>(p);
+      if (parameterization == curve.interpolation.parameterization) continue;
+      core::Curve other = curve;
+      other.interpolation.parameterization = parameterization;
+      if (!core::deriveInterpolation(other)) continue;  // e.g. coincident knots under this metric
+      const core::BezierSpline2 s = core::toSpline(other);
+      if (s.segmentCount() == 0) continue;
+      Alternative& a = alternatives_.emplace_back();
+      a.parameterization = p;
+      a.closed = other.closed;
+      a.bezier.reserve(3 * s.segments.size() + 1);
+      for (const core::Bezier2& b : s.segments) {
+        if (a.bezier.empty()) a.bezier.push_back(b.p[0]);
+        a.bezier.insert(a.bezier.end(), b.p.begin() + 1, b.p.end());
+      }
+    }
+  }
+
+  bool valid_ = false;
+  bool closed_ = false;
+  core::InterpolationSettings settings_;
+  std::vector<Vec2> positions_;
+  std::vector<double> ts_;
+  std::vector<Alternative> alternatives_;
+};
+
 /// The strokes of an interpolate curve under every parameterization but its own, before the curves.
 void paintParameterizations(OverlayPainter& painter, const core::Curve& curve) {
+  thread_local AlternativeCurves cache;
   std::vector<render::CurveStroke> strokes;
-  for (int p = 0; p < 5; ++p) {
-    const auto parameterization = static_cast<core::Parameterization>(p);
-    if (parameterization == curve.interpolation.parameterization) continue;
-    core::Curve other = curve;
-    other.interpolation.parameterization = parameterization;
-    if (!core::deriveInterpolation(other)) continue;  // e.g. coincident knots under this metric
-    const core::BezierSpline2 s = core::toSpline(other);
-    if (s.segmentCount() == 0) continue;
+  for (const AlternativeCurves::Alternative& a : cache.of(curve)) {
     render::CurveStroke& stroke = strokes.emplace_back();
     stroke.widthPx = kParameterizationWidthPx * painter.width();
-    stroke.colour = overlay_colours::kParameterization[p];
-    stroke.closed = other.closed;
-    stroke.bezier.reserve(3 * s.segments.size() + 1);
-    for (const core::Bezier2& b : s.segments) {
-      if (stroke.bezier.empty()) stroke.bezier.push_back(b.p[0]);
-      stroke.bezier.insert(stroke.bezier.end(), b.p.begin() + 1, b.p.end());
-    }
+    stroke.colour = overlay_colours::kParameterization[a.parameterization];
+    stroke.closed = a.closed;
+    stroke.bezier = a.bezier;
   }
   std::vector<render::CurveStroke>& curves = painter.scene().curves;
   curves.insert(curves.begin(), std::make_move_iterator(strokes.begin()), std::make_move_iterator(strokes.end()));
@@ -210,11 +321,11 @@ OverlayReadout overlayReadout(const core::Document& doc) {
   OverlayReadout r;
   r.curve = curveIndex(doc, o.curve);
   if (r.curve) {
-    const core::BezierSpline2 s = core::toSpline(doc.curves[*r.curve]);
-    if (s.segmentCount() > 0) {
-      r.cursor = core::cursorKinematics(s, o.t);
-      r.velocityScale = o.velocityScale ? *o.velocityScale : autoVelocityScale(s);
-      r.accelerationScale = o.accelerationScale ? *o.accelerationScale : autoAccelerationScale(s);
+    const CurveSummary::Value& summary = summaryOf(doc.curves[*r.curve]);
+    if (summary.spline.segmentCount() > 0) {
+      r.cursor = core::cursorKinematics(summary.spline, o.t);
+      r.velocityScale = o.velocityScale ? *o.velocityScale : summary.velocityScale;
+      r.accelerationScale = o.accelerationScale ? *o.accelerationScale : summary.accelerationScale;
     }
   }
   if (o.construction) {
@@ -241,7 +352,7 @@ void appendOverlays(const core::Document& doc, const SceneOptions& options, cons
     paintParameterizations(painter, doc.curves[*ci]);
   const OverlayReadout r = overlayReadout(doc);
   if (r.construction) paintConstruction(painter, *r.construction);
-  if (r.cursor && o.decasteljau) paintDeCasteljau(painter, core::toSpline(doc.curves[*r.curve]), *r.cursor);
+  if (r.cursor && o.decasteljau) paintDeCasteljau(painter, summaryOf(doc.curves[*r.curve]).spline, *r.cursor);
   if (r.cursor && o.particle) paintParticle(painter, *r.cursor, r.velocityScale, r.accelerationScale);
 }
 
