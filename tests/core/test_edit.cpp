@@ -14,6 +14,7 @@
 #include "core/interpolation.hpp"
 #include "core/io/document_io.hpp"
 #include "core/parameterization.hpp"
+#include "mode_orders.hpp"
 
 namespace continuum::core {
 namespace {
@@ -54,22 +55,6 @@ std::map<int, JointReport> jointsByKnot(const Curve& c) {
   return out;
 }
 
-bool holds(KnotMode m, const JointReport& r) {
-  switch (m) {
-    case KnotMode::C0:
-      return r.C >= 0;
-    case KnotMode::G1:
-      return r.G >= 1;
-    case KnotMode::C1:
-      return r.C >= 1;
-    case KnotMode::G2:
-      return r.G >= 2;
-    case KnotMode::C2:
-      return r.C >= 2;
-  }
-  return false;
-}
-
 /// Every joint of every curve holds its mode unless the report names its knot.
 void expectModesHold(const Document& d, const EditReport& r) {
   for (const Curve& c : d.curves) {
@@ -78,7 +63,7 @@ void expectModesHold(const Document& d, const EditReport& r) {
       bool named = false;
       for (const auto& g : r.degradations) named |= g.knot == c.knots[j].id;
       if (!named) {
-        EXPECT_TRUE(holds(c.knots[j].mode, rep)) << "curve " << c.id << " knot " << c.knots[j].id;
+        EXPECT_TRUE(modeHolds(c.knots[j].mode, rep)) << "curve " << c.id << " knot " << c.knots[j].id;
       }
     }
   }
@@ -909,16 +894,16 @@ TEST(EditSequence, RandomOperationsKeepTheDocumentValid) {
         for (const auto& g : r->degradations)
           if (g.knot == k.id) now = &g;
         if (now) {
-          EXPECT_TRUE(holds(now->reached, rep)) << what << ": knot " << k.id;
+          EXPECT_TRUE(modeHolds(now->reached, rep)) << what << ": knot " << k.id;
           known[k.id] = *now;
-        } else if (holds(k.mode, rep)) {
+        } else if (modeHolds(k.mode, rep)) {
           known.erase(k.id);
         } else {
           const auto it = known.find(k.id);
           EXPECT_TRUE(it != known.end()) << what << ": knot " << k.id << " fails " << name(k.mode) << " (C=" << rep.C
                                          << " G=" << rep.G << ") unreported";
           if (it != known.end()) {
-            EXPECT_TRUE(holds(it->second.reached, rep)) << what << ": knot " << k.id << " below its reported level";
+            EXPECT_TRUE(modeHolds(it->second.reached, rep)) << what << ": knot " << k.id << " below its reported level";
           }
         }
       }

@@ -15,6 +15,7 @@
 #include "core/curvature.hpp"
 #include "core/edit.hpp"
 #include "core/interpolation.hpp"
+#include "mode_orders.hpp"
 
 namespace continuum::core {
 namespace {
@@ -26,23 +27,6 @@ int scaled(int iterations) {
 #else
   return std::max(1, iterations / 8);
 #endif
-}
-
-/// The orders a mode asks for, as the test reads MATH.md §4 (independent of the editor's own table).
-bool holds(KnotMode m, const JointReport& r) {
-  switch (m) {
-    case KnotMode::C0:
-      return r.C >= 0;
-    case KnotMode::G1:
-      return r.G >= 1;
-    case KnotMode::C1:
-      return r.C >= 1;
-    case KnotMode::G2:
-      return r.G >= 2;
-    case KnotMode::C2:
-      return r.C >= 2;
-  }
-  return false;
 }
 
 const char* modeName(KnotMode m) {
@@ -154,7 +138,7 @@ void expectModesHold(const Curve& after, const std::vector<Degradation>& now, Kn
       known[k.id] = *g;
       continue;
     }
-    if (holds(k.mode, r)) {
+    if (modeHolds(k.mode, r)) {
       known.erase(k.id);
       continue;
     }
@@ -162,7 +146,7 @@ void expectModesHold(const Curve& after, const std::vector<Degradation>& now, Kn
     EXPECT_TRUE(before != known.end()) << what << ": knot " << k.id << " (index " << index << ", " << modeName(k.mode)
                                        << ") C=" << r.C << " G=" << r.G << " without a degradation";
     if (before != known.end()) {
-      EXPECT_TRUE(holds(before->second.reached, r)) << what << ": knot " << k.id << " lost its reported level";
+      EXPECT_TRUE(modeHolds(before->second.reached, r)) << what << ": knot " << k.id << " lost its reported level";
     }
   }
 }
@@ -409,7 +393,7 @@ TEST(EnforceRules, G2WithoutSolutionKeepsG1AndSaysWhy) {
     EXPECT_EQ(g.knot, 3);
     EXPECT_EQ(g.asked, KnotMode::G2);
     EXPECT_NE(g.why.find(k.says), std::string::npos) << g.why;
-    EXPECT_TRUE(holds(g.reached, jointOf(c, 1)));
+    EXPECT_TRUE(modeHolds(g.reached, jointOf(c, 1)));
     EXPECT_GE(jointOf(c, 1).G, 1) << k.says;
     EXPECT_NEAR(glm::length(c.knots[1].out - c.knots[1].p), oldLength, 1e-15) << k.says;  // old length kept
   }

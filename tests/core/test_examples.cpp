@@ -27,6 +27,7 @@
 #include "core/io/document_io.hpp"
 #include "core/io/file.hpp"
 #include "core/kinematics.hpp"
+#include "mode_orders.hpp"
 
 namespace continuum::core {
 namespace {
@@ -102,23 +103,6 @@ const Example& example(const std::string& name) {
   return none;
 }
 
-/// Whether a joint meets a knot's mode: at least the orders the mode promises (FORMAT.md knot modes).
-bool meets(KnotMode m, const JointReport& r) {
-  switch (m) {
-    case KnotMode::C0:
-      return r.C >= 0;
-    case KnotMode::G1:
-      return r.G >= 1;
-    case KnotMode::C1:
-      return r.C >= 1;
-    case KnotMode::G2:
-      return r.G == 2;
-    case KnotMode::C2:
-      return r.C == 2;
-  }
-  return false;
-}
-
 /// The mode a joint measures as, by FORMAT.md's rule for imported splines.
 KnotMode measuredMode(const JointReport& r) {
   if (r.C == 2) return KnotMode::C2;
@@ -188,7 +172,7 @@ TEST(Examples, EveryKnotsModeIsMetByItsJointAndIsWhatItMeasures) {
       for (const JointReport& r : classifyJoints(toSpline(c))) {
         const Knot& k = c.knots[static_cast<std::size_t>(r.index)];
         SCOPED_TRACE(e.name + ", curve " + std::to_string(c.id) + ", knot " + std::to_string(r.index));
-        EXPECT_TRUE(meets(k.mode, r)) << name(k.mode) << " with C = " << r.C << ", G = " << r.G;
+        EXPECT_TRUE(modeHolds(k.mode, r)) << name(k.mode) << " with C = " << r.C << ", G = " << r.G;
         // An example showing a mode shows exactly that mode, not more.
         EXPECT_STREQ(name(k.mode), name(measuredMode(r))) << "C = " << r.C << ", G = " << r.G;
       }
