@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <map>
 #include <numbers>
@@ -937,18 +938,23 @@ std::vector<std::int64_t> Controller::targetCurves() const {
   return out;
 }
 
-void Controller::setCombScale(std::optional<double> scale) {
-  const std::vector<std::int64_t> ids = targetCurves();
-  if (ids.empty()) return;
-  apply(scale ? "Comb scale" : "Comb scale automatic", [&](core::Document& d) -> core::Result<core::EditReport> {
+bool Controller::editCurves(const std::string& label, const std::vector<std::int64_t>& ids,
+                            const std::function<void(core::Curve&)>& change) {
+  if (ids.empty()) return false;
+  return apply(label, [&](core::Document& d) -> core::Result<core::EditReport> {
     core::EditReport r;
     for (core::Curve& c : d.curves) {
       if (std::find(ids.begin(), ids.end(), c.id) == ids.end()) continue;
-      c.comb.scale = scale;
+      change(c);
       r.curvesTouched.push_back(c.id);
     }
     return r;
   });
+}
+
+void Controller::setCombScale(std::optional<double> scale) {
+  editCurves(scale ? "Comb scale" : "Comb scale automatic", targetCurves(),
+             [&](core::Curve& c) { c.comb.scale = scale; });
 }
 
 void Controller::lockCombScale() {
@@ -963,28 +969,15 @@ void Controller::lockCombScale() {
     post("No curve has a curvature to scale a comb by", Severity::Warning);
     return;
   }
-  apply("Comb scale locked for all curves", [&](core::Document& d) -> core::Result<core::EditReport> {
-    core::EditReport r;
-    for (core::Curve& c : d.curves) {
-      c.comb.scale = shared;
-      r.curvesTouched.push_back(c.id);
-    }
-    return r;
-  });
+  std::vector<std::int64_t> all;
+  for (const core::Curve& c : doc_.curves) all.push_back(c.id);
+  editCurves("Comb scale locked for all curves", all, [&](core::Curve& c) { c.comb.scale = shared; });
 }
 
 void Controller::setCombDensity(int density) {
-  const std::vector<std::int64_t> ids = targetCurves();
-  if (ids.empty() || density < 1) return;
-  apply("Comb density " + std::to_string(density), [&](core::Document& d) -> core::Result<core::EditReport> {
-    core::EditReport r;
-    for (core::Curve& c : d.curves) {
-      if (std::find(ids.begin(), ids.end(), c.id) == ids.end()) continue;
-      c.comb.density = density;
-      r.curvesTouched.push_back(c.id);
-    }
-    return r;
-  });
+  if (density < 1) return;
+  editCurves("Comb density " + std::to_string(density), targetCurves(),
+             [&](core::Curve& c) { c.comb.density = density; });
 }
 
 bool Controller::movePoints(std::vector<core::PointMove> moves, const std::string& label) {

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <set>
@@ -189,6 +190,9 @@ class Controller {
   /// Runs an operation on the document as one undo entry labelled `label`; posts its error or degradations.
   template <class Op>
   bool apply(const std::string& label, Op&& op);
+  /// One undo entry: `change` applied to each curve of `ids` (none: nothing recorded).
+  bool editCurves(const std::string& label, const std::vector<std::int64_t>& ids,
+                  const std::function<void(core::Curve&)>& change);
   void beginDrag(const render::View& view, core::Vec2 screen, const Hit& hit, KeyMods mods);
   void dragTo(const render::View& view, core::Vec2 screen, KeyMods mods);
   void endDrag();

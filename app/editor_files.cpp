@@ -69,6 +69,14 @@ bool isPngFile(const std::string& path) {
   return head(path, 8) == std::string("\x89PNG\r\n\x1a\n", 8);
 }
 
+// The input at `path` ("-": standard input) read and opened (a document, or a spline or fit input imported).
+core::Result<core::OpenedInput> readInput(const std::string& path, std::istream* standardInput) {
+  const core::Result<std::string> text =
+      path == "-" && standardInput ? core::readStream(*standardInput, "standard input") : core::readFile(path);
+  if (!text) return text.error();
+  return core::openInput(*text);
+}
+
 std::string folderOf(const std::string& path) {
   if (path.empty()) return std::filesystem::current_path().string();
   std::error_code error;
@@ -294,9 +302,7 @@ void Editor::newNow() {
 
 void Editor::openNow(const std::string& path, bool asCopy) {
   // A broken file changes nothing: the document stays as it was, and the message says why.
-  const core::Result<std::string> text = core::readFile(path);
-  core::Result<core::OpenedInput> opened =
-      text ? core::openInput(*text) : core::Result<core::OpenedInput>(core::Error{text.error().message});
+  core::Result<core::OpenedInput> opened = readInput(path, nullptr);
   if (!opened) {
     post("Could not open " + path + ": " + opened.error().message, Severity::Error);
     return;
@@ -363,16 +369,8 @@ void Editor::drawUnsavedQuestion() {
 }
 
 bool openDocument(Editor& editor, const std::string& path, std::istream& standardInput) {
-  const core::Result<std::string> text =
-      path == "-" ? core::readStream(standardInput, "standard input") : core::readFile(path);
   const std::string shown = path == "-" ? std::string("standard input") : path;
-  if (!text) {
-    editor.setDocument(core::Document{}, "", false);
-    editor.post("Could not open " + shown + ": " + text.error().message + " \u2014 started with an empty document",
-                Severity::Error);
-    return false;
-  }
-  core::Result<core::OpenedInput> opened = core::openInput(*text);
+  core::Result<core::OpenedInput> opened = readInput(path, &standardInput);
   if (!opened) {
     editor.setDocument(core::Document{}, "", false);
     editor.post("Could not open " + shown + ": " + opened.error().message + " \u2014 started with an empty document",

@@ -85,10 +85,10 @@ namespace continuum::app {
 
 namespace {
 
-// The curve the cursor runs on, and its spline; none when the overlays name no curve with a segment.
+// The curve the cursor runs on and its parameter range (from the knots: no spline is built, as this is asked
+// several times a frame while the cursor plays); none when the overlays name no curve with a segment.
 struct CursorCurve {
   const core::Curve* curve = nullptr;
-  core::BezierSpline2 spline;
   double t0 = 0.0, t1 = 1.0;
 };
 
@@ -98,10 +98,9 @@ std::optional<CursorCurve> cursorCurve(const core::Document& doc) {
   if (!at) return std::nullopt;
   CursorCurve c;
   c.curve = &doc.curves[static_cast<std::size_t>(*at)];
-  c.spline = core::toSpline(*c.curve);
-  if (c.spline.segments.empty()) return std::nullopt;
-  c.t0 = c.spline.knots.front();
-  c.t1 = c.spline.knots.back();
+  if (core::segmentCount(*c.curve) == 0) return std::nullopt;
+  c.t0 = c.curve->knots.front().t;
+  c.t1 = c.curve->closed ? c.curve->tClose : c.curve->knots.back().t;
   return c;
 }
 
@@ -301,9 +300,10 @@ void Editor::drawHodographInset(ImDrawList& list) const {
   if (!doc.overlays.hodograph) return;
   const std::optional<CursorCurve> c = cursorCurve(doc);
   if (!c) return;
-  const core::CursorKinematics k = core::cursorKinematics(c->spline, doc.overlays.t);
+  const core::BezierSpline2 spline = core::toSpline(*c->curve);
+  const core::CursorKinematics k = core::cursorKinematics(spline, doc.overlays.t);
   const int segment = k.after.segment;
-  const std::vector<core::Vec2> polygon = core::hodographPolygon(c->spline, segment);
+  const std::vector<core::Vec2> polygon = core::hodographPolygon(spline, segment);
   if (polygon.empty()) return;
   const render::ScreenRect& canvas = layout_.canvas;
   const float side =

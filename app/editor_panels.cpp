@@ -29,49 +29,6 @@ constexpr float kPairWidth = 0.34f;
 constexpr core::KnotMode kModes[] = {core::KnotMode::C0, core::KnotMode::G1, core::KnotMode::C1, core::KnotMode::G2,
                                      core::KnotMode::C2};
 
-// Segment j of a curve (knot j to the next, the closing one wrapping) and its parameter interval.
-core::Bezier2 segmentOf(const core::Curve& c, std::size_t j) {
-  const core::Knot& a = c.knots[j];
-  const core::Knot& b = c.knots[(j + 1) % c.knots.size()];
-  core::Bezier2 out;
-  out.p = {a.p, a.out, b.in, b.p};
-  return out;
-}
-
-double intervalOf(const core::Curve& c, std::size_t j) {
-  return j + 1 < c.knots.size() ? c.knots[j + 1].t - c.knots[j].t : c.tClose - c.knots[j].t;
-}
-
-// Whether knot j of `c` is a joint (an interior knot, or any knot of a closed curve) and has both segments.
-bool isJoint(const core::Curve& c, std::size_t j) {
-  if (c.closed) return c.knots.size() >= 3;
-  return j > 0 && j + 1 < c.knots.size();
-}
-
-core::JointReport measureJoint(const core::Curve& c, std::size_t j) {
-  const std::size_t n = c.knots.size();
-  const std::size_t left = (j + n - 1) % n;
-  return core::classifyJoint(segmentOf(c, left), intervalOf(c, left), segmentOf(c, j), intervalOf(c, j),
-                             core::kDefaultJointTolerance);
-}
-
-// The mode a knot asks for is met by its joint's measured orders.
-bool meets(core::KnotMode mode, const core::JointReport& r) {
-  switch (mode) {
-    case core::KnotMode::C0:
-      return r.C >= 0;
-    case core::KnotMode::G1:
-      return r.G >= 1;
-    case core::KnotMode::C1:
-      return r.C >= 1;
-    case core::KnotMode::G2:
-      return r.G >= 2;
-    case core::KnotMode::C2:
-      return r.C >= 2;
-  }
-  return false;
-}
-
 std::string order(const char* letter, int r) {
   if (r < 0) return "gap";
   static const char* const kSuperscripts[] = {"\u2070", "\u00b9", "\u00b2"};
@@ -314,15 +271,19 @@ void Editor::drawKnotInspector() {
     const bool hasBefore = curve->closed || index > 0;
     const bool hasAfter = curve->closed || index + 1 < n;
     const std::size_t before = (index + n - 1) % n;
-    if (auto d = numberField("\u0394 before", hasBefore ? std::optional(intervalOf(*curve, before)) : std::nullopt,
-                             handles && hasBefore, kPairWidth))
+    if (auto d =
+            numberField("\u0394 before",
+                        hasBefore ? std::optional(core::intervalOf(*curve, static_cast<int>(before))) : std::nullopt,
+                        handles && hasBefore, kPairWidth))
       c.setInterval(curve->knots[before].id, *d);
     ImGui::SameLine();
-    if (auto d = numberField("\u0394 after", hasAfter ? std::optional(intervalOf(*curve, index)) : std::nullopt,
+    if (auto d = numberField("\u0394 after",
+                             hasAfter ? std::optional(core::intervalOf(*curve, static_cast<int>(index))) : std::nullopt,
                              handles && hasAfter, kPairWidth))
       c.setInterval(k.id, *d);
-    if (hasBefore && hasAfter && isJoint(*curve, index)) {
-      const double ratio = intervalOf(*curve, before) / intervalOf(*curve, index);
+    if (hasBefore && hasAfter && core::hasJoint(*curve, static_cast<int>(index))) {
+      const double ratio =
+          core::intervalOf(*curve, static_cast<int>(before)) / core::intervalOf(*curve, static_cast<int>(index));
       ImGui::TextDisabled("\u0394 before : \u0394 after = %s (C\u00b9 handle lengths in this ratio)",
                           formatNumber(ratio).c_str());
     }
@@ -540,7 +501,7 @@ void Editor::drawContinuity() {
     const core::Curve& curve = doc.curves[static_cast<std::size_t>(*at)];
     std::vector<std::size_t> joints;
     for (std::size_t j = 0; j < curve.knots.size(); ++j)
-      if (isJoint(curve, j)) joints.push_back(j);
+      if (core::hasJoint(curve, static_cast<int>(j))) joints.push_back(j);
     ImGui::PushID(static_cast<int>(curveId));
     ImGui::Text("Curve %" PRId64 ": %zu joint%s", curveId, joints.size(), joints.size() == 1 ? "" : "s");
     constexpr ImGuiTableFlags kTable = ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV |
@@ -559,8 +520,8 @@ void Editor::drawContinuity() {
         for (int row = clipper.DisplayStart; row < clipper.DisplayEnd; ++row) {
           const std::size_t j = joints[static_cast<std::size_t>(row)];
           const core::Knot& k = curve.knots[j];
-          const core::JointReport r = measureJoint(curve, j);
-          const bool ok = meets(k.mode, r);
+          const core::JointReport r = core::jointAt(curve, static_cast<int>(j));
+          const bool ok = core::meetsMode(k.mode, r);
           ImGui::TableNextRow();
           ImGui::TableNextColumn();
           const std::string id = std::to_string(k.id);
@@ -596,7 +557,9 @@ void Editor::drawContinuity() {
     const core::Curve* curve = nullptr;
     std::size_t index = 0;
     const core::Knot* k = knotById(doc, d.knot, &curve, &index);
-    if (!k || !isJoint(*curve, index) || meets(k->mode, measureJoint(*curve, index))) continue;
+    if (!k || !core::hasJoint(*curve, static_cast<int>(index)) ||
+        core::meetsMode(k->mode, core::jointAt(*curve, static_cast<int>(index))))
+      continue;
     if (!heading) {
       ImGui::Separator();
       ImGui::TextUnformatted("Modes that could not hold:");

@@ -55,7 +55,7 @@ void segmentOf(const core::Curve& c, std::size_t j, core::Bezier2& out) {
 /// scaled.
 void combTeeth(const core::Curve& curve, std::vector<core::CombTooth<2>>& out) {
   out.clear();
-  const std::size_t n = segmentCount(curve);
+  const std::size_t n = app::segmentCount(curve);
   core::Bezier2 seg;
   core::Box<2> control;
   double maxKappa = 0.0;
@@ -145,7 +145,7 @@ void NaiveCanvas::draw(const core::Document& doc, const render::View& view, cons
       list.AddPolyline(points_.data(), static_cast<int>(points_.size()), kEnvelopeColour, ImDrawFlags_None,
                        kEnvelopeWidthPx * w);
     }
-    if (segmentCount(curve) == 0) continue;
+    if (app::segmentCount(curve) == 0) continue;
     for (std::size_t k = 0; k < curve.knots.size(); ++k) {
       const core::Knot& knot = curve.knots[k];
       points_.clear();
@@ -161,7 +161,7 @@ void NaiveCanvas::draw(const core::Document& doc, const render::View& view, cons
     const ImU32 col = widgets::toImU32(render::parseHexColour(curve.style.color.c_str()));
     const float width = static_cast<float>(curve.style.width) * w;
     core::Bezier2 seg;
-    for (std::size_t j = 0; j < segmentCount(curve); ++j) {
+    for (std::size_t j = 0; j < app::segmentCount(curve); ++j) {
       segmentOf(curve, j, seg);
       list.AddBezierCubic(screen(view, seg.p[0]), screen(view, seg.p[1]), screen(view, seg.p[2]),
                           screen(view, seg.p[3]), col, width);
@@ -180,7 +180,7 @@ void NaiveCanvas::draw(const core::Document& doc, const render::View& view, cons
   const ImU32 selection = widgets::toImU32(colours.selection), hover = widgets::toImU32(colours.hover);
   const float knotSize = kKnotGlyphSizePx * w, dotRadius = 0.5f * kHandleDotSizePx * w;
   for (const core::Curve& curve : doc.curves) {
-    if (segmentCount(curve) == 0) continue;
+    if (app::segmentCount(curve) == 0) continue;
     for (std::size_t k = 0; k < curve.knots.size(); ++k) {
       for (const bool in : {true, false}) {
         if (in ? !hasIn(curve, k) : !hasOut(curve, k)) continue;

@@ -191,7 +191,7 @@ SegmentCurvature segmentCurvature(const core::Curve& curve, std::size_t j, int d
 
 CurveComb curveComb(const core::Curve& curve, const SceneOptions& options) {
   CurveComb comb;
-  const std::size_t n = segmentCount(curve);
+  const std::size_t n = app::segmentCount(curve);
   if (n == 0 || !(options.comb || (options.editorStyle && curve.comb.on))) return comb;
   comb.on = true;
   comb.density = curve.comb.density;
@@ -222,7 +222,7 @@ core::Box<2> SceneBuilder::bounds() const {
   core::Box<2> box;
   // Points drawn where they are: knots (on the curve) and, with the control polygon, handles.
   for (const core::Curve& curve : doc_.curves) {
-    if (segmentCount(curve) == 0) continue;
+    if (app::segmentCount(curve) == 0) continue;
     for (std::size_t i = 0; i < curve.knots.size(); ++i) {
       const core::Knot& k = curve.knots[i];
       box.add(k.p);
@@ -234,7 +234,7 @@ core::Box<2> SceneBuilder::bounds() const {
   // points).
   core::Bezier2 seg;
   for (const core::Curve& curve : doc_.curves) {
-    for (std::size_t j = 0; j < segmentCount(curve); ++j) {
+    for (std::size_t j = 0; j < app::segmentCount(curve); ++j) {
       segmentOf(curve, j, seg);
       const core::Box<2> control = core::controlBounds(seg);
       if (!inside(grown(control, roundingSlack(control)), box)) box.add(core::bounds(seg));
@@ -746,7 +746,7 @@ std::optional<render::CurveStroke> PartEmitter::stroke(const core::Curve& curve,
 
 bool PartEmitter::stroke(const core::Curve& curve, std::size_t first, std::size_t count,
                          render::CurveStroke& stroke) const {
-  const std::size_t n = segmentCount(curve), size = curve.knots.size();
+  const std::size_t n = app::segmentCount(curve), size = curve.knots.size();
   stroke.closed = curve.closed && count == n;
   stroke.bezier.clear();
   stroke.bezier.reserve(3 * count + 1);
@@ -789,7 +789,7 @@ class CurveEmitter {
 
   /// The strokes, in order along the curve; one (closed if the curve is) where nothing was cut.
   std::vector<render::CurveStroke> emit() {
-    const std::size_t n = segmentCount(curve_), count = curve_.knots.size();
+    const std::size_t n = app::segmentCount(curve_), count = curve_.knots.size();
     for (std::size_t s = 0; s < n; ++s) {
       const core::Knot& a = curve_.knots[s];
       const core::Knot& b = curve_.knots[(s + 1) % count];
@@ -871,7 +871,7 @@ render::Scene SceneBuilder::build(const std::optional<SceneView>& view) const {
   render::Scene scene = emitter.emptyScene();
   for (std::size_t ci = 0; ci < doc_.curves.size(); ++ci) {
     const core::Curve& curve = doc_.curves[ci];
-    const std::size_t n = segmentCount(curve);
+    const std::size_t n = app::segmentCount(curve);
     if (n == 0) continue;
     // The part goes on from what the scene holds (its polylines and glyphs come after the scene's), so that
     // every piece is written once.

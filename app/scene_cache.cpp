@@ -83,7 +83,7 @@ bool SceneCache::sameShape(const core::Document& doc) const {
 }
 
 void SceneCache::computeBounds(const core::Curve& curve, const CurveState& state, Chunk& chunk) const {
-  const std::size_t n = segmentCount(curve), size = curve.knots.size();
+  const std::size_t n = app::segmentCount(curve), size = curve.knots.size();
   chunk.box = {};
   for (std::size_t s = chunk.first; s < chunk.last; ++s) {
     const core::Knot &a = curve.knots[s], &b = curve.knots[(s + 1) % size];
@@ -119,7 +119,7 @@ void SceneCache::rebuild(const core::Document& doc) {
     state.combSettings = curve.comb;
     state.width = curve.style.width;
     state.comb = curveComb(curve, options_);
-    const std::size_t n = segmentCount(curve);
+    const std::size_t n = app::segmentCount(curve);
     if (state.comb.on) stats_.recomputedSegments += n;
     state.chunks.resize((n + kChunkSegments - 1) / kChunkSegments);
     for (std::size_t c = 0; c < state.chunks.size(); ++c) {
@@ -138,7 +138,7 @@ bool SceneCache::applyRange(const core::Document& doc, const SegmentRange& range
     return false;
   const core::Curve& curve = doc.curves[range.curve];
   CurveState& state = curves_[range.curve];
-  const std::size_t n = segmentCount(curve), first = static_cast<std::size_t>(range.first);
+  const std::size_t n = app::segmentCount(curve), first = static_cast<std::size_t>(range.first);
   if (n == 0) return range.count == 0;
   if (first >= n || (!curve.closed && first + static_cast<std::size_t>(range.count) > n)) return false;
   const std::size_t count = std::min(n, static_cast<std::size_t>(range.count));
@@ -231,7 +231,7 @@ void SceneCache::assemble(const core::Document& doc) {
     }
 
     // The stroke: whole, or one per run of consecutive chunks (a closed curve's run through knot 0 joined).
-    const std::size_t n = segmentCount(curve), chunks = state.chunks.size();
+    const std::size_t n = app::segmentCount(curve), chunks = state.chunks.size();
     const std::vector<std::size_t>& v = marked_;
     if (v.size() == chunks) {
       if (!emitter.stroke(curve, 0, n, next(scene_.curves, curves))) --curves;

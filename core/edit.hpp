@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "core/continuity.hpp"
 #include "core/document.hpp"
 #include "core/result.hpp"
 
@@ -143,5 +144,24 @@ std::optional<int> findCurve(const Document& d, std::int64_t curveId);
 
 /// Every number of the document finite and within ±kMaxInputMagnitude.
 bool allFinite(const Document& d);
+
+// ---- A curve's segments and joints (what the operations and the editor's inspectors measure) --------------
+
+/// Segments of a curve: n - 1 open, n closed (segment n - 1 is the closing one); 0 below two knots.
+int segmentCount(const Curve& c);
+/// Δ of segment i (t_{i+1} - t_i; the closing one t_close - t_{n-1}).
+double intervalOf(const Curve& c, int i);
+/// The cubic of segment i: k_i, out_i, in_{i+1}, k_{i+1} (indices mod n).
+Bezier2 segmentOf(const Curve& c, int i);
+/// Whether knot j joins two segments (every knot of a closed curve of 3 or more; the interior knots of an
+/// open one).
+bool hasJoint(const Curve& c, int j);
+/// The classification of the joint at knot j (hasJoint(c, j)), default tolerance.
+JointReport jointAt(const Curve& c, int j);
+/// Whether a joint shows at least the orders a mode asks for (C0: C >= 0, G1: G >= 1, C1: C >= 1, G2: G >= 2,
+/// C2: C >= 2).
+bool meetsMode(KnotMode m, const JointReport& r);
+/// The highest mode a joint satisfies (C2 if C = 2, else G2 if G = 2, else C1, G1, C0).
+KnotMode reachedMode(const JointReport& r);
 
 }  // namespace continuum::core

@@ -35,7 +35,6 @@
 #include "core/tolerances.hpp"
 
 namespace continuum::core {
-namespace detail {
 
 int segmentCount(const Curve& c) {
   const int n = static_cast<int>(c.knots.size());
@@ -90,6 +89,8 @@ KnotMode reachedMode(const JointReport& r) {
   if (r.G >= 1) return KnotMode::G1;
   return KnotMode::C0;
 }
+
+namespace detail {
 
 namespace {
 

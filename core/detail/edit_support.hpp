@@ -11,21 +11,14 @@
 
 namespace continuum::core::detail {
 
-/// Segments of a curve: n - 1 open, n closed (segment n - 1 is the closing one).
-int segmentCount(const Curve& c);
-/// Δ of segment i (t_{i+1} - t_i; the closing one t_close - t_{n-1}).
-double intervalOf(const Curve& c, int i);
-/// The cubic of segment i: k_i, out_i, in_{i+1}, k_{i+1} (indices mod n).
-Bezier2 segmentOf(const Curve& c, int i);
-/// Whether knot j joins two segments (every knot of a closed curve; the interior knots of an open one).
-bool hasJoint(const Curve& c, int j);
-/// The classification of the joint at knot j (hasJoint(c, j)), default tolerance.
-JointReport jointAt(const Curve& c, int j);
-/// Whether a joint shows at least the orders a mode asks for (C0: C >= 0, G1: G >= 1, C1: C >= 1, G2: G >= 2,
-/// C2: C >= 2).
-bool meetsMode(KnotMode m, const JointReport& r);
-/// The highest mode a joint satisfies (C2 if C = 2, else G2 if G = 2, else C1, G1, C0).
-KnotMode reachedMode(const JointReport& r);
+// The segment and joint helpers are public (core/edit.hpp); the operations name them through detail too.
+using core::hasJoint;
+using core::intervalOf;
+using core::jointAt;
+using core::meetsMode;
+using core::reachedMode;
+using core::segmentCount;
+using core::segmentOf;
 
 /// What an operation changed, for enforceCurve. Indices are into c.knots (segments: segment i starts at
 /// knot i).
