@@ -36,6 +36,11 @@ constexpr float kHandleLineWidthPx = 1.0f;
 const render::Rgba kHandleLineColour = rgb(120, 128, 140);
 constexpr float kHandleDotSizePx = 6.0f;
 
+/// The cell in which glyphs of a size merge (SceneOptions::view), framebuffer pixels.
+double glyphCellPx(double sizePx) {
+  return std::max(1.0, kGlyphCellFraction * sizePx);
+}
+
 /// Segment j of a curve as core::toSpline makes it, without making the spline (whose segments each hold
 /// their own allocation).
 void segmentOf(const core::Curve& c, std::size_t j, core::Bezier2& out) {
@@ -136,19 +141,21 @@ ModeStyle modeStyle(core::KnotMode mode) {
   return {"?", "?", GlyphShape::Circle, rgb(0, 0, 0)};
 }
 
-/// The pixels (whole cells) of a rectangle that hold something already: one bit each, allocated on first use.
+/// The cells (squares of `cell` pixels on a grid through the pixel origin, so that every CellSet of one cell
+/// size shares it) of a rectangle that hold something already: one bit each, allocated on first use.
 class PartEmitter::CellSet {
  public:
-  explicit CellSet(const render::ScreenRect& area)
-      : x0_(std::floor(area.x)),
-        y0_(std::floor(area.y)),
-        width_(static_cast<std::size_t>(std::max(0.0, std::ceil(area.x + area.width) - x0_)) + 1),
-        height_(static_cast<std::size_t>(std::max(0.0, std::ceil(area.y + area.height) - y0_)) + 1) {}
+  CellSet(const render::ScreenRect& area, double cell)
+      : cell_(cell),
+        x0_(std::floor(area.x / cell)),
+        y0_(std::floor(area.y / cell)),
+        width_(static_cast<std::size_t>(std::max(0.0, std::ceil((area.x + area.width) / cell) - x0_)) + 1),
+        height_(static_cast<std::size_t>(std::max(0.0, std::ceil((area.y + area.height) / cell) - y0_)) + 1) {}
 
   /// Marks the cell of `p` (pixels); false when it was marked already. Points outside the area are never
   /// marked.
   bool insert(Vec2 p) {
-    const double cx = std::floor(p.x) - x0_, cy = std::floor(p.y) - y0_;
+    const double cx = std::floor(p.x / cell_) - x0_, cy = std::floor(p.y / cell_) - y0_;
     if (!(cx >= 0.0 && cy >= 0.0 && cx < static_cast<double>(width_) && cy < static_cast<double>(height_))) return true;
     if (bits_.empty()) bits_.assign((width_ * height_ + 63) / 64, 0);
     const std::size_t i = static_cast<std::size_t>(cy) * width_ + static_cast<std::size_t>(cx);
@@ -159,6 +166,7 @@ class PartEmitter::CellSet {
   }
 
  private:
+  double cell_;
   double x0_, y0_;
   std::size_t width_, height_;
   std::vector<std::uint64_t> bits_;
@@ -533,7 +541,8 @@ PartEmitter::PartEmitter(const SceneOptions& options, const std::optional<SceneV
     map_.emplace(view->view, ratio_);
     clip_ = map_->canvas();
   }
-  // Glyph centres land on pixel centres (render::buildSceneGeometry): one glyph of a kind per pixel.
+  // Glyph centres land on pixel centres (render::buildSceneGeometry): one glyph of a kind per cell of
+  // kGlyphCellFraction of its size (at least a pixel).
   const double glyphMargin = render::glyphReach(0.5 * kKnotGlyphSizePx * options.uiScale * ratio_, ratio_) +
                              render::glyphReach(0.5 * kHandleDotSizePx * options.uiScale * ratio_, ratio_);
   render::ScreenRect area = grow(clip_, glyphMargin);
@@ -543,9 +552,9 @@ PartEmitter::PartEmitter(const SceneOptions& options, const std::optional<SceneV
     const double y1 = std::min(area.y + area.height, cellArea->y + cellArea->height);
     area = {x0, y0, std::max(0.0, x1 - x0), std::max(0.0, y1 - y0)};
   }
-  knotCells_ = std::make_unique<CellSet>(area);
-  dotCells_ = std::make_unique<CellSet>(area);
-  lineCells_ = std::make_unique<CellSet>(area);
+  knotCells_ = std::make_unique<CellSet>(area, glyphCellPx(kKnotGlyphSizePx * options.uiScale * ratio_));
+  dotCells_ = std::make_unique<CellSet>(area, glyphCellPx(kHandleDotSizePx * options.uiScale * ratio_));
+  lineCells_ = std::make_unique<CellSet>(area, 1.0);
 }
 
 PartEmitter::~PartEmitter() = default;
@@ -678,7 +687,7 @@ bool PartEmitter::keepKnotGlyph(const render::Glyph& g) {
   const double r = render::glyphReach(0.5 * g.sizePx * ratio_, ratio_);
   if (p.x < clip_.x - r || p.x > clip_.x + clip_.width + r || p.y < clip_.y - r || p.y > clip_.y + clip_.height + r)
     return false;
-  // Selected and hovered knots are always drawn; of the others, one per pixel.
+  // Selected and hovered knots are always drawn; of the others, one per cell.
   if (g.selected || g.hovered) {
     knotCells_->insert(p);
     return true;

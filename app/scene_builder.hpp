@@ -70,12 +70,21 @@ struct SceneOptions {
   ///    that small, only the teeth of the greatest and of the least curvature among them are kept (the
   ///    longest on either side), and of the ticks the longest; the tip envelope then runs through the
   ///    teeth kept;
-  ///  - of the knot glyphs whose centres fall in one pixel only the first is kept (selected and hovered
-  ///    ones are always kept); the same for handle dots, and for handle lines shorter than a pixel.
+  ///  - of the knot glyphs whose centres fall in one cell of kGlyphCellFraction of the glyph's size (a
+  ///    square on a grid through the pixel origin, at least a pixel) only the first is kept (selected and
+  ///    hovered ones are always kept); the same for handle dots in cells of their size; of handle lines
+  ///    shorter than a pixel, one per pixel.
   /// Where nothing is finer than that, the scene draws through the view exactly as the scene built
   /// without it.
   std::optional<SceneView> view;
 };
+
+/// Glyphs of a kind closer than this fraction of their size overlap by more than half: of those whose centres
+/// fall in one cell of that side only the first is drawn. The crowd still shows as a crowd of glyphs, of
+/// their mode's shape and colour, and each glyph kept is drawn where its knot is; drawing every one of 10⁴
+/// knots 2 px apart would shade each pixel there many times over for a picture that shows the same (docs/
+/// performance.md, "Editor frame time").
+inline constexpr double kGlyphCellFraction = 0.5;
 
 /// Base points of teeth (and joints of ticks) within this many pixels of the first of a group count as one
 /// place on screen.
@@ -137,7 +146,7 @@ struct CurvePart {
 
 /// Emits the parts of curves for a scene through a view (SceneOptions::view) or without one, with the
 /// culling and merging that SceneOptions::view describes. Knot glyphs, handle dots and sub-pixel handle lines
-/// are merged across everything one emitter emits (one per pixel: the first one it is given); comb teeth and
+/// are merged across everything one emitter emits (one per cell: the first one it is given); comb teeth and
 /// ticks are merged within one call of comb(). Holds a reference to `options`.
 class PartEmitter {
  public:

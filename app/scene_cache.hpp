@@ -45,9 +45,10 @@
 //    segments smaller than a pixel into straight pieces (memory follows the pixels for `render`); both stay
 //    within the renderer's flattening tolerance of the curve;
 //  - tip envelopes of which no piece reaches the canvas are left out (the renderer draws nothing of them);
-//  - nothing else: knot glyphs, handle dots and sub-pixel handle lines are merged per pixel over the whole
-//    scene, in its order, as a whole build merges them.
-// Where nothing is finer than a pixel the teeth, ticks and envelopes are exactly those of a whole build.
+//  - nothing else: knot glyphs, handle dots and sub-pixel handle lines are merged per cell
+//    (SceneOptions::view) over the whole scene, in its order, as a whole build merges them.
+// Where no teeth or ticks are closer than render::kSegmentSpacingPx the teeth, ticks and envelopes are exactly
+// those of a whole build.
 #pragma once
 
 #include <cstddef>

@@ -37,10 +37,13 @@ inline constexpr double kAaFringePx = 0.5;
 /// round join, pixels (about 30 degrees of turn for a 12 px stroke, 55 degrees for a 2 px one).
 inline constexpr double kMiterExcessPx = 0.2;
 /// Segments of a SegmentSet (comb teeth, ticks) whose both ends lie closer than this to those of the last
-/// drawn segment are skipped, pixels: denser teeth only overpaint the same pixels (1 px teeth 1 px apart
-/// already cover the area evenly: their coverage ramps sum to one). Density and scale stay the scene's; this
-/// only limits overdraw when a zoomed-out comb has several teeth per pixel.
-inline constexpr double kSegmentSpacingPx = 1.0;
+/// drawn segment are skipped, pixels. Teeth 1 px wide with 2 px between them still read as a comb, as its
+/// teeth, and the tip envelope (a polyline through every tooth) keeps the comb's shape whatever the spacing;
+/// denser teeth fill the band in and cost far more than their pixels: llvmpipe rasterizes a thin triangle
+/// a 4 × 4 block at a time, so a 1 px wide tooth shades several times its area (docs/performance.md, "Editor
+/// frame time": a comb of teeth 1 px apart was the largest part of a dense frame). Density and scale stay the
+/// scene's; this only takes effect where a zoomed-out comb has teeth closer than 3 px.
+inline constexpr double kSegmentSpacingPx = 3.0;
 /// Strokes thinner than this are drawn this wide with their alpha scaled by width / kMinDrawnWidthPx, pixels.
 inline constexpr double kMinDrawnWidthPx = 1.0;
 

@@ -82,7 +82,32 @@ render::SceneGeometry geometryOf(const render::Scene& scene, const render::View&
   return g;
 }
 
-void expectSameGeometry(const render::SceneGeometry& a, const render::SceneGeometry& b, const std::string& what) {
+/// Glyphs of `merged` are glyphs of `all`, and every glyph of `all` has one of its kind (a knot glyph of any
+/// mode, or a handle dot: each kind merges in its own cells) in `merged` within a merging cell's diagonal
+/// (`cellPx`, the larger cell, times √2).
+void expectMergedGlyphs(const render::SceneGeometry& merged, const render::SceneGeometry& all, double cellPx,
+                        const std::string& what) {
+  const auto kind = [](const render::GlyphInstance& g) {
+    return (g.flags & 0xffu) == static_cast<std::uint32_t>(render::GlyphShape::HandleDot);
+  };
+  for (const render::GlyphInstance& u : merged.glyphs) {
+    EXPECT_TRUE(std::any_of(all.glyphs.begin(), all.glyphs.end(),
+                            [&](const render::GlyphInstance& v) {
+                              return u.x == v.x && u.y == v.y && u.radius == v.radius && u.flags == v.flags;
+                            }))
+        << what << ": a glyph at " << u.x << ", " << u.y << " that the whole scene does not draw";
+  }
+  for (const render::GlyphInstance& v : all.glyphs) {
+    EXPECT_TRUE(std::any_of(merged.glyphs.begin(), merged.glyphs.end(),
+                            [&](const render::GlyphInstance& u) {
+                              return kind(u) == kind(v) && std::hypot(u.x - v.x, u.y - v.y) <= cellPx * std::sqrt(2.0);
+                            }))
+        << what << ": nothing drawn near the glyph at " << v.x << ", " << v.y;
+  }
+}
+
+void expectSameGeometry(const render::SceneGeometry& a, const render::SceneGeometry& b, const std::string& what,
+                        bool glyphsMerge = false) {
   ASSERT_EQ(a.strokes.vertices.size(), b.strokes.vertices.size()) << what;
   for (std::size_t i = 0; i < a.strokes.vertices.size(); ++i) {
     const render::StrokeVertex &u = a.strokes.vertices[i], &v = b.strokes.vertices[i];
@@ -91,6 +116,10 @@ void expectSameGeometry(const render::SceneGeometry& a, const render::SceneGeome
         << what << ": vertex " << i;
   }
   EXPECT_EQ(a.strokes.indices, b.strokes.indices) << what;
+  if (glyphsMerge) {
+    expectMergedGlyphs(a, b, app::kGlyphCellFraction * app::kKnotGlyphSizePx, what);
+    return;
+  }
   ASSERT_EQ(a.glyphs.size(), b.glyphs.size()) << what;
   for (std::size_t i = 0; i < a.glyphs.size(); ++i) {
     const render::GlyphInstance &u = a.glyphs[i], &v = b.glyphs[i];
@@ -133,6 +162,7 @@ TEST(SceneThroughAView, AtNormalDensityDrawsTheSameGeometryAsTheWholeScene) {
     const char* name;
     render::View view;
     double ratio;
+    bool glyphsMerge = false;  ///< Glyphs closer than half their size (kGlyphCellFraction).
   };
   const ScreenRect small{0, 0, 480, 360};
   const std::vector<Case> cases = {
@@ -144,7 +174,7 @@ TEST(SceneThroughAView, AtNormalDensityDrawsTheSameGeometryAsTheWholeScene) {
       // Teeth less than a pixel apart (a quarter of a pixel in the tiny one), but never more than
       // kTeethPerPixel of them in one place.
       {"a thumbnail", viewOf(stored, {0, 0, 96, 72}), 1.0},
-      {"tiny", viewOf(stored, {0, 0, 24, 18}), 1.0},
+      {"tiny", viewOf(stored, {0, 0, 24, 18}), 1.0, true},
   };
   for (const app::SceneOptions& options : {editor, layers}) {
     const render::Scene whole = app::buildScene(doc, options);
@@ -152,7 +182,7 @@ TEST(SceneThroughAView, AtNormalDensityDrawsTheSameGeometryAsTheWholeScene) {
       app::SceneOptions through = options;
       through.view = app::SceneView{c.view, c.ratio};
       const render::Scene scene = app::buildScene(doc, through);
-      expectSameGeometry(geometryOf(scene, c.view, c.ratio), geometryOf(whole, c.view, c.ratio), c.name);
+      expectSameGeometry(geometryOf(scene, c.view, c.ratio), geometryOf(whole, c.view, c.ratio), c.name, c.glyphsMerge);
       EXPECT_LE(teethOf(scene), teethOf(whole)) << c.name;
       EXPECT_LE(scene.glyphs.size(), whole.glyphs.size()) << c.name;
     }
@@ -216,20 +246,23 @@ TEST(SceneThroughAView, ADenseCombCostsPixelsNotSegments) {
   const render::Scene scene = app::buildScene(c.doc, o);
   ASSERT_EQ(teethOf(whole), 17u * DenseCircle::kSegments);
 
-  // About one tooth, tick, envelope point and glyph of each kind per pixel of the circle (~690 px), not
-  // 1.7 million teeth and 100,000 knots.
-  const double L = c.lengthPx;
+  // About one tooth and tick per kSegmentSpacingPx (3 px) of the circle (~690 px), an envelope point per
+  // pixel, and a glyph of each kind per cell of half its size (5.5 px for a knot, 3 px for a handle dot),
+  // not 1.7 million teeth and 100,000 knots.
+  const double L = c.lengthPx, spacing = render::kSegmentSpacingPx;
   SCOPED_TRACE("circle of " + std::to_string(L) + " px");
-  EXPECT_GE(static_cast<double>(teethOf(scene)), 0.5 * L);
-  EXPECT_LE(static_cast<double>(teethOf(scene)), 2.0 * (L + 1.0));
-  EXPECT_LE(static_cast<double>(ticksOf(scene)), L + 1.0);
+  EXPECT_GE(static_cast<double>(teethOf(scene)), 0.5 * L / spacing);
+  EXPECT_LE(static_cast<double>(teethOf(scene)), 2.0 * (L / spacing + 1.0));
+  EXPECT_LE(static_cast<double>(ticksOf(scene)), L / spacing + 1.0);
   EXPECT_LE(static_cast<double>(polylinePointsOf(scene)), 3.0 * (L + 1.0) + 3.0 * L);  // Envelope, handle lines.
   std::size_t knots = 0, dots = 0;
   for (const auto& g : scene.glyphs) (g.shape == render::GlyphShape::HandleDot ? dots : knots)++;
-  // A curve of length L passes through at most about 2 L pixels (each pixel step moves one column or row).
-  EXPECT_GE(static_cast<double>(knots), 0.5 * L);
-  EXPECT_LE(static_cast<double>(knots), 2.0 * L + 4.0);
-  EXPECT_LE(static_cast<double>(dots), 2.0 * L + 4.0);
+  // A curve of length L passes through at most about 2 L / c cells of side c (each step to the next cell moves
+  // one column or row of them) and at least L / (c √2).
+  const double knotCell = 0.5 * app::kKnotGlyphSizePx, dotCell = 0.5 * 6.0;
+  EXPECT_GE(static_cast<double>(knots), L / (knotCell * std::sqrt(2.0)));
+  EXPECT_LE(static_cast<double>(knots), 2.0 * L / knotCell + 4.0);
+  EXPECT_LE(static_cast<double>(dots), 2.0 * L / dotCell + 4.0);
 
   // The teeth kept are teeth of the comb: on the circle, pointing out, as long as the auto scale makes them
   // (15 % of the control extent, curvature 1 / radius).

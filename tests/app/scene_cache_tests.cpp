@@ -205,10 +205,12 @@ std::size_t ticksOf(const render::Scene& s) {
 
 // ---- Range updates ----
 
-// 40 px per unit: a segment is ~40 px long, its 17 teeth 2.5 px apart, so nothing merges. The canvas shows
-// about 100 of the 400 segments (7 chunks), so some chunks are culled and the stroke is cut.
+// 60 px per unit: a segment is ~60 px long, its 17 teeth 3.75 px apart (more than render::kSegmentSpacingPx),
+// so nothing merges or thins. The canvas shows about 100 of the 400 segments, so some chunks are culled and
+// the stroke is cut.
 render::View waveView() {
-  return render::View(ScreenRect{0, 0, 4000, 600}, Vec2{210.0, 0.0}, 40.0);
+  static_assert(render::kSegmentSpacingPx < 60.0 / 16);
+  return render::View(ScreenRect{0, 0, 6000, 600}, Vec2{210.0, 0.0}, 60.0);
 }
 
 TEST(SceneCache, KnotsDraggedThroughTheControllerGiveTheSceneOfAWholeBuild) {
