@@ -42,6 +42,7 @@ add_library(continuum_editor STATIC
   naive_canvas.cpp
   offscreen.cpp
   options.cpp
+  overlay_panels.cpp
   overlay_scene.cpp
   recent_files.cpp
   scene_builder.cpp

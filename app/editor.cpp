@@ -14,6 +14,7 @@
 #include "app/curvature_plot.hpp"
 #include "app/editor_widgets.hpp"
 #include "app/file_browser.hpp"
+#include "app/overlay_panels.hpp"
 #include "app/scene_builder.hpp"
 #include "core/bezier.hpp"
 #include "core/io/document_io.hpp"
@@ -418,8 +419,7 @@ void Editor::drawCanvasOverlay() {
   drawInfluenceTint(list);
   drawCaption(list);
   drawPlotMarker(list);
-  drawOverlayNumbers(list);
-  drawHodographInset(list);
+  drawOverlayPanels(list, overlayPanels(controller_.document()), c, metrics_.scale);
   if (presentation_) drawPresentationMessage(list);
   list.PopClipRect();
 }

@@ -195,8 +195,6 @@ class Editor {
   void stepCursor(double fraction);
   void advanceCursor(double seconds);
   void drawCursorBar();
-  void drawOverlayNumbers(ImDrawList& list) const;
-  void drawHodographInset(ImDrawList& list) const;
   const core::Curve* plottedCurve() const;
   void drawCaption(ImDrawList& list) const;
   void drawKnotInspector();

@@ -1,5 +1,7 @@
 // The editor's teaching overlays that live only in the window (issue 13): the influence tint while a knot
-// is dragged. (The overlays a document stores, drawn by `render --editor-style` too, are in the scene.)
+// is dragged; and the parameter cursor with its toggles. (The overlays a document stores are drawn by
+// `render --editor-style` too: in the scene, app/overlay_scene.hpp, and the numbers box and the hodograph
+// inset, app/overlay_panels.hpp.)
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -8,9 +10,7 @@
 
 #include "app/editor.hpp"
 #include "app/editor_widgets.hpp"
-#include "app/overlay_scene.hpp"
 #include "core/edit.hpp"
-#include "core/kinematics.hpp"
 
 namespace continuum::app {
 
@@ -102,14 +102,6 @@ std::optional<CursorCurve> cursorCurve(const core::Document& doc) {
   c.t0 = c.curve->knots.front().t;
   c.t1 = c.curve->closed ? c.curve->tClose : c.curve->knots.back().t;
   return c;
-}
-
-std::string number(double v) {
-  return formatNumber(v, 4);
-}
-
-std::string optionalNumber(const std::optional<double>& v) {
-  return v ? formatNumber(*v, 4) : std::string("undefined");
 }
 
 }  // namespace
@@ -241,114 +233,6 @@ void Editor::drawCursorBar() {
   ImGui::SetNextItemWidth(std::max(40.0f, ImGui::GetContentRegionAvail().x * 0.6f));
   if (ImGui::SliderFloat("speed##cursor", &speed, 0.05f, 4.0f, "speed %.2f\u00d7", ImGuiSliderFlags_Logarithmic))
     playSpeed_ = speed;
-}
-
-void Editor::drawOverlayNumbers(ImDrawList& list) const {
-  // The numbers behind the particle and the joint construction, at the canvas's bottom left: what a lecturer
-  // reads out (visible in presentation mode too).
-  const core::Document& doc = controller_.document();
-  const core::OverlaySettings& o = doc.overlays;
-  if (!o.particle && !o.construction) return;
-  const OverlayReadout r = overlayReadout(doc);
-  std::vector<std::string> lines;
-  if (o.particle && r.cursor) {
-    const core::CursorKinematics& k = *r.cursor;
-    if (k.atJoint) {
-      lines.push_back("t = " + number(k.t) + "  (joint at knot index " + std::to_string(k.joint) + ")");
-      lines.push_back("|x\u2032\u207b| = " + number(k.before.speed) + "   |x\u2032\u207a| = " + number(k.after.speed) +
-                      "   ratio " + optionalNumber(k.speedRatio));
-      lines.push_back("\u03ba\u207b = " + optionalNumber(k.before.curvature) +
-                      "   \u03ba\u207a = " + optionalNumber(k.after.curvature));
-      lines.push_back("|x\u2033\u207b| = " + number(std::hypot(k.before.acceleration.x, k.before.acceleration.y)) +
-                      "   |x\u2033\u207a| = " + number(std::hypot(k.after.acceleration.x, k.after.acceleration.y)));
-    } else {
-      lines.push_back("t = " + number(k.t) + "   |x\u2032| = " + number(k.before.speed) +
-                      "   \u03ba = " + optionalNumber(k.before.curvature));
-    }
-    lines.push_back("arrows: x\u2032 \u00d7 " + number(r.velocityScale) + ",  x\u2033 \u00d7 " +
-                    number(r.accelerationScale));
-  }
-  if (o.construction && r.construction) {
-    const core::JointConstruction& j = *r.construction;
-    lines.push_back("Knot " + std::to_string(*o.construction) + ":  a : b = " + optionalNumber(j.lengthRatio) +
-                    "   \u0394\u207b : \u0394\u207a = " + number(j.intervalRatio) + "  (C\u00b9: equal)");
-    lines.push_back("A-frame |d\u207b \u2212 d\u207a| = " + number(j.dGap) + "  (C\u00b2: 0)");
-    lines.push_back("triangles " + number(j.areaBefore) + " : " + number(j.areaAfter) + " = " +
-                    optionalNumber(j.areaRatio) + "   a\u00b3/b\u00b3 = " + optionalNumber(j.cubeRatio) +
-                    "  (G\u00b2: equal)");
-  }
-  if (lines.empty()) return;
-  const render::ScreenRect& c = layout_.canvas;
-  const float pad = 6.0f * metrics_.scale;
-  float width = 0.0f;
-  for (const std::string& line : lines) width = std::max(width, ImGui::CalcTextSize(line.c_str()).x);
-  const float lineHeight = ImGui::GetTextLineHeightWithSpacing();
-  const float height = lineHeight * static_cast<float>(lines.size());
-  const ImVec2 at(static_cast<float>(c.x) + 2 * pad, static_cast<float>(c.y + c.height) - height - 2 * pad);
-  list.AddRectFilled(ImVec2(at.x - pad, at.y - pad),
-                     ImVec2(at.x + width + pad, at.y + lineHeight * static_cast<float>(lines.size()) + pad),
-                     toImU32(colours::kCanvas, 0.85f));
-  for (std::size_t i = 0; i < lines.size(); ++i)
-    list.AddText(ImVec2(at.x, at.y + lineHeight * static_cast<float>(i)), toImU32(colours::kText), lines[i].c_str());
-}
-
-void Editor::drawHodographInset(ImDrawList& list) const {
-  // The hodograph of the segment under the cursor in an inset at the canvas's bottom right: the control
-  // polygon of x′(t) (vectors from the inset's origin, scaled by 1/Δ), the hodograph itself (a quadratic for a
-  // cubic segment), and x′ at the cursor as an arrow from the origin.
-  const core::Document& doc = controller_.document();
-  if (!doc.overlays.hodograph) return;
-  const std::optional<CursorCurve> c = cursorCurve(doc);
-  if (!c) return;
-  const core::BezierSpline2 spline = core::toSpline(*c->curve);
-  const core::CursorKinematics k = core::cursorKinematics(spline, doc.overlays.t);
-  const int segment = k.after.segment;
-  const std::vector<core::Vec2> polygon = core::hodographPolygon(spline, segment);
-  if (polygon.empty()) return;
-  const render::ScreenRect& canvas = layout_.canvas;
-  const float side =
-      std::min(220.0f * metrics_.scale, 0.4f * static_cast<float>(std::min(canvas.width, canvas.height)));
-  if (side < 40.0f) return;
-  const float pad = 8.0f * metrics_.scale;
-  const ImVec2 lo(static_cast<float>(canvas.x + canvas.width) - side - pad,
-                  static_cast<float>(canvas.y + canvas.height) - side - pad);
-  const ImVec2 hi(lo.x + side, lo.y + side);
-  list.AddRectFilled(lo, hi, toImU32(colours::kCanvas, 0.92f));
-  list.AddRect(lo, hi, toImU32(colours::kPanelBorder));
-  // The scale: the origin and every polygon vertex inside, with a margin.
-  double extent = 0.0;
-  for (const core::Vec2& v : polygon) extent = std::max({extent, std::abs(v.x), std::abs(v.y)});
-  if (!(extent > 0.0)) return;
-  const float half = 0.5f * side - 2 * pad;
-  const ImVec2 origin(0.5f * (lo.x + hi.x), 0.5f * (lo.y + hi.y));
-  auto at = [&](core::Vec2 v) {
-    return ImVec2(origin.x + static_cast<float>(v.x / extent) * half,
-                  origin.y - static_cast<float>(v.y / extent) * half);
-  };
-  const ImU32 axis = toImU32(render::Rgb{200, 204, 212});
-  list.AddLine(ImVec2(lo.x + pad, origin.y), ImVec2(hi.x - pad, origin.y), axis);
-  list.AddLine(ImVec2(origin.x, lo.y + pad), ImVec2(origin.x, hi.y - pad), axis);
-  const ImU32 grey = toImU32(render::Rgb{120, 128, 140});
-  for (std::size_t i = 0; i + 1 < polygon.size(); ++i) list.AddLine(at(polygon[i]), at(polygon[i + 1]), grey, 1.0f);
-  for (const core::Vec2& v : polygon) list.AddCircleFilled(at(v), 3.0f * metrics_.scale, grey);
-  // The hodograph curve: de Casteljau on the polygon at a few dozen parameters.
-  std::vector<ImVec2> points;
-  for (int i = 0; i <= 48; ++i) {
-    const double u = i / 48.0;
-    std::vector<core::Vec2> level = polygon;
-    while (level.size() > 1) {
-      for (std::size_t j = 0; j + 1 < level.size(); ++j) level[j] = (1.0 - u) * level[j] + u * level[j + 1];
-      level.pop_back();
-    }
-    points.push_back(at(level.front()));
-  }
-  list.AddPolyline(points.data(), static_cast<int>(points.size()), toImU32(render::Rgb{26, 82, 217}), 0,
-                   2.0f * metrics_.scale);
-  // x′ at the cursor (the t⁺ side at a joint).
-  const ImVec2 tip = at(k.after.velocity);
-  list.AddLine(origin, tip, toImU32(render::Rgb{217, 26, 26}), 2.0f * metrics_.scale);
-  list.AddCircleFilled(tip, 3.5f * metrics_.scale, toImU32(render::Rgb{217, 26, 26}));
-  list.AddText(ImVec2(lo.x + pad, lo.y + 0.5f * pad), toImU32(colours::kText), "hodograph x\u2032(t)");
 }
 
 }  // namespace continuum::app

@@ -3,8 +3,9 @@
 // one-sided sets at a joint), de Casteljau's polygons, the joint constructions at a knot (C¹ handles, the C²
 // A-frame, the G² triangles), and an interpolate curve under the other parameterizations. Appended to the
 // scene in editor style by SceneBuilder and SceneCache alike, so that `render --editor-style` draws what the
-// canvas draws. The hodograph inset is not drawn here (the editor draws it with ImGui from
-// core::hodographPolygon). CPU only: includes no GL, GLFW or ImGui header.
+// canvas draws. The numbers box and the hodograph inset are not drawn here: ImGui draws them over the scene
+// (app/overlay_panels.hpp), in the editor and in `render --editor-style` alike. CPU only: includes no GL, GLFW
+// or ImGui header.
 //
 // Units: positions in world units; sizes and widths in screen pixels (times SceneOptions::uiScale, as the
 // knot glyphs and strokes are). Arrow heads need the view's scale; without a view a head is a fifth of its

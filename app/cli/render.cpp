@@ -6,7 +6,9 @@
 // Each picture is exactly what a separate `render` of that job gives. While this thread draws a picture (and
 // first, while it sets up GL), the next job's input is read and its geometry built by std::async, and the
 // previous picture is compressed and written by another; whatever they throw reaches this thread through
-// their futures. Never touches GLFW or the display.
+// their futures. With --editor-style, the numbers box and the hodograph inset a document's overlays ask for
+// are drawn over the picture by one ImGui frame (app/overlay_panels.hpp), with an ImGui session made for the
+// first picture that has them and kept for the rest. Never touches GLFW or the display.
 #include "app/cli/render.hpp"
 
 #include <algorithm>
@@ -21,6 +23,7 @@
 
 #include "app/cli/verbs.hpp"
 #include "app/options.hpp"
+#include "app/overlay_panels.hpp"
 #include "app/scene_builder.hpp"
 #include "core/excerpt.hpp"
 #include "core/io/document_io.hpp"
@@ -54,9 +57,10 @@ constexpr const char* kRenderUsage =
     "  --comb-scale S         comb scale in world units^2 (default auto: longest tooth 15 % of the extent)\n"
     "  --select ID,...        draw these knots (ids) selected; --hover ID draws one hovered (screenshot tests)\n"
     "  --editor-style         draw as the editor's canvas does (the document's colours, widths, combs, knots,\n"
-    "                         handles, grid, and its stored view unless --view is given)\n"
-    "  --ui-scale S           with --editor-style: glyphs and stroke widths S times larger, as the editor\n"
-    "                         draws them at UI scale S (0.5 to 4; default 1)\n"
+    "                         handles, grid, overlays with their numbers box and hodograph inset, and its\n"
+    "                         stored view unless --view is given)\n"
+    "  --ui-scale S           with --editor-style: glyphs, stroke widths and the overlays' text and boxes S\n"
+    "                         times larger, as the editor draws them at UI scale S (0.5 to 4; default 1)\n"
     "  --no-grid              with --editor-style: no grid (the editor's '#' turned it off)\n"
     "All pictures share one GL context. A job that fails writes nothing and is reported as\n"
     "'render: job K (INPUT): message'; the others still run.\n"
@@ -209,9 +213,16 @@ core::Result<std::vector<Job>> commandLineJobs(const cli::ParsedArgs& args) {
   return jobs;
 }
 
-/// Reads the job's input and builds its frame, the picture's geometry: all of its work but GL's. Errors are
-/// input errors.
-core::Result<render::PreparedFrame> preparePicture(const Job& job, const cli::Verb& verb) {
+/// A picture ready for GL: its geometry, and the panels ImGui draws over it (in editor style).
+struct PreparedPicture {
+  render::PreparedFrame frame;
+  OverlayPanels panels;
+  float uiScale = 1.0f;
+};
+
+/// Reads the job's input and builds its frame, the picture's geometry, and its panels: all of its work but
+/// GL's. Errors are input errors.
+core::Result<PreparedPicture> preparePicture(const Job& job, const cli::Verb& verb) {
   if (!job.settings) return job.settings.error();
   const PictureSettings& s = *job.settings;
   auto text = verb.read(job.input);
@@ -254,9 +265,11 @@ core::Result<render::PreparedFrame> preparePicture(const Job& job, const cli::Ve
   // The scene for that view only: what is off the picture or finer than its pixels is left out or merged.
   const render::View view = render::View::fitting(world, canvas);
   const render::Scene scene = builder.build(SceneView{view, 1.0});
-  render::PreparedFrame frame;
-  render::Renderer::prepare(scene, view, s.size, 1.0, frame);
-  return frame;
+  PreparedPicture picture;
+  render::Renderer::prepare(scene, view, s.size, 1.0, picture.frame);
+  if (s.scene.editorStyle) picture.panels = overlayPanels(doc);
+  picture.uiScale = s.scene.uiScale;
+  return picture;
 }
 
 /// The message of an exception that fails a job: out of memory says so.
@@ -318,7 +331,7 @@ int renderJobs(const std::vector<Job>& jobs, const cli::Verb& verb) {
 
   // GL is set up here while the first input is read, unless the process runs under an address-space limit:
   // then Mesa, which dies of a signal when its mappings fail, makes them before this process's own.
-  std::future<core::Result<render::PreparedFrame>> next;
+  std::future<core::Result<PreparedPicture>> next;
   const bool glFirst = render::addressSpaceLimited();
   if (!glFirst) next = prepare(0);
   // The context's size is the first valid job's that fits in memory; others resize it.
@@ -334,6 +347,7 @@ int renderJobs(const std::vector<Job>& jobs, const cli::Verb& verb) {
   auto renderer = render::Renderer::create();
   if (!renderer) return verb.fail("cannot set up the renderer: " + renderer.error().message, 1);
   if (glFirst) next = prepare(0);
+  OverlayPanelPass panels;  // Destroyed before the context, which its GL objects live on.
 
   // Three stages overlap: while this thread draws job k, one task builds job k+1's geometry and another
   // compresses and writes job k-1's picture (a copy of the buffer, which the next draw overwrites).
@@ -349,7 +363,7 @@ int renderJobs(const std::vector<Job>& jobs, const cli::Verb& verb) {
     }
   };
   for (std::size_t k = 0; k < jobs.size(); ++k) {
-    std::optional<core::Result<render::PreparedFrame>> picture;
+    std::optional<core::Result<PreparedPicture>> picture;
     std::optional<std::pair<std::string, int>> failure;  // This job's message and exit code.
     try {
       picture = next.get();
@@ -362,7 +376,7 @@ int renderJobs(const std::vector<Job>& jobs, const cli::Verb& verb) {
       if (k + 1 < jobs.size()) next = prepare(k + 1);
       if (picture && !*picture) failure = {picture->error().message, 2};
       if (picture && *picture) {
-        const render::PreparedFrame& frame = **picture;
+        const render::PreparedFrame& frame = (*picture)->frame;
         // Mesa cannot be asked to fail gracefully when memory runs out: it would die of a signal. So the memory
         // is looked at first, once more after the previous picture's write has let go of its memory.
         const bool sameSize = frame.framebuffer == (*context)->framebufferSize();
@@ -378,6 +392,7 @@ int renderJobs(const std::vector<Job>& jobs, const cli::Verb& verb) {
           ready = (*context)->resize(frame.framebuffer);
         }
         if (ready) ready = (*renderer)->draw(frame);
+        if (ready) ready = panels.draw((*picture)->panels, frame.framebuffer, (*picture)->uiScale);
         if (!ready) {
           failure = {ready.error().message, 1};
         } else {

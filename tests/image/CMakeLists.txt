@@ -17,7 +17,8 @@ add_executable(image_tests
   image_support.cpp
   analytic_tests.cpp
   golden_tests.cpp
-  overlay_tests.cpp)
+  overlay_tests.cpp
+  overlay_panel_tests.cpp)
 target_link_libraries(image_tests PRIVATE continuum_render continuum_test_support nlohmann_json::nlohmann_json
                                           PkgConfig::CONTINUUM_IMAGE_STB continuum_warnings)
 target_compile_definitions(image_tests PRIVATE

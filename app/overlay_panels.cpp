@@ -1,0 +1,184 @@
+#include "app/overlay_panels.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+
+#include "app/editor_widgets.hpp"
+#include "app/imgui_session.hpp"
+#include "app/overlay_scene.hpp"
+#include "core/bezier.hpp"
+#include "core/kinematics.hpp"
+
+namespace continuum::app {
+
+using widgets::formatNumber;
+using widgets::toImU32;
+
+namespace {
+
+// The inset's hodograph curve: de Casteljau on its polygon at this many steps.
+constexpr int kHodographSteps = 48;
+
+std::string number(double v) {
+  return formatNumber(v, 4);
+}
+
+std::string optionalNumber(const std::optional<double>& v) {
+  return v ? formatNumber(*v, 4) : std::string("undefined");
+}
+
+// The particle's numbers: t and the one-sided speeds, curvatures and accelerations at a joint, t, ‖x′‖ and κ
+// elsewhere; then the arrow scales.
+void particleLines(const OverlayReadout& r, std::vector<std::string>& lines) {
+  const core::CursorKinematics& k = *r.cursor;
+  if (k.atJoint) {
+    lines.push_back("t = " + number(k.t) + "  (joint at knot index " + std::to_string(k.joint) + ")");
+    lines.push_back("|x\u2032\u207b| = " + number(k.before.speed) + "   |x\u2032\u207a| = " + number(k.after.speed) +
+                    "   ratio " + optionalNumber(k.speedRatio));
+    lines.push_back("\u03ba\u207b = " + optionalNumber(k.before.curvature) +
+                    "   \u03ba\u207a = " + optionalNumber(k.after.curvature));
+    lines.push_back("|x\u2033\u207b| = " + number(std::hypot(k.before.acceleration.x, k.before.acceleration.y)) +
+                    "   |x\u2033\u207a| = " + number(std::hypot(k.after.acceleration.x, k.after.acceleration.y)));
+  } else {
+    lines.push_back("t = " + number(k.t) + "   |x\u2032| = " + number(k.before.speed) +
+                    "   \u03ba = " + optionalNumber(k.before.curvature));
+  }
+  lines.push_back("arrows: x\u2032 \u00d7 " + number(r.velocityScale) + ",  x\u2033 \u00d7 " +
+                  number(r.accelerationScale));
+}
+
+// The joint construction's numbers: the C¹ ratios, the C² A-frame gap, the G² triangle areas.
+void constructionLines(std::int64_t knot, const core::JointConstruction& j, std::vector<std::string>& lines) {
+  lines.push_back("Knot " + std::to_string(knot) + ":  a : b = " + optionalNumber(j.lengthRatio) +
+                  "   \u0394\u207b : \u0394\u207a = " + number(j.intervalRatio) + "  (C\u00b9: equal)");
+  lines.push_back("A-frame |d\u207b \u2212 d\u207a| = " + number(j.dGap) + "  (C\u00b2: 0)");
+  lines.push_back("triangles " + number(j.areaBefore) + " : " + number(j.areaAfter) + " = " +
+                  optionalNumber(j.areaRatio) + "   a\u00b3/b\u00b3 = " + optionalNumber(j.cubeRatio) +
+                  "  (G\u00b2: equal)");
+}
+
+void drawNumbers(ImDrawList& list, const std::vector<std::string>& lines, const render::ScreenRect& c, float scale) {
+  // What a lecturer reads out, at the canvas's bottom left (in presentation mode too).
+  if (lines.empty()) return;
+  const float pad = kPanelPadPx * scale;
+  float width = 0.0f;
+  for (const std::string& line : lines) width = std::max(width, ImGui::CalcTextSize(line.c_str()).x);
+  const float lineHeight = ImGui::GetTextLineHeightWithSpacing();
+  const float height = lineHeight * static_cast<float>(lines.size());
+  const ImVec2 at(static_cast<float>(c.x) + 2 * pad, static_cast<float>(c.y + c.height) - height - 2 * pad);
+  list.AddRectFilled(ImVec2(at.x - pad, at.y - pad), ImVec2(at.x + width + pad, at.y + height + pad),
+                     toImU32(colours::kCanvas, kNumbersFillAlpha));
+  for (std::size_t i = 0; i < lines.size(); ++i)
+    list.AddText(ImVec2(at.x, at.y + lineHeight * static_cast<float>(i)), toImU32(colours::kText), lines[i].c_str());
+}
+
+void drawInset(ImDrawList& list, const HodographInset& inset, const render::ScreenRect& canvas, float scale) {
+  // The control polygon of x′(t) (vectors from the inset's origin), the hodograph itself (a quadratic for a
+  // cubic segment), and x′ at the cursor as an arrow from the origin.
+  const std::optional<render::ScreenRect> rect = hodographInsetRect(canvas, scale);
+  if (!rect || inset.polygon.empty()) return;
+  const float side = static_cast<float>(rect->width);
+  const float pad = kInsetMarginPx * scale;
+  const ImVec2 lo(static_cast<float>(rect->x), static_cast<float>(rect->y));
+  const ImVec2 hi(lo.x + side, lo.y + side);
+  list.AddRectFilled(lo, hi, toImU32(colours::kCanvas, kInsetFillAlpha));
+  list.AddRect(lo, hi, toImU32(colours::kPanelBorder));
+  // The scale: the origin and every polygon vertex inside, with a margin.
+  double extent = 0.0;
+  for (const core::Vec2& v : inset.polygon) extent = std::max({extent, std::abs(v.x), std::abs(v.y)});
+  if (!(extent > 0.0)) return;
+  const float half = 0.5f * side - 2 * pad;
+  const ImVec2 origin(0.5f * (lo.x + hi.x), 0.5f * (lo.y + hi.y));
+  auto at = [&](core::Vec2 v) {
+    return ImVec2(origin.x + static_cast<float>(v.x / extent) * half,
+                  origin.y - static_cast<float>(v.y / extent) * half);
+  };
+  const ImU32 axis = toImU32(render::Rgb{200, 204, 212});
+  list.AddLine(ImVec2(lo.x + pad, origin.y), ImVec2(hi.x - pad, origin.y), axis);
+  list.AddLine(ImVec2(origin.x, lo.y + pad), ImVec2(origin.x, hi.y - pad), axis);
+  const ImU32 grey = toImU32(render::Rgb{120, 128, 140});
+  const std::vector<core::Vec2>& polygon = inset.polygon;
+  for (std::size_t i = 0; i + 1 < polygon.size(); ++i) list.AddLine(at(polygon[i]), at(polygon[i + 1]), grey, 1.0f);
+  for (const core::Vec2& v : polygon) list.AddCircleFilled(at(v), 3.0f * scale, grey);
+  std::vector<ImVec2> points;
+  for (int i = 0; i <= kHodographSteps; ++i) {
+    const double u = i / static_cast<double>(kHodographSteps);
+    std::vector<core::Vec2> level = polygon;
+    while (level.size() > 1) {
+      for (std::size_t j = 0; j + 1 < level.size(); ++j) level[j] = (1.0 - u) * level[j] + u * level[j + 1];
+      level.pop_back();
+    }
+    points.push_back(at(level.front()));
+  }
+  list.AddPolyline(points.data(), static_cast<int>(points.size()), toImU32(render::Rgb{26, 82, 217}), 0, 2.0f * scale);
+  const ImVec2 tip = at(inset.velocity);
+  list.AddLine(origin, tip, toImU32(render::Rgb{217, 26, 26}), 2.0f * scale);
+  list.AddCircleFilled(tip, 3.5f * scale, toImU32(render::Rgb{217, 26, 26}));
+  list.AddText(ImVec2(lo.x + pad, lo.y + 0.5f * pad), toImU32(colours::kText), "hodograph x\u2032(t)");
+}
+
+}  // namespace
+
+OverlayPanels overlayPanels(const core::Document& doc) {
+  const core::OverlaySettings& o = doc.overlays;
+  OverlayPanels panels;
+  if (!o.particle && !o.construction && !o.hodograph) return panels;
+  const OverlayReadout r = overlayReadout(doc);
+  if (o.particle && r.cursor) particleLines(r, panels.numbers);
+  if (o.construction && r.construction) constructionLines(*o.construction, *r.construction, panels.numbers);
+  if (o.hodograph && r.cursor) {
+    const core::BezierSpline2 spline = core::toSpline(doc.curves[*r.curve]);
+    HodographInset inset{core::hodographPolygon(spline, r.cursor->after.segment), r.cursor->after.velocity};
+    if (!inset.polygon.empty()) panels.hodograph = std::move(inset);
+  }
+  return panels;
+}
+
+std::optional<render::ScreenRect> hodographInsetRect(const render::ScreenRect& canvas, float uiScale) {
+  const float side =
+      std::min(kInsetSidePx * uiScale, kInsetMaxFraction * static_cast<float>(std::min(canvas.width, canvas.height)));
+  if (side < kInsetMinSidePx) return std::nullopt;
+  const float pad = kInsetMarginPx * uiScale;
+  return render::ScreenRect{static_cast<float>(canvas.x + canvas.width) - side - pad,
+                            static_cast<float>(canvas.y + canvas.height) - side - pad, side, side};
+}
+
+void drawOverlayPanels(ImDrawList& list, const OverlayPanels& panels, const render::ScreenRect& canvas, float uiScale) {
+  drawNumbers(list, panels.numbers, canvas, uiScale);
+  if (panels.hodograph) drawInset(list, *panels.hodograph, canvas, uiScale);
+}
+
+OverlayPanelPass::OverlayPanelPass() = default;
+
+OverlayPanelPass::~OverlayPanelPass() = default;
+
+core::Status OverlayPanelPass::draw(const OverlayPanels& panels, render::Size picture, float uiScale) {
+  if (panels.empty()) return core::Ok{};
+  if (!session_) {
+    auto session = std::make_unique<ImGuiSession>(UiMetrics{uiScale});
+    ImGui::GetIO().BackendPlatformName = "continuum_render";
+    if (auto ready = session->initRenderer(); !ready) return ready;
+    session_ = std::move(session);
+    ++fontBuilds_;
+  } else if (session_->metrics().scale != uiScale) {
+    session_->setStyle(uiScale, session_->theme());
+    ++fontBuilds_;
+  }
+  ImGuiIO& io = ImGui::GetIO();
+  io.DisplaySize = ImVec2(static_cast<float>(picture.width), static_cast<float>(picture.height));
+  io.DisplayFramebufferScale = ImVec2(1.0f, 1.0f);
+  io.DeltaTime = 1.0f / 60.0f;
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui::NewFrame();
+  // As the editor draws them: into the background list, over the canvas (here the whole picture).
+  const render::ScreenRect canvas{0.0, 0.0, static_cast<double>(picture.width), static_cast<double>(picture.height)};
+  drawOverlayPanels(*ImGui::GetBackgroundDrawList(), panels, canvas, uiScale);
+  ImGui::Render();
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  return core::Ok{};
+}
+
+}  // namespace continuum::app
