@@ -4,6 +4,9 @@
 #    the defaults, and the usage/input/environment errors.
 #  - Golden (golden_tests.cpp): typical scenes against tests/data/golden/*.png with (max, mean) thresholds;
 #    CONTINUUM_UPDATE_GOLDENS=1 rewrites them (tests/data/golden/README.md).
+#  - Overlay panels (overlay_panel_tests.cpp): the numbers box and the hodograph inset drawn over the picture,
+#    at rectangles worked out by hand, in one or many pictures per process, and the editor's export against its
+#    canvas with both on.
 # One ctest entry: main() probes for an offscreen GL context and exits 77 (skipped, loudly) without one, or
 # fails when CI=true. Rendered, actual and diff PNGs go to ${CMAKE_CURRENT_BINARY_DIR}/output.
 find_package(PkgConfig REQUIRED)
