@@ -4,6 +4,9 @@
 #    the defaults, and the usage/input/environment errors.
 #  - Golden (golden_tests.cpp): typical scenes against tests/data/golden/*.png with (max, mean) thresholds;
 #    CONTINUUM_UPDATE_GOLDENS=1 rewrites them (tests/data/golden/README.md).
+#  - Overlay panels (overlay_panel_tests.cpp): the numbers box and the hodograph inset drawn over the picture,
+#    at rectangles worked out by hand, in one or many pictures per process, and the editor's export against its
+#    canvas with both on.
 # One ctest entry: main() probes for an offscreen GL context and exits 77 (skipped, loudly) without one, or
 # fails when CI=true. Rendered, actual and diff PNGs go to ${CMAKE_CURRENT_BINARY_DIR}/output.
 find_package(PkgConfig REQUIRED)
@@ -17,7 +20,8 @@ add_executable(image_tests
   image_support.cpp
   analytic_tests.cpp
   golden_tests.cpp
-  overlay_tests.cpp)
+  overlay_tests.cpp
+  overlay_panel_tests.cpp)
 target_link_libraries(image_tests PRIVATE continuum_render continuum_test_support nlohmann_json::nlohmann_json
                                           PkgConfig::CONTINUUM_IMAGE_STB continuum_warnings)
 target_compile_definitions(image_tests PRIVATE
