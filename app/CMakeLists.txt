@@ -25,6 +25,7 @@ add_library(continuum_editor STATIC
   cli/render.cpp
   cli/replay.cpp
   controller.cpp
+  compared_curves.cpp
   curvature_plot.cpp
   editor.cpp
   editor_files.cpp

@@ -412,6 +412,24 @@ PlotMapping plotMapping(const PlotSeries& series, PlotAxis axis, KappaRange rang
   return m;
 }
 
+KappaRange sharedRange(const std::vector<KappaRange>& ranges) {
+  if (ranges.empty()) return KappaRange{};
+  if (ranges.size() == 1) return ranges.front();
+  std::vector<KappaRange> bySpan = ranges;
+  std::sort(bySpan.begin(), bySpan.end(),
+            [](const KappaRange& a, const KappaRange& b) { return a.hi - a.lo < b.hi - b.lo; });
+  const std::size_t tame = (bySpan.size() + 1) / 2;
+  KappaRange core = bySpan.front(), all = bySpan.front();
+  for (std::size_t i = 1; i < bySpan.size(); ++i) {
+    if (i < tame) core = KappaRange{std::min(core.lo, bySpan[i].lo), std::max(core.hi, bySpan[i].hi)};
+    all = KappaRange{std::min(all.lo, bySpan[i].lo), std::max(all.hi, bySpan[i].hi)};
+  }
+  const double reach = kPlotWildSpans * (core.hi - core.lo);
+  const KappaRange shared{std::max(all.lo, core.lo - reach), std::min(all.hi, core.hi + reach)};
+  // A reach that overflows (spans near the greatest double) leaves the union.
+  return shared.hi > shared.lo && std::isfinite(shared.hi - shared.lo) ? shared : all;
+}
+
 std::vector<double> niceTicks(double lo, double hi, int count) {
   std::vector<double> ticks;
   const double raw = (hi - lo) / std::max(count, 1);
@@ -517,13 +535,24 @@ PlotPicture layoutPlot(const PlotSeries& series, const PlotMapping& mapping, con
 
   const std::vector<PlotSample>& samples = series.samples();
   ColumnReducer reducer(picture);
+  // The runs of samples beyond the range: open while the last sample was beyond it on that side.
+  bool above = false, below = false;
   for (const PlotSample& sample : samples) {
     const std::optional<double>& value = sample.value(q);
     if (!value) {
       reducer.breakRun();
+      above = below = false;
       continue;
     }
-    reducer.add(xOf(sample.abscissa(mapping.axis)), yOf(value));
+    const float x = xOf(sample.abscissa(mapping.axis));
+    reducer.add(x, yOf(value));
+    const bool over = *value > mapping.kappa.hi, under = *value < mapping.kappa.lo;
+    if (over && above) picture.clippedAbove.back().to = x;
+    if (over && !above) picture.clippedAbove.push_back({x, x});
+    if (under && below) picture.clippedBelow.back().to = x;
+    if (under && !below) picture.clippedBelow.push_back({x, x});
+    above = over;
+    below = under;
   }
   reducer.end();
 
@@ -543,9 +572,11 @@ PlotPicture layoutPlot(const PlotSeries& series, const PlotMapping& mapping, con
     mark.jump = joint.jumps(q);
     mark.undefined = !joint.valueBefore(q) || !joint.valueAfter(q);
     if (joint.closing) {
-      mark.x = f.x1;
+      // At both ends of the series' domain (the frame's edges unless the plot spans other curves too).
+      const auto [d0, d1] = series.domain(mapping.axis);
+      mark.x = xOf(d1);
       picture.joints.push_back(mark);
-      mark.x = f.x0;
+      mark.x = xOf(d0);
       picture.joints.push_back(mark);
       continue;
     }
@@ -690,6 +721,7 @@ PlotResult drawCurvaturePlot(const char* id, const PlotSeries& series, PlotState
 
   // The axis toggle and the readout take a line each when they leave the plot a few lines of its own.
   const float lineHeight = ImGui::GetTextLineHeightWithSpacing();
+  std::optional<ImVec2> legendAt;
   const bool rows = height >= ImGui::GetFrameHeightWithSpacing() + 4.0f * lineHeight;
   if (rows) {
     ImGui::TextUnformatted(state.quantity == PlotQuantity::Speed ? "|x\u2032| against" : "\u03ba against");
@@ -701,6 +733,10 @@ PlotResult drawCurvaturePlot(const char* id, const PlotSeries& series, PlotState
     const PlotAxis chosen = axis == 0 ? PlotAxis::T : PlotAxis::ArcLength;
     result.axisChanged = toggled && chosen != state.axis;
     state.axis = chosen;
+    // The legend goes on the rest of this line, drawn below once the pictures say what runs off the plot.
+    ImGui::SameLine();
+    legendAt = ImGui::GetCursorScreenPos();
+    ImGui::NewLine();
   }
 
   // The plot: an invisible button takes the pointer.
@@ -714,7 +750,10 @@ PlotResult drawCurvaturePlot(const char* id, const PlotSeries& series, PlotState
   const PlotQuantity quantity = state.quantity;
   const bool hold = input.holdRange && state.lastRange && state.lastRangeCurve == series.curveId() &&
                     state.lastRangeQuantity == quantity;
-  const KappaRange range = hold ? *state.lastRange : series.range(quantity);
+  std::vector<KappaRange> ranges{series.range(quantity)};
+  for (const PlotCurve& other : input.others)
+    if (other.series && !other.series->empty()) ranges.push_back(other.series->range(quantity));
+  const KappaRange range = hold ? *state.lastRange : sharedRange(ranges);
   state.lastRange = range;
   state.lastRangeCurve = series.curveId();
   state.lastRangeQuantity = quantity;
@@ -742,8 +781,22 @@ PlotResult drawCurvaturePlot(const char* id, const PlotSeries& series, PlotState
   frame.x1 = std::max(frame.x1, frame.x0 + 1.0f);
   frame.y1 = std::max(frame.y1, frame.y0 + 1.0f);
   state.widthPx = std::max(1, static_cast<int>(frame.width()));
-  const PlotMapping mapping = plotMapping(series, state.axis, range, frame, quantity);
+  PlotMapping mapping = plotMapping(series, state.axis, range, frame, quantity);
+  // The abscissa spans every curve's domain.
+  bool spanned = !series.empty();
+  for (const PlotCurve& other : input.others) {
+    if (!other.series || other.series->empty()) continue;
+    const auto [d0, d1] = other.series->domain(state.axis);
+    mapping.a0 = spanned ? std::min(mapping.a0, d0) : d0;
+    mapping.a1 = spanned ? std::max(mapping.a1, d1) : d1;
+    spanned = true;
+  }
+  if (!(mapping.a1 > mapping.a0)) mapping.a1 = mapping.a0 + 1.0;
   const PlotPicture picture = layoutPlot(series, mapping, options);
+  std::vector<PlotPicture> pictures;  // Of input.others, in order (an empty one for an empty series).
+  for (const PlotCurve& other : input.others)
+    pictures.push_back(other.series && !other.series->empty() ? layoutPlot(*other.series, mapping, options)
+                                                              : PlotPicture{});
 
   // The cursor: where the pointer is over the plot (snapped to a joint nearby), else the canvas's marker.
   std::optional<core::SplineParam> cursor;
@@ -758,7 +811,9 @@ PlotResult drawCurvaturePlot(const char* id, const PlotSeries& series, PlotState
     if (nearest) {
       cursorJoint = &series.joints()[nearest->joint];
       cursorX = nearest->x;
-      cursor = series.locate(state.axis, nearest->x == frame.x0 ? mapping.a0 : cursorJoint->abscissa(state.axis));
+      // The closing joint's second mark is at the start of the series' domain.
+      const bool start = cursorJoint->closing && nearest == &picture.joints.back();
+      cursor = series.locate(state.axis, start ? series.domain(state.axis).first : cursorJoint->abscissa(state.axis));
     } else {
       cursorX = mx;
       cursor = series.locate(state.axis, mapping.abscissaAt(mx));
@@ -782,6 +837,12 @@ PlotResult drawCurvaturePlot(const char* id, const PlotSeries& series, PlotState
     list.AddTriangleFilled(at(m.x - marker, frame.y1), at(m.x + marker, frame.y1), at(m.x, frame.y1 - 1.5f * marker),
                            colour(c.joint));
   }
+  // The other curves' joints: small triangles of their colours on the top edge, pointing down.
+  const float small = 3.0f * scale;
+  for (std::size_t k = 0; k < pictures.size(); ++k)
+    for (const PlotJointMark& m : pictures[k].joints)
+      list.AddTriangleFilled(at(m.x - small, frame.y0), at(m.x, frame.y0 + 1.5f * small), at(m.x + small, frame.y0),
+                             colour(input.others[k].colour));
   // The joints' (C, G) where they have room, at the top of their lines, inside the frame, under the polyline
   // (which may pass there) on a patch of the background that hides the grid; only on a plot tall enough to
   // leave the curve most of its height.
@@ -797,17 +858,37 @@ PlotResult drawCurvaturePlot(const char* id, const PlotSeries& series, PlotState
       list.AddText(at(x, y), colour(c.text), text.c_str());
     }
   }
+  // The other curves thin, then the series on top, heavier when there are others; where one runs off the
+  // plot, a bar of its colour along that edge.
   std::vector<ImVec2> points;
-  for (std::size_t r = 0; r + 1 < picture.runs.size(); ++r) {
-    const int from = picture.runs[r], to = picture.runs[r + 1];
-    if (to - from == 1) {
-      list.AddCircleFilled(at(picture.points[from].x, picture.points[from].y), thick, colour(c.curve));
-      continue;
+  auto polyline = [&](const PlotPicture& p, ImU32 stroke, float lineWidth) {
+    for (std::size_t r = 0; r + 1 < p.runs.size(); ++r) {
+      const int from = p.runs[r], to = p.runs[r + 1];
+      if (to - from == 1) {
+        list.AddCircleFilled(at(p.points[from].x, p.points[from].y), lineWidth, stroke);
+        continue;
+      }
+      points.clear();
+      for (int k = from; k < to; ++k) points.push_back(at(p.points[k].x, p.points[k].y));
+      list.AddPolyline(points.data(), static_cast<int>(points.size()), stroke, ImDrawFlags_None, lineWidth);
     }
-    points.clear();
-    for (int k = from; k < to; ++k) points.push_back(at(picture.points[k].x, picture.points[k].y));
-    list.AddPolyline(points.data(), static_cast<int>(points.size()), colour(c.curve), ImDrawFlags_None, thick);
+  };
+  const float bar = 3.0f * scale, shortest = 4.0f * scale;
+  auto clipped = [&](const PlotPicture& p, ImU32 stroke) {
+    for (const auto& [spans, y] :
+         {std::pair{&p.clippedAbove, frame.y0 + 0.5f * bar}, std::pair{&p.clippedBelow, frame.y1 - 0.5f * bar}}) {
+      for (const PlotPicture::Span& span : *spans) {
+        const float grow = std::max(0.0f, 0.5f * (shortest - (span.to - span.from)));
+        list.AddLine(at(span.from - grow, y), at(span.to + grow, y), stroke, bar);
+      }
+    }
+  };
+  for (std::size_t k = 0; k < pictures.size(); ++k) {
+    polyline(pictures[k], colour(input.others[k].colour), 1.5f * scale);
+    clipped(pictures[k], colour(input.others[k].colour));
   }
+  polyline(picture, colour(c.curve), input.others.empty() ? thick : 2.5f * scale);
+  clipped(picture, colour(c.curve));
   const float dot = 2.5f * scale;
   for (const PlotJointMark& m : picture.joints) {
     if (!m.jump) continue;
@@ -843,6 +924,35 @@ PlotResult drawCurvaturePlot(const char* id, const PlotSeries& series, PlotState
       const std::string text = formatValue(t.value);
       const float w = ImGui::CalcTextSize(text.c_str()).x;
       list.AddText(at(frame.x0 - pad - w, t.at - 0.5f * font), colour(c.text), text.c_str());
+    }
+  }
+  if (legendAt && input.legend && !input.others.empty()) {
+    // A swatch and a name for each curve, the series' first, while they fit on the line; an arrow after one
+    // that runs off the plot above (↑), below (↓) or both (↕); "+N" for those left out.
+    float x = legendAt->x + 2.0f * pad;
+    const float right = origin.x + width - pad, swatch = 14.0f * scale, gap = 3.0f * pad;
+    const float mid = legendAt->y + 0.5f * font + 0.5f * ImGui::GetStyle().FramePadding.y;
+    std::size_t shown = 0;
+    const std::size_t total = input.others.size() + 1;
+    for (std::size_t k = 0; k < total; ++k) {
+      const bool own = k == 0;
+      const PlotPicture& p = own ? picture : pictures[k - 1];
+      std::string text = own ? input.name : input.others[k - 1].name;
+      const bool over = !p.clippedAbove.empty(), under = !p.clippedBelow.empty();
+      if (over || under) text += over && under ? " \u2195" : over ? " \u2191" : " \u2193";
+      const float w = swatch + pad + ImGui::CalcTextSize(text.c_str()).x;
+      const float spare = k + 1 < total ? ImGui::CalcTextSize("+99").x + gap : 0.0f;
+      if (x + w + spare > right) break;
+      const ImU32 stroke = colour(own ? c.curve : input.others[k - 1].colour);
+      list.AddLine(at(x, mid), at(x + swatch, mid), stroke, own ? 2.5f * scale : 1.5f * scale);
+      list.AddText(at(x + swatch + pad, mid - 0.5f * font), colour(c.text), text.c_str());
+      x += w + gap;
+      ++shown;
+    }
+    if (shown < total) {
+      std::string more = "+";
+      more += std::to_string(total - shown);
+      list.AddText(at(x, mid - 0.5f * font), colour(c.text), more.c_str());
     }
   }
   if (series.empty()) {

@@ -315,10 +315,17 @@ struct PlotPicture {
   /// at most 4 points per column; a point equal to the one before it is left out.
   std::vector<PlotPoint> points;
   std::vector<int> runs;
-  /// The joints drawn, in order; the closing joint twice, at the right edge and then at the left.
+  /// The joints drawn, in order; the closing joint twice, at the end of the series' domain and then at its
+  /// start (the frame's right and left edges when the mapping spans that domain alone).
   std::vector<PlotJointMark> joints;
   std::vector<PlotTick> xTicks, yTicks;
   std::optional<float> zeroY;  ///< The line of value 0, when it lies in the frame.
+  /// Where the quantity runs off the plot above its range (`above`) or below it: the x extents [from, to] of
+  /// the runs of samples beyond it (an inset sample's included), in order.
+  struct Span {
+    float from = 0.0f, to = 0.0f;
+  };
+  std::vector<Span> clippedAbove, clippedBelow;
 };
 
 /// The picture of mapping.quantity along mapping.axis.
@@ -335,11 +342,11 @@ struct PlotColours {
   render::Rgb background = colours::kCanvas;
   render::Rgb frame = colours::kPanelBorder;
   render::Rgb zero = colours::kPanelBorder;
-  render::Rgb grid{228, 232, 238};   ///< Tick lines: faint, under everything.
-  render::Rgb joint{150, 157, 168};  ///< Joint lines and markers: between the grid and the frame.
-  render::Rgb curve = colours::kText;
+  render::Rgb grid{228, 232, 238};     ///< Tick lines: faint, under everything.
+  render::Rgb joint{150, 157, 168};    ///< Joint lines and markers: between the grid and the frame.
+  render::Rgb curve = colours::kText;  ///< The editor gives the series its curve's colour on the canvas.
   render::Rgb jump = colours::kError;
-  render::Rgb cursor{31, 58, 147};  ///< The document's default curve blue (core::CurveStyle).
+  render::Rgb cursor = colours::kText;  ///< Not a curve's colour: the line and dot stand out on any of them.
   render::Rgb text = colours::kText;
 };
 
@@ -353,6 +360,23 @@ struct PlotState {
   PlotQuantity lastRangeQuantity = PlotQuantity::Curvature;  ///< and the quantity.
 };
 
+/// Another curve drawn in the same plot as the series the plot follows (issue 13: the curves a lecturer
+/// compares, each in the colour it has on the canvas): under that series, thinner, its joints marked by small
+/// triangles of its colour on the bottom edge. It takes no pointer: the cursor belongs to the plot's series.
+struct PlotCurve {
+  const PlotSeries* series = nullptr;
+  render::Rgb colour{0, 0, 0};
+  std::string name;  ///< In the legend.
+};
+
+/// The value range several curves share: the union of `ranges` (each a curve's own, PlotSeries::range), but
+/// that one wild curve must not flatten the others. The tamer half of the curves (ceil(n / 2) by the span
+/// hi - lo, the least first) set a core range (the union of theirs); the shared range goes no further than
+/// kPlotWildSpans times the core's span beyond it on either side, and what lies beyond that runs off the plot
+/// (marked clipped). One range is itself; none gives [-1, 1].
+inline constexpr double kPlotWildSpans = 0.5;
+KappaRange sharedRange(const std::vector<KappaRange>& ranges);
+
 struct PlotInput {
   /// Where the canvas points on this curve (the editor's hit test: segment and u), drawn as the cursor when the
   /// pointer is not over the plot.
@@ -361,7 +385,16 @@ struct PlotInput {
   /// rescaling under the pointer); what leaves it runs off the plot.
   bool holdRange = false;
   float uiScale = 1.0f;
-  PlotColours colours;
+  PlotColours colours;  ///< colours.curve is the series' own (its colour on the canvas).
+  /// The other curves drawn in the plot, in order (the last drawn on top of the others, all under the
+  /// series). The plot's abscissa spans the union of their domains and the series', its value range is their
+  /// sharedRange.
+  std::vector<PlotCurve> others;
+  /// The series' name in the legend. The legend (a line swatch and the name of each curve, the series' first,
+  /// an arrow after the name of one that runs off the plot: ↑ above, ↓ below, ↕ both) is drawn on the axis
+  /// toggle's line when `legend` is set and there are others; "+N" ends it when N names do not fit.
+  std::string name;
+  bool legend = false;
 };
 
 struct PlotResult {

@@ -11,6 +11,7 @@
 
 #include <imgui.h>
 
+#include "app/compared_curves.hpp"
 #include "app/curvature_plot.hpp"
 #include "app/editor_widgets.hpp"
 #include "app/file_browser.hpp"
@@ -32,7 +33,8 @@ Editor::Editor(UiMetrics metrics, KeyCodes keys)
       browser_(std::make_unique<FileBrowser>()),
       plotSeries_(std::make_unique<PlotSeries>()),
       plotState_(std::make_unique<PlotState>()),
-      stackedStates_(std::make_unique<std::array<PlotState, 3>>()) {
+      stackedStates_(std::make_unique<std::array<PlotState, 3>>()),
+      compared_(std::make_unique<ComparedCurves>()) {
   (*stackedStates_)[0].quantity = PlotQuantity::Speed;
   (*stackedStates_)[2].axis = PlotAxis::ArcLength;
   message_ = {"Ready. Press ? for the keys.", Severity::Info, 0.0};

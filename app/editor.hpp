@@ -34,6 +34,7 @@ struct ImDrawList;
 namespace continuum::app {
 class FileBrowser;
 class RecentFiles;
+class ComparedCurves;
 class PlotSeries;
 struct PlotState;
 }  // namespace continuum::app
@@ -276,6 +277,7 @@ class Editor {
   std::unique_ptr<PlotSeries> plotSeries_;
   std::unique_ptr<PlotState> plotState_;
   std::unique_ptr<std::array<PlotState, 3>> stackedStates_;  ///< Speed(t), κ(t), κ(s).
+  std::unique_ptr<ComparedCurves> compared_;                 ///< The other curves the plots draw.
   std::optional<std::int64_t> plotCurve_;
   std::optional<std::pair<std::int64_t, core::SplineParam>> plotPinned_;
   std::optional<core::Vec2> plotMarker_;

@@ -1,9 +1,12 @@
-// The curvature plot under the canvas (Ctrl+Shift+K): κ of one curve against t or arc length
-// (app/curvature_plot.hpp), with a cursor linked both ways to a marker on the canvas. The curve shown is
-// the selection's (its first knot's), else the one under the pointer, else the first. While a knot is
-// dragged the series follows incrementally and the κ range holds still.
+// The curvature plot under the canvas (Ctrl+Shift+K): κ of the document's curves against t or arc length
+// (app/curvature_plot.hpp), with a cursor linked both ways to a marker on the canvas. The curve the plot
+// follows (its cursor, readout and joint labels) is the parameter cursor's, else the selection's (its first
+// knot's), else the one under the pointer, else the first; every other curve, and the parameterizations
+// overlay's curves, are drawn under it in their canvas colours (app/compared_curves.hpp), with a legend. While a
+// knot is dragged the series follow incrementally and the κ range holds still.
 #include <imgui.h>
 
+#include "app/compared_curves.hpp"
 #include "app/curvature_plot.hpp"
 #include "app/editor.hpp"
 #include "app/editor_widgets.hpp"
@@ -49,6 +52,7 @@ void Editor::drawPlot() {
     if (!curve) curve = plottedCurve();
     if (!curve || curve->knots.size() < 2) {
       *plotSeries_ = PlotSeries{};
+      *compared_ = ComparedCurves{};
       ImGui::TextDisabled("Curvature plot: no curve to plot.");
     } else {
       std::vector<PlotState*> plots;
@@ -57,8 +61,12 @@ void Editor::drawPlot() {
       if (o.plots.arcLength) plots.push_back(&(*stackedStates_)[2]);
       if (plots.empty()) plots.push_back(plotState_.get());
       plotSeries_->update(*curve, plots.front()->widthPx);
+      compared_->update(doc, curve->id, plots.front()->widthPx);
       PlotInput in;
       in.uiScale = metrics_.scale;
+      in.colours.curve = curveColour(curve->style.color);
+      in.others = compared_->others();
+      in.name = compared_->name();
       in.holdRange = controller_.dragging();
       const Hit& h = controller_.hover();
       const core::BezierSpline2 spline = core::toSpline(*curve);
@@ -75,6 +83,7 @@ void Editor::drawPlot() {
         const float height = avail.y / static_cast<float>(plots.size() - i);
         const char* ids[] = {"plot a", "plot b", "plot c"};
         const ImVec2 at = ImGui::GetCursorScreenPos();
+        in.legend = i == 0;  // On the first plot's top line.
         const PlotResult one = drawCurvaturePlot(ids[i], *plotSeries_, *plots[i], in, avail.x, height);
         fieldRects_["plot " + std::to_string(i)] = render::ScreenRect{at.x, at.y, avail.x, height};
         if (one.hovered && !result) result = one;
