@@ -281,7 +281,9 @@ void PlotSeries::finish(int from) {
     boxHi = i == 0 ? g.hi : glm::max(boxHi, g.hi);
   }
   const double extent = glm::length(boxHi - boxLo), span = hi - lo;
-  if (span > kPlotFlatRelative / extent) {
+  flatKappa_ = !(span > kPlotFlatRelative / extent);
+  flatSpeed_ = !(fastest > 0.0);
+  if (!flatKappa_) {
     range_ = KappaRange{lo - 0.05 * span, hi + 0.05 * span};
   } else {
     range_ = extent > 0.0 ? KappaRange{-1.0 / extent, 1.0 / extent} : KappaRange{};
@@ -750,9 +752,13 @@ PlotResult drawCurvaturePlot(const char* id, const PlotSeries& series, PlotState
   const PlotQuantity quantity = state.quantity;
   const bool hold = input.holdRange && state.lastRange && state.lastRangeCurve == series.curveId() &&
                     state.lastRangeQuantity == quantity;
-  std::vector<KappaRange> ranges{series.range(quantity)};
+  // A flat curve's stand-in range is left out (see PlotSeries::flat), unless every curve is flat.
+  std::vector<KappaRange> ranges;
+  if (!series.flat(quantity)) ranges.push_back(series.range(quantity));
   for (const PlotCurve& other : input.others)
-    if (other.series && !other.series->empty()) ranges.push_back(other.series->range(quantity));
+    if (other.series && !other.series->empty() && !other.series->flat(quantity))
+      ranges.push_back(other.series->range(quantity));
+  if (ranges.empty()) ranges.push_back(series.range(quantity));
   const KappaRange range = hold ? *state.lastRange : sharedRange(ranges);
   state.lastRange = range;
   state.lastRangeCurve = series.curveId();

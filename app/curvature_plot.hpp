@@ -179,6 +179,10 @@ class PlotSeries {
   /// control point coincides) or there are no samples.
   KappaRange speedRange() const { return speedRange_; }
   KappaRange range(PlotQuantity q) const { return q == PlotQuantity::Curvature ? range_ : speedRange_; }
+  /// The range is a stand-in: κ is flat (the [-1 / e, 1 / e] above) or every speed is 0 (or there are no
+  /// samples). Such a range says nothing of the values: a plot of several curves leaves it out of their
+  /// sharedRange.
+  bool flat(PlotQuantity q) const { return q == PlotQuantity::Curvature ? flatKappa_ : flatSpeed_; }
 
   // ---- Between the plot and the canvas. A SplineParam is clamped to the curve (segment to 0 ... n - 1, u to
   // [0, 1]); an abscissa to the domain. ----
@@ -241,6 +245,7 @@ class PlotSeries {
   std::vector<PlotJoint> joints_;
   KappaRange range_;
   KappaRange speedRange_{0.0, 1.0};
+  bool flatKappa_ = true, flatSpeed_ = true;
 };
 
 // ---- What is drawn ----

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -31,6 +32,7 @@
 #include "render/image.hpp"
 #include "render/scene.hpp"
 #include "render/view.hpp"
+#include "run_process.hpp"
 #include "skip_or_fail.hpp"
 
 namespace continuum {
@@ -677,12 +679,103 @@ TEST_F(OffscreenEditorTest, TheSliderAndAPlotClickMoveTheParameterCursor) {
   const render::ScreenRect slider = fields.at("cursor t");
   click({slider.x + 0.75 * slider.width, slider.y + 0.5 * slider.height});
   EXPECT_NEAR(editor().document().overlays.t, t0 + 0.75 * (t1 - t0), 0.1 * (t1 - t0));
-  // A quarter along the κ(t) plot (its frame leaves room for the axis labels): t about a quarter of the way.
+  // A quarter along the κ(t) plot (its frame leaves room for the axis labels): a quarter of the way along the
+  // plot's abscissa, which spans both curves' t (the closed curve's, [0, 4], holds the other's, [0, 2]).
+  const core::Curve& other = editor().document().curves[1];
+  ASSERT_TRUE(other.closed);
+  const double a0 = std::min(t0, other.knots.front().t), a1 = std::max(t1, other.tClose);
   const render::ScreenRect plot = editor().inspectorFields().at("plot 1");
   click({plot.x + 0.25 * plot.width, plot.y + 0.5 * plot.height});
-  EXPECT_NEAR(editor().document().overlays.t, t0 + 0.25 * (t1 - t0), 0.15 * (t1 - t0));
+  EXPECT_NEAR(editor().document().overlays.t, a0 + 0.25 * (a1 - a0), 0.15 * (a1 - a0));
   // Neither was an edit: nothing to undo, the document clean.
   EXPECT_FALSE(editor().controller().dirty());
+}
+
+// Issue 13 item 7: `continuum replay` drives the parameter cursor's slider by mouse. The slider's place comes
+// from the editor's layout at the script's size (inspectorFields()' "cursor t": the slider and its label); its
+// pixel mapping is ImGui 1.86's for a slider of doubles, worked out here: a grab of style.GrabMinSize, 2 px of
+// padding at each end, the pointer floored to a whole pixel, t rounded to the format's 4 decimals.
+TEST(ReplayByMouse, DraggingTheSliderAndClickingAPlotMoveTheCursor) {
+  const std::string dir = kOutputDir + "/replay_by_mouse";
+  std::filesystem::create_directories(dir);
+  // Two curves (the second far away, t 0 ... 1); the particle on curve 1, t 0 ... 2, at t = 0, and the κ(t) plot
+  // (the panel that holds the cursor's bar).
+  const std::string doc = dir + "/doc.continuum.json";
+  std::ofstream(doc) << R"({"format": "continuum-document", "version": 1,
+ "view": {"x0": -4, "y0": -3, "x1": 4, "y1": 3},
+ "curves": [
+  {"id": 1, "closed": false, "kind": "handles", "knots": [
+    {"id": 10, "p": [-2, 0], "in": [-2.3, 0], "out": [-1.7, 0], "t": 0, "mode": "c1"},
+    {"id": 11, "p": [1, 0.5], "in": [0.7, 0.5], "out": [1.3, 0.5], "t": 1, "mode": "c1"},
+    {"id": 12, "p": [2, -1], "in": [1.7, -1], "out": [2.3, -1], "t": 2, "mode": "c1"}]},
+  {"id": 2, "closed": false, "kind": "handles", "knots": [
+    {"id": 20, "p": [-3, 2.5], "in": [-3, 2.5], "out": [-2.8, 2.5], "t": 0, "mode": "c0"},
+    {"id": 21, "p": [-2, 2.5], "in": [-2.2, 2.5], "out": [-2, 2.5], "t": 1, "mode": "c0"}]}],
+ "overlays": {"curve": 1, "t": 0, "particle": true, "plots": {"curvature": true}}})";
+  const double t0 = 0.0, t1 = 2.0;
+
+  // Where the slider is at 1200 x 800, as replay lays the editor out (the same offscreen editor, UI scale 1).
+  auto created = app::OffscreenEditor::create({1200, 800});
+  ASSERT_TRUE(created.ok()) << created.error().message;
+  std::unique_ptr<app::OffscreenEditor> offscreen = std::move(created).value();
+  std::istringstream noInput;
+  ASSERT_TRUE(app::openDocument(offscreen->editor(), doc, noInput)) << offscreen->editor().message().text;
+  offscreen->frame();
+  offscreen->frame();
+  const auto& fields = offscreen->editor().inspectorFields();
+  ASSERT_TRUE(fields.count("cursor t"));
+  ASSERT_TRUE(fields.count("plot 0"));
+  const render::ScreenRect item = fields.at("cursor t"), plot = fields.at("plot 0");
+  // The item is the slider's frame, then ItemInnerSpacing.x, then its label "t".
+  const ImGuiStyle& style = ImGui::GetStyle();
+  const double frameX0 = item.x, frameX1 = item.x + item.width - style.ItemInnerSpacing.x - ImGui::CalcTextSize("t").x;
+  const double grab = style.GrabMinSize, lo = frameX0 + 2.0 + 0.5 * grab, hi = frameX1 - 2.0 - 0.5 * grab;
+  ASSERT_GT(hi - lo, 100.0);
+  const double onePixel = (t1 - t0) / (hi - lo);
+  auto tAt = [&](double x) {
+    const double u = std::clamp((std::floor(x) - lo) / (hi - lo), 0.0, 1.0);
+    return std::round((t0 + u * (t1 - t0)) * 1e4) / 1e4;
+  };
+  const double y = item.y + 0.5 * item.height;
+  auto at = [](double x, double yy) {
+    std::ostringstream s;
+    s << "[" << x << ", " << yy << "]";
+    return s.str();
+  };
+  auto replay = [&](const std::string& events) {
+    const std::string script = dir + "/events.json";
+    std::ofstream(script) << R"({"format": "continuum-events", "version": 1, "size": [1200, 800], "events": [)"
+                          << events << "]}";
+    const std::string out = dir + "/out.continuum.json";
+    std::filesystem::remove(out);
+    const test::ProcessResult r = test::runProcess(CONTINUUM_EXE, {"replay", doc, script, "-o", out, "--shots", dir});
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    auto written = core::loadDocument(out);
+    EXPECT_TRUE(written.ok());
+    return written.ok() ? written.value().overlays.t : -1.0;
+  };
+
+  // Press a fifth along the slider, drag to seven tenths, let go there.
+  const double x1 = std::floor(lo + 0.2 * (hi - lo)) + 0.5, x2 = std::floor(lo + 0.7 * (hi - lo)) + 0.5;
+  const double dragged =
+      replay("{\"move\": " + at(x1, y) + "}, {\"down\": " + at(x1, y) + "}, {\"move\": " + at(0.5 * (x1 + x2), y) +
+             "}, {\"move\": " + at(x2, y) + "}, {\"up\": " + at(x2, y) + "}, {\"shot\": \"slider.png\"}");
+  EXPECT_NEAR(dragged, tAt(x2), onePixel) << "slider " << lo << " ... " << hi;
+  EXPECT_NEAR(dragged, t0 + 0.7 * (t1 - t0), 2.0 * onePixel);
+  // A press alone on the slider's far left: its start.
+  EXPECT_NEAR(replay("{\"move\": " + at(frameX0 + 1.5, y) + "}, {\"down\": " + at(frameX0 + 1.5, y) +
+                     "}, {\"up\": " + at(frameX0 + 1.5, y) + "}"),
+              t0, 1e-12);
+
+  // A click on the κ(t) plot moves the cursor: a quarter and three quarters along it, about a quarter and three
+  // quarters of the way (the frame leaves room for the axis labels; both curves' t lie in [0, 2]).
+  const double py = plot.y + 0.6 * plot.height;
+  for (double f : {0.25, 0.75}) {
+    const double px = std::floor(plot.x + f * plot.width) + 0.5;
+    const double t = replay("{\"move\": " + at(px, py) + "}, {\"down\": " + at(px, py) + "}, {\"up\": " + at(px, py) +
+                            "}, {\"shot\": \"plot.png\"}");
+    EXPECT_NEAR(t, t0 + f * (t1 - t0), 0.15 * (t1 - t0)) << "at " << f;
+  }
 }
 
 TEST_F(OffscreenEditorTest, TheCanvasIsDrawnByTheSceneRenderer) {
