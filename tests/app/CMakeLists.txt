@@ -12,7 +12,7 @@ set(CONTINUUM_APP_TEST_DEFINITIONS
     CONTINUUM_APP_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data/app"
     CONTINUUM_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/assets/examples")
 
-add_executable(app_unit_tests editor_unit_tests.cpp controller_tests.cpp curvature_plot_tests.cpp scene_builder_tests.cpp
+add_executable(app_unit_tests editor_unit_tests.cpp controller_tests.cpp curvature_plot_tests.cpp compared_curves_tests.cpp scene_builder_tests.cpp
                               scene_cache_tests.cpp file_browser_tests.cpp recent_files_tests.cpp
                               overlay_scene_tests.cpp)
 target_link_libraries(app_unit_tests PRIVATE continuum_editor GTest::gtest_main continuum_warnings)
