@@ -537,26 +537,30 @@ PlotPicture layoutPlot(const PlotSeries& series, const PlotMapping& mapping, con
 
   const std::vector<PlotSample>& samples = series.samples();
   ColumnReducer reducer(picture);
-  // The runs of samples beyond the range: open while the last sample was beyond it on that side.
-  bool above = false, below = false;
   for (const PlotSample& sample : samples) {
     const std::optional<double>& value = sample.value(q);
     if (!value) {
       reducer.breakRun();
-      above = below = false;
       continue;
     }
-    const float x = xOf(sample.abscissa(mapping.axis));
-    reducer.add(x, yOf(value));
-    const bool over = *value > mapping.kappa.hi, under = *value < mapping.kappa.lo;
-    if (over && above) picture.clippedAbove.back().to = x;
-    if (over && !above) picture.clippedAbove.push_back({x, x});
-    if (under && below) picture.clippedBelow.back().to = x;
-    if (under && !below) picture.clippedBelow.push_back({x, x});
-    above = over;
-    below = under;
+    reducer.add(xOf(sample.abscissa(mapping.axis)), yOf(value));
   }
   reducer.end();
+  // Where the polyline leaves the frame: each column keeps its least and greatest points, so its points say
+  // it to the pixel (at most four a column, not a pass over every sample).
+  for (std::size_t r = 0; r + 1 < picture.runs.size(); ++r) {
+    bool above = false, below = false;  // The last point was beyond that edge.
+    for (int k = picture.runs[r]; k < picture.runs[r + 1]; ++k) {
+      const PlotPoint& p = picture.points[k];
+      const bool over = p.y<f.y0, under = p.y> f.y1;
+      if (over && above) picture.clippedAbove.back().to = p.x;
+      if (over && !above) picture.clippedAbove.push_back({p.x, p.x});
+      if (under && below) picture.clippedBelow.back().to = p.x;
+      if (under && !below) picture.clippedBelow.push_back({p.x, p.x});
+      above = over;
+      below = under;
+    }
+  }
 
   // Joints: each at its abscissa with the samples on either side, as the polyline has them.
   double lastX = -std::numeric_limits<double>::infinity();

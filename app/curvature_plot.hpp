@@ -325,8 +325,8 @@ struct PlotPicture {
   std::vector<PlotJointMark> joints;
   std::vector<PlotTick> xTicks, yTicks;
   std::optional<float> zeroY;  ///< The line of value 0, when it lies in the frame.
-  /// Where the quantity runs off the plot above its range (`above`) or below it: the x extents [from, to] of
-  /// the runs of samples beyond it (an inset sample's included), in order.
+  /// Where the polyline runs off the plot above the value range (clippedAbove) or below it: the x extents
+  /// [from, to] of its runs of points beyond the frame's top (bottom) edge, in order.
   struct Span {
     float from = 0.0f, to = 0.0f;
   };
