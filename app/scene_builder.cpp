@@ -695,6 +695,12 @@ bool PartEmitter::keepKnotGlyph(const render::Glyph& g) {
   return knotCells_->insert(p);
 }
 
+bool PartEmitter::handleShown(const core::Knot& k, Vec2 handle) const {
+  if (!map_ || options_.selected.count(k.id)) return true;
+  const double r = 0.5 * kKnotGlyphSizePx * options_.uiScale * ratio_;
+  return distance2(map_->toPixels(handle), map_->toPixels(k.p)) >= r * r;
+}
+
 bool PartEmitter::keepHandleDot(const render::Glyph& dot) {
   if (!map_) return true;
   const Vec2 p = map_->toPixels(dot.position);
@@ -720,19 +726,20 @@ void PartEmitter::marks(const core::Curve& curve, std::size_t first, std::size_t
     // Handle lines from each knot to its handles (the control polygon of a cubic spline).
     for (std::size_t i = first; i < last; ++i) {
       const core::Knot& k = curve.knots[i];
+      const bool in = hasIn(curve, i) && handleShown(k, k.in), out_ = hasOut(curve, i) && handleShown(k, k.out);
       render::Polyline handle;
       handle.widthPx = kHandleLineWidthPx * options_.widthScale();
       handle.colour = kHandleLineColour;
-      if (hasIn(curve, i)) handle.points.push_back(k.in);
+      if (in) handle.points.push_back(k.in);
       handle.points.push_back(k.p);
-      if (hasOut(curve, i)) handle.points.push_back(k.out);
+      if (out_) handle.points.push_back(k.out);
       if (handle.points.size() > 1 && keepHandleLine(handle, k.p)) {
         out.polylines.push_back(std::move(handle));
         out.handleLineKnots.push_back(i);
       }
-      for (const bool in : {true, false}) {
-        if (in ? !hasIn(curve, i) : !hasOut(curve, i)) continue;
-        const render::Glyph dot = handleDot(in ? k.in : k.out, o);
+      for (const bool side : {true, false}) {
+        if (!(side ? in : out_)) continue;
+        const render::Glyph dot = handleDot(side ? k.in : k.out, o);
         if (keepHandleDot(dot)) out.glyphs.push_back(dot);
       }
     }

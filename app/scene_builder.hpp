@@ -73,7 +73,10 @@ struct SceneOptions {
   ///  - of the knot glyphs whose centres fall in one cell of kGlyphCellFraction of the glyph's size (a
   ///    square on a grid through the pixel origin, at least a pixel) only the first is kept (selected and
   ///    hovered ones are always kept); the same for handle dots in cells of their size; of handle lines
-  ///    shorter than a pixel, one per pixel.
+  ///    shorter than a pixel, one per pixel;
+  ///  - a handle that lies within the knot glyph's radius of its knot (kKnotGlyphSizePx / 2 times the UI
+  ///    scale) is not drawn, neither its dot nor its half of the handle line, unless the knot is selected:
+  ///    it would sit on the knot glyph, and a press there picks the knot.
   /// Where nothing is finer than that, the scene draws through the view exactly as the scene built
   /// without it.
   std::optional<SceneView> view;
@@ -207,6 +210,9 @@ class PartEmitter {
 
  private:
   class CellSet;
+  /// Whether the handle at `handle` of knot `k` is drawn (its dot and its half of the handle line): through a
+  /// view, not when it lies within the knot glyph's radius of the knot, unless the knot is selected.
+  bool handleShown(const core::Knot& k, core::Vec2 handle) const;
 
   const SceneOptions& options_;
   std::optional<render::PixelMap> map_;

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <numbers>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -147,6 +148,39 @@ std::size_t polylinePointsOf(const render::Scene& s) {
 
 // ---- Normal densities: the same pictures ----
 
+/// `whole` (a scene built without a view) less the handles SceneOptions::view says are not drawn through
+/// `view`: those closer to their knot than the knot glyph's radius (5.5 px at UI scale 1) on the screen, but
+/// for selected knots. Handle lines are the scene's 1 px polylines through a knot; dots its HandleDot glyphs.
+render::Scene withoutHandlesUnderTheirKnots(render::Scene whole, const core::Document& doc, const render::View& view,
+                                            const std::set<std::int64_t>& selected) {
+  const double r = 0.5 * app::kKnotGlyphSizePx;
+  const auto hidden = [&](const core::Knot& k, Vec2 q) {
+    return !selected.count(k.id) && glm::length(view.toScreen(q) - view.toScreen(k.p)) < r;
+  };
+  std::vector<render::Polyline> lines;
+  for (render::Polyline& line : whole.polylines) {
+    const core::Knot* knot = nullptr;
+    if (line.widthPx == 1.0f && line.points.size() <= 3)
+      for (const core::Curve& c : doc.curves)
+        for (const core::Knot& k : c.knots)
+          if (std::find(line.points.begin(), line.points.end(), k.p) != line.points.end()) knot = &k;
+    if (knot) {
+      std::erase_if(line.points, [&](Vec2 q) { return q != knot->p && hidden(*knot, q); });
+      if (line.points.size() < 2) continue;
+    }
+    lines.push_back(std::move(line));
+  }
+  whole.polylines = std::move(lines);
+  std::erase_if(whole.glyphs, [&](const render::Glyph& g) {
+    if (g.shape != render::GlyphShape::HandleDot) return false;
+    for (const core::Curve& c : doc.curves)
+      for (const core::Knot& k : c.knots)
+        if ((g.position == k.in || g.position == k.out) && hidden(k, g.position)) return true;
+    return false;
+  });
+  return whole;
+}
+
 TEST(SceneThroughAView, AtNormalDensityDrawsTheSameGeometryAsTheWholeScene) {
   const core::Document doc = lecture();
   ASSERT_EQ(doc.curves.size(), 2u);
@@ -162,7 +196,7 @@ TEST(SceneThroughAView, AtNormalDensityDrawsTheSameGeometryAsTheWholeScene) {
     const char* name;
     render::View view;
     double ratio;
-    bool glyphsMerge = false;  ///< Glyphs closer than half their size (kGlyphCellFraction).
+    bool crowded = false;  ///< Glyphs closer than half their size (kGlyphCellFraction), handles under knots.
   };
   const ScreenRect small{0, 0, 480, 360};
   const std::vector<Case> cases = {
@@ -173,7 +207,7 @@ TEST(SceneThroughAView, AtNormalDensityDrawsTheSameGeometryAsTheWholeScene) {
       {"far away (nothing on the canvas)", viewOf(box({40, 40}, {41, 41}), small), 1.0},
       // Teeth less than a pixel apart (a quarter of a pixel in the tiny one), but never more than
       // kTeethPerPixel of them in one place.
-      {"a thumbnail", viewOf(stored, {0, 0, 96, 72}), 1.0},
+      {"a thumbnail", viewOf(stored, {0, 0, 96, 72}), 1.0, true},
       {"tiny", viewOf(stored, {0, 0, 24, 18}), 1.0, true},
   };
   for (const app::SceneOptions& options : {editor, layers}) {
@@ -182,7 +216,14 @@ TEST(SceneThroughAView, AtNormalDensityDrawsTheSameGeometryAsTheWholeScene) {
       app::SceneOptions through = options;
       through.view = app::SceneView{c.view, c.ratio};
       const render::Scene scene = app::buildScene(doc, through);
-      expectSameGeometry(geometryOf(scene, c.view, c.ratio), geometryOf(whole, c.view, c.ratio), c.name, c.glyphsMerge);
+      const render::Scene want =
+          c.crowded ? withoutHandlesUnderTheirKnots(whole, doc, c.view, options.selected) : whole;
+      if (!c.crowded) {
+        ASSERT_EQ(want.polylines.size(),
+                  withoutHandlesUnderTheirKnots(whole, doc, c.view, options.selected).polylines.size())
+            << c.name << ": a handle under its knot at a normal density";
+      }
+      expectSameGeometry(geometryOf(scene, c.view, c.ratio), geometryOf(want, c.view, c.ratio), c.name, c.crowded);
       EXPECT_LE(teethOf(scene), teethOf(whole)) << c.name;
       EXPECT_LE(scene.glyphs.size(), whole.glyphs.size()) << c.name;
     }
