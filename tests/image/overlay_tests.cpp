@@ -1,22 +1,28 @@
 // The continuity overlays drawn by `render --editor-style` (docs/cli.md `overlays`), checked against closed
 // forms through FORMAT.md's pixel mapping: the particle's centre at x(t), the velocity arrow's tip at
 // x + s x′(t), the osculating circle's radius 1/κ at the end of a cubic quarter circle (MATH.md §2's end
-// curvature) and at the vertex of y = x², and the A-frame apexes d⁻, d⁺ of a C² joint (one cubic split in
-// two) and of a C¹-only joint. The documents are written here from the test's own numbers; the colours are
-// those app/overlay_scene.hpp promises. The renderer draws a glyph about the pixel centre nearest to its
-// position (render::buildSceneGeometry), so a glyph's centre is checked to 0.5 px along each axis. Every check
-// prints the bound it used and what it measured.
+// curvature) and at the vertex of y = x², the A-frame apexes d⁻, d⁺ of a C² joint (one cubic split in
+// two) and of a C¹-only joint, and the G² triangles: their areas measured from the lines drawn, against the
+// areas by hand, core::jointConstruction's numbers and the classifier's verdict (G² or not). The documents are written
+// here from the test's own numbers; the colours are those app/overlay_scene.hpp promises. The renderer draws a glyph
+// about the pixel centre nearest to its position (render::buildSceneGeometry), so a glyph's centre is checked to 0.5 px
+// along each axis. Every check prints the bound it used and what it measured.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <iostream>
 #include <numbers>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include <glm/geometric.hpp>
 
+#include "core/bezier.hpp"
+#include "core/continuity.hpp"
+#include "core/document.hpp"
+#include "core/kinematics.hpp"
 #include "image_support.hpp"
 
 namespace continuum::imagetest {
@@ -31,6 +37,9 @@ constexpr Colour kVelocityBefore{26, 82, 217};
 constexpr Colour kCircleBefore{115, 71, 173};
 constexpr Colour kDBefore{217, 26, 115};
 constexpr Colour kDAfter{26, 82, 217};
+constexpr Colour kTriangles{140, 51, 179};
+constexpr Colour kC1Handles{38, 158, 51};
+constexpr Colour kAFrame{217, 107, 0};
 
 /// Within `tol` levels of the colour in every channel: the core of a mark, not its anti-aliased fringe.
 bool near(Rgb p, Colour c, int tol) {
@@ -244,6 +253,112 @@ TEST(RenderOverlay, AFrameApexesCoincideAtAC2JointAndNotAtAC1OnlyJoint) {
   EXPECT_LE(axisDistance(c1.after, expectedAfter), 0.5);
   EXPECT_NEAR(gap, expectedGap, 1.0);  // two snapped centres: up to √2/2 px each
   EXPECT_GT(gap, 10.0);
+}
+
+// The G² triangles at a joint K whose handles lie on the x axis through it: a = |K − b⁻₂| = 1, b = |b⁺₁ − K| =
+// 1.5, b⁻₁ at height h⁻ = 0.4 above that line and b⁺₂ at h⁺, both intervals 1 (so C⁰ only: a ≠ b). By hand
+// the triangles' areas are a h⁻ / 2 = 0.2 and b h⁺ / 2, and the joint is G² exactly when their ratio is
+// a³ / b³ = 1 / 3.375 (MATH.md §3), that is h⁺ = h⁻ b² / a² = 0.9. Each triangle is measured from the lines
+// drawn: each edge is fitted (total least squares) through the pixels of the colour on top of it there (the
+// triangle's own on its long side; the C¹ handles' green over its base; the A-frame's orange over b⁻₁ b⁻₂ and
+// b⁺₁ b⁺₂), its middle 70 % only, and the corners are where the fitted lines meet.
+struct Line {
+  Vec2 point, direction;
+};
+std::optional<Line> fitEdge(const Image& image, const PixelMapping& m, Vec2 from, Vec2 to, Colour c) {
+  const Vec2 a = m.toPixel(from), b = m.toPixel(to);
+  const Vec2 d = glm::normalize(b - a);
+  const double length = glm::length(b - a);
+  std::vector<Vec2> on;
+  for (const Vec2& p : pixelsOf(image, c, 40)) {
+    const double along = glm::dot(p - a, d), across = d.x * (p.y - a.y) - d.y * (p.x - a.x);
+    if (along > 0.15 * length && along < 0.85 * length && std::abs(across) < 3.0) on.push_back(p);
+  }
+  if (on.size() < 20) return std::nullopt;
+  const Vec2 mean = centroid(on);
+  double sxx = 0, sxy = 0, syy = 0;
+  for (const Vec2& p : on) {
+    sxx += (p.x - mean.x) * (p.x - mean.x), sxy += (p.x - mean.x) * (p.y - mean.y),
+        syy += (p.y - mean.y) * (p.y - mean.y);
+  }
+  const double angle = 0.5 * std::atan2(2 * sxy, sxx - syy);  // The principal axis.
+  return Line{mean, Vec2(std::cos(angle), std::sin(angle))};
+}
+Vec2 meet(const Line& u, const Line& v) {
+  const double det = u.direction.x * v.direction.y - u.direction.y * v.direction.x;
+  const Vec2 w = v.point - u.point;
+  return u.point + ((w.x * v.direction.y - w.y * v.direction.x) / det) * u.direction;
+}
+double area(Vec2 p, Vec2 q, Vec2 r) {
+  return 0.5 * std::abs((q.x - p.x) * (r.y - p.y) - (r.x - p.x) * (q.y - p.y));
+}
+
+struct G2Figure {
+  double before = 0.0, after = 0.0;  ///< Measured areas, world units².
+  core::JointReport report;
+  std::optional<core::JointConstruction> construction;
+};
+G2Figure renderG2Triangles(const std::string& name, double hAfter, const PixelMapping& m) {
+  const Vec2 k(2, 1), b1(0, 1.4), b2(1, 1), c1(3.5, 1), c2(4.5, 1 + hAfter);
+  const std::vector<TestKnot> knots{
+      {Vec2(-0.5, 2.4), Vec2(-0.5, 2.4), b1, 0.0}, {k, b2, c1, 1.0}, {Vec2(5, 3), c2, Vec2(5, 3), 2.0}};
+  G2Figure f;
+  f.report =
+      core::classifyJoint(core::Bezier2{{knots[0].p, b1, b2, k}}, 1.0, core::Bezier2{{k, c1, c2, knots[2].p}}, 1.0);
+  core::Curve curve;
+  for (const TestKnot& t : knots) {
+    core::Knot knot;
+    knot.p = t.p, knot.in = t.in, knot.out = t.out, knot.t = t.t;
+    curve.knots.push_back(knot);
+  }
+  f.construction = core::jointConstruction(curve, 1);
+  const std::string doc = writeOutputFile(name + ".continuum.json", document(knots, R"({"construction": 3})"));
+  const RenderRun run = runRender(name, doc, {"--editor-style", "--view", "-1,-2,5.5,3.5", "--size", "650x550"});
+  EXPECT_TRUE(run.image) << describe(run);
+  if (!run.image) return f;
+  const Image& image = *run.image;
+  const auto edge = [&](Vec2 p, Vec2 q, Colour c) {
+    const std::optional<Line> line = fitEdge(image, m, p, q, c);
+    EXPECT_TRUE(line) << name << ": too few pixels of the edge from " << point(p) << " to " << point(q);
+    return line.value_or(Line{m.toPixel(p), Vec2(1, 0)});
+  };
+  const Line leg = edge(b1, b2, kAFrame), base = edge(b2, k, kC1Handles), longSide = edge(k, b1, kTriangles);
+  const Line base2 = edge(k, c1, kC1Handles), leg2 = edge(c1, c2, kAFrame), longSide2 = edge(c2, k, kTriangles);
+  const double unit2 = m.pixelsPerUnit() * m.pixelsPerUnit();
+  f.before = area(meet(leg, base), meet(base, longSide), meet(longSide, leg)) / unit2;
+  f.after = area(meet(base2, leg2), meet(leg2, longSide2), meet(longSide2, base2)) / unit2;
+  return f;
+}
+
+TEST(RenderOverlay, TheG2TrianglesAreasAreTheClassifiersNumbers) {
+  const PixelMapping m(-1, -2, 5.5, 3.5, 650, 550);
+  const double cube = 1.0 / (1.5 * 1.5 * 1.5);
+  for (const double hAfter : {0.9, 0.4}) {
+    const bool g2 = hAfter == 0.9;
+    SCOPED_TRACE(g2 ? "a G² joint" : "a G¹-only joint");
+    const G2Figure f = renderG2Triangles(g2 ? "overlay_g2_triangles" : "overlay_g1_triangles", hAfter, m);
+    ASSERT_TRUE(f.construction);
+    const double before = 0.5 * 1.0 * 0.4, after = 0.5 * 1.5 * hAfter;  // By hand.
+    std::cout << "[overlay] " << (g2 ? "G2" : "G1-only") << " joint: triangles measured " << f.before << " and "
+              << f.after << " (by hand " << before << ", " << after << "; jointConstruction "
+              << f.construction->areaBefore << ", " << f.construction->areaAfter << "; bound 1 %); ratio "
+              << f.before / f.after << " against a^3/b^3 = " << cube << "; the classifier says C" << f.report.C << " G"
+              << f.report.G << "\n";
+    EXPECT_NEAR(f.before, before, 0.01 * before);
+    EXPECT_NEAR(f.after, after, 0.01 * after);
+    EXPECT_NEAR(std::abs(f.construction->areaBefore), before, 1e-12);
+    EXPECT_NEAR(std::abs(f.construction->areaAfter), after, 1e-12);
+    ASSERT_TRUE(f.construction->cubeRatio);
+    EXPECT_NEAR(*f.construction->cubeRatio, cube, 1e-12);
+    EXPECT_EQ(f.report.C, 0);
+    // The classifier's G² is the measured ratio at a³ / b³ (within the measurement, 2 %); G¹ is far from it.
+    EXPECT_EQ(f.report.G, g2 ? 2 : 1);
+    if (g2) {
+      EXPECT_NEAR(f.before / f.after, cube, 0.02 * cube);
+    } else {
+      EXPECT_GT(f.before / f.after, 2.0 * cube);
+    }
+  }
 }
 
 }  // namespace
