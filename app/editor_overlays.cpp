@@ -186,6 +186,17 @@ void Editor::stepCursor(double fraction) {
   const double span = c->t1 - c->t0;
   setOverlay([&](core::OverlaySettings& o) {
     double t = o.t + fraction * span;
+    // A step that would pass a joint stops on it, so that stepping lands exactly where both one-sided sets
+    // (t⁻ and t⁺) and their numbers show; the next step goes on from there. A closed curve's joints repeat
+    // every span (its closing joint at t0 = t1 too).
+    const double slack = 1e-12 * span;
+    for (const core::Knot& k : c->curve->knots) {
+      for (const double shift : {-span, 0.0, span}) {
+        const double j = k.t + shift;
+        if (!c->curve->closed && !(j > c->t0 && j < c->t1)) continue;
+        if (fraction > 0 ? (j > o.t + slack && j < t) : (j < o.t - slack && j > t)) t = j;
+      }
+    }
     if (c->curve->closed) {
       t = c->t0 + std::fmod(std::fmod(t - c->t0, span) + span, span);
     } else {

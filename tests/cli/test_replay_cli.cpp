@@ -519,6 +519,25 @@ TEST_F(ReplayTest, TheLectureKeysStepThroughTheFiguresInOrder) {
   EXPECT_EQ(bundled->caption, before);
 }
 
+// A cursor step that would pass a joint stops on it: on the bundled joint-modes example (one curve, knots at
+// t = 0 ... 6, its cursor stored at the G² joint t = 4), '{' steps back by 6/20 = 0.3: 3.7, 3.4, 3.1, then the
+// C¹ joint at exactly 3 rather than 2.8; '[' (0.03) from 3 goes to 2.97; ']' back onto 3 exactly, '}' from
+// there to 3.3.
+TEST_F(ReplayTest, CursorStepsStopOnTheJoints) {
+  const std::string example = std::string(CONTINUUM_EXAMPLES_DIR) + "/joint-modes.continuum.json";
+  const auto run = [&](const std::string& keys) {
+    write("events.json", script(keys));
+    const ProcessResult r = runProcess(kExe, {"replay", example, path("events.json"), "-o", path("out.json")});
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    return written()["overlays"]["t"].get<double>();
+  };
+  EXPECT_NEAR(run(R"({"text": "{"}, {"text": "{"}, {"text": "{"})"), 3.1, 1e-12) << "no joint yet";
+  EXPECT_EQ(run(R"({"text": "{"}, {"text": "{"}, {"text": "{"}, {"text": "{"})"), 3.0);
+  EXPECT_NEAR(run(R"({"text": "{"}, {"text": "{"}, {"text": "{"}, {"text": "{"}, {"text": "["})"), 2.97, 1e-12);
+  EXPECT_EQ(run(R"({"text": "{"}, {"text": "{"}, {"text": "{"}, {"text": "{"}, {"text": "["}, {"text": "]"})"), 3.0);
+  EXPECT_NEAR(run(R"({"text": "{"}, {"text": "{"}, {"text": "{"}, {"text": "{"}, {"text": "}"})"), 3.3, 1e-12);
+}
+
 // Issue 13: the overlay toggles and the parameter cursor, by key, as stored in the written document.
 TEST_F(ReplayTest, OverlayKeysAndTheParameterCursorAreStoredInTheDocument) {
   // Knot 11 selected: Ctrl+1 puts the particle on its curve (1, t 0 ... 2) at its start; Ctrl+2, 3, 5, 6 and 7
