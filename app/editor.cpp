@@ -421,7 +421,7 @@ void Editor::drawCanvasOverlay() {
   drawInfluenceTint(list);
   drawCaption(list);
   drawPlotMarker(list);
-  drawOverlayPanels(list, overlayPanels(controller_.document()), c, metrics_.scale);
+  drawOverlayPanels(list, overlayPanels(controller_.document(), &view_), c, metrics_.scale);
   if (presentation_) drawPresentationMessage(list);
   list.PopClipRect();
 }

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
+#include <glm/geometric.hpp>
 
 #include "app/editor_widgets.hpp"
 #include "app/imgui_session.hpp"
@@ -60,15 +62,30 @@ void constructionLines(std::int64_t knot, const core::JointConstruction& j, std:
                   "  (G\u00b2: equal)");
 }
 
-void drawNumbers(ImDrawList& list, const std::vector<std::string>& lines, const render::ScreenRect& c, float scale) {
-  // What a lecturer reads out, at the canvas's bottom left (in presentation mode too).
+void drawNumbers(ImDrawList& list, const OverlayPanels& panels, const render::ScreenRect& c, float scale) {
+  // What a lecturer reads out (in presentation mode too), in the corner where it hides least of the figure.
+  const std::vector<std::string>& lines = panels.numbers;
   if (lines.empty()) return;
   const float pad = kPanelPadPx * scale;
   float width = 0.0f;
   for (const std::string& line : lines) width = std::max(width, ImGui::CalcTextSize(line.c_str()).x);
   const float lineHeight = ImGui::GetTextLineHeightWithSpacing();
   const float height = lineHeight * static_cast<float>(lines.size());
-  const ImVec2 at(static_cast<float>(c.x) + 2 * pad, static_cast<float>(c.y + c.height) - height - 2 * pad);
+  const float left = static_cast<float>(c.x) + 2 * pad, right = static_cast<float>(c.x + c.width) - 2 * pad - width;
+  const float bottom = static_cast<float>(c.y + c.height) - height - 2 * pad;
+  const float top = static_cast<float>(c.y) + 2 * pad + lineHeight;
+  std::vector<ImVec2> corners{ImVec2(left, bottom), ImVec2(left, top), ImVec2(right, top)};
+  if (!panels.hodograph || !hodographInsetRect(c, scale)) corners.push_back(ImVec2(right, bottom));
+  ImVec2 at = corners.front();
+  double least = -1.0;
+  for (const ImVec2& corner : corners) {
+    double hidden = 0.0;
+    for (const OverlayPanels::Ink& ink : panels.ink)
+      if (ink.at.x >= corner.x - pad && ink.at.x <= corner.x + width + pad && ink.at.y >= corner.y - pad &&
+          ink.at.y <= corner.y + height + pad)
+        hidden += ink.weight;
+    if (least < 0.0 || hidden < least) least = hidden, at = corner;
+  }
   list.AddRectFilled(ImVec2(at.x - pad, at.y - pad), ImVec2(at.x + width + pad, at.y + height + pad),
                      toImU32(colours::kCanvas, kNumbersFillAlpha));
   for (std::size_t i = 0; i < lines.size(); ++i)
@@ -122,7 +139,7 @@ void drawInset(ImDrawList& list, const HodographInset& inset, const render::Scre
 
 }  // namespace
 
-OverlayPanels overlayPanels(const core::Document& doc) {
+OverlayPanels overlayPanels(const core::Document& doc, const render::View* view) {
   const core::OverlaySettings& o = doc.overlays;
   OverlayPanels panels;
   if (!o.particle && !o.construction && !o.hodograph) return panels;
@@ -133,6 +150,40 @@ OverlayPanels overlayPanels(const core::Document& doc) {
     const core::BezierSpline2 spline = core::toSpline(doc.curves[*r.curve]);
     HodographInset inset{core::hodographPolygon(spline, r.cursor->after.segment), r.cursor->after.velocity};
     if (!inset.polygon.empty()) panels.hodograph = std::move(inset);
+  }
+  if (view && !panels.numbers.empty()) {
+    for (const core::Curve& curve : doc.curves) {
+      const std::size_t n = curve.knots.size();
+      for (std::size_t i = 0; i < n; ++i) {
+        const core::Knot& k = curve.knots[i];
+        for (const core::Vec2 p : {k.p, k.in, k.out}) panels.ink.push_back({view->toScreen(p), 1.0});
+        if (i + 1 < n || (curve.closed && n > 1)) {  // The segment's midpoint: (b₀ + 3 b₁ + 3 b₂ + b₃) / 8.
+          const core::Knot& b = curve.knots[(i + 1) % n];
+          panels.ink.push_back({view->toScreen((k.p + 3.0 * k.out + 3.0 * b.in + b.p) / 8.0), 1.0});
+        }
+      }
+    }
+    if (o.construction && r.construction) {
+      const core::JointConstruction& j = *r.construction;
+      for (const core::Vec2 p : {j.k, j.before1, j.before2, j.after1, j.after2, j.dBefore, j.dAfter})
+        panels.ink.push_back({view->toScreen(p), 10.0});
+    }
+    if (o.particle && r.cursor) {
+      for (const core::Kinematics* k : {&r.cursor->before, &r.cursor->after}) {
+        panels.ink.push_back({view->toScreen(k->position + r.velocityScale * k->velocity), 10.0});
+        panels.ink.push_back({view->toScreen(k->position + r.accelerationScale * k->acceleration), 10.0});
+        if (k->centre) {
+          panels.ink.push_back({view->toScreen(*k->centre), 10.0});
+          const double radius = glm::length(k->position - *k->centre);  // The osculating circle, 16 points.
+          for (int i = 0; i < 16; ++i) {
+            const double a = 2.0 * std::numbers::pi * i / 16.0;
+            panels.ink.push_back({view->toScreen(*k->centre + radius * core::Vec2(std::cos(a), std::sin(a))), 1.0});
+          }
+        }
+      }
+      panels.ink.push_back(
+          {view->toScreen(r.cursor->after.position), 10.0 * static_cast<double>(panels.ink.size() + 1)});
+    }
   }
   return panels;
 }
@@ -147,7 +198,7 @@ std::optional<render::ScreenRect> hodographInsetRect(const render::ScreenRect& c
 }
 
 void drawOverlayPanels(ImDrawList& list, const OverlayPanels& panels, const render::ScreenRect& canvas, float uiScale) {
-  drawNumbers(list, panels.numbers, canvas, uiScale);
+  drawNumbers(list, panels, canvas, uiScale);
   if (panels.hodograph) drawInset(list, *panels.hodograph, canvas, uiScale);
 }
 

@@ -1,5 +1,5 @@
-// The two canvas overlays drawn with ImGui over the scene (issue 13): the numbers box at the canvas's bottom
-// left (the particle's ‖x′⁻‖, ‖x′⁺‖, their ratio, κ⁻, κ⁺ and the arrow scales; the joint construction's ratios)
+// The two canvas overlays drawn with ImGui over the scene (issue 13): the numbers box in a corner of the
+// canvas (the particle's ‖x′⁻‖, ‖x′⁺‖, their ratio, κ⁻, κ⁺ and the arrow scales; the joint construction's ratios)
 // and the hodograph inset at its bottom right. The editor draws them in its frame over its canvas, and
 // `render --editor-style` in one offscreen ImGui frame over its picture (OverlayPanelPass), through the same
 // drawOverlayPanels, so that an exported slide shows what the canvas shows.
@@ -31,7 +31,10 @@ namespace continuum::app {
 
 /// The numbers box: its text starts 2 · kPanelPadPx from the canvas's left and bottom edges and its fill
 /// reaches kPanelPadPx beyond the text on every side; the canvas's colour at kNumbersFillAlpha, so that what
-/// lies under it shows faintly.
+/// lies under it shows faintly. It goes to the first corner of bottom left, top left, top right, bottom right
+/// (not where the hodograph inset is; the top ones a text line lower, under the editor's caption) that hides
+/// the least of the figure (OverlayPanels::ink): never the particle when a corner leaves it clear, then as few
+/// of the construction's points and of the curves' knots and handles as it can.
 inline constexpr float kPanelPadPx = 6.0f;
 inline constexpr float kNumbersFillAlpha = 0.85f;
 /// The hodograph inset: a square kInsetSidePx on a side (at most kInsetMaxFraction of the canvas's shorter
@@ -55,12 +58,22 @@ struct HodographInset {
 struct OverlayPanels {
   std::vector<std::string> numbers;         ///< The numbers box's lines, top first; empty: no box.
   std::optional<HodographInset> hodograph;  ///< None: no inset.
+  /// What the numbers box should not hide, screen coordinates: points, each with a weight (how much hiding
+  /// it costs). Empty without a view or a box (the box then goes to the bottom left).
+  struct Ink {
+    core::Vec2 at{0.0};
+    double weight = 1.0;
+  };
+  std::vector<Ink> ink;
   bool empty() const { return numbers.empty() && !hodograph; }
 };
 
 /// The panels `doc.overlays` turns on: numbers for `particle` (when the cursor's curve has a segment) and for
-/// `construction` (at a knot with a joint), the inset for `hodograph`. O(segments of the cursor's curve).
-OverlayPanels overlayPanels(const core::Document& doc);
+/// `construction` (at a knot with a joint), the inset for `hodograph`; with `view` (the canvas's), the ink the
+/// numbers box avoids: every knot, handle and segment midpoint of every curve and 16 points of each osculating
+/// circle (weight 1), the construction's points, the arrows' tips and the centres of curvature (10 each), the
+/// particle (more than all the rest). O(knots of the document).
+OverlayPanels overlayPanels(const core::Document& doc, const render::View* view = nullptr);
 
 /// Where the inset goes on `canvas` at UI scale `uiScale`; none when the canvas is too small for one.
 std::optional<render::ScreenRect> hodographInsetRect(const render::ScreenRect& canvas, float uiScale);

@@ -267,7 +267,7 @@ core::Result<PreparedPicture> preparePicture(const Job& job, const cli::Verb& ve
   const render::Scene scene = builder.build(SceneView{view, 1.0});
   PreparedPicture picture;
   render::Renderer::prepare(scene, view, s.size, 1.0, picture.frame);
-  if (s.scene.editorStyle) picture.panels = overlayPanels(doc);
+  if (s.scene.editorStyle) picture.panels = overlayPanels(doc, &view);
   picture.uiScale = s.scene.uiScale;
   return picture;
 }

@@ -193,6 +193,29 @@ TEST(RenderOverlayPanels, BothPanelsWhereTheEditorDrawsThemAndPlainCanvasWithout
   checkPanels(*without.image, 1.0, 660, false, "overlays off");
 }
 
+// The numbers box leaves the figure clear where a corner allows: a curve and its particle in the bottom left
+// quarter of the picture send it to the top left, a text line under the top edge (12 px + one 26 px line, as
+// the editor leaves room for its caption there). No hodograph: only the box.
+TEST(RenderOverlayPanels, TheNumbersBoxMovesOffTheFigure) {
+  const std::string doc = writeOutputFile("panels_avoid.continuum.json",
+                                          R"({"format": "continuum-document", "version": 1,
+      "overlays": {"curve": 1, "t": 0.5, "particle": true, "velocity_scale": 0.001, "acceleration_scale": 0.001},
+      "curves": [{"id": 1, "kind": "handles", "knots": [
+        {"id": 2, "p": [-4.5, -3], "in": [-4.5, -3], "out": [-3.5, -2.5], "t": 0, "mode": "c0"},
+        {"id": 3, "p": [-1.5, -3], "in": [-2.5, -3.2], "out": [-1.5, -3], "t": 1, "mode": "c0"}]}]})");
+  const RenderRun run = runRender("panels_avoid", doc, kLineView);
+  ASSERT_TRUE(run.image) << describe(run);
+  const Image& image = *run.image;
+  const int top = 12 + 26, bottom = image.height - 12 - 2 * 26;
+  const int atTop = blackIn(image, 12, top, 300, top + 2 * 26),
+            atBottom = blackIn(image, 12, bottom, 300, image.height - 12);
+  std::cout << "[panels] a figure at the bottom left: " << atTop << " text pixels at the top left, " << atBottom
+            << " dark pixels where the box would be at the bottom left (the figure's outlines)\n";
+  EXPECT_GT(atTop, 300);
+  // What is dark at the bottom left is the figure (knot outlines), not 2 lines of text over it.
+  EXPECT_LT(atBottom, atTop / 2);
+}
+
 TEST(RenderOverlayPanels, TheUiScaleSizesBothPanels) {
   // 1000x900 over [-5, 5] x [-4.5, 4.5] at UI scale 1.5: the inset 330 px (not the 0.4 × 900 = 360 cap), 12 px
   // from the edges; world y = -4 on row 850, inside the numbers box's rows 795 to 891.
