@@ -29,6 +29,17 @@ std::string knotsLabel(std::size_t n) {
   return n == 1 ? std::string("1 knot") : std::to_string(n) + " knots";
 }
 
+/// The tangent dx/dt at one end (0 start, 1 end) of `c` as it is drawn: what a clamped end starts from.
+std::optional<Vec2> ownEndTangent(const core::Curve& c, int end) {
+  if (c.knots.size() < 2) return std::nullopt;
+  const core::BezierSpline2 spline = core::toSpline(c);
+  if (spline.segments.empty()) return std::nullopt;
+  const core::Bezier2& seg = end == 0 ? spline.segments.front() : spline.segments.back();
+  const double dt =
+      end == 0 ? spline.knots[1] - spline.knots[0] : spline.knots.back() - spline.knots[spline.knots.size() - 2];
+  return end == 0 ? 3.0 * (seg.p[1] - seg.p[0]) / dt : 3.0 * (seg.p[3] - seg.p[2]) / dt;
+}
+
 Vec2 pointOf(const core::Knot& k, KnotPart part) {
   return part == KnotPart::Point ? k.p : part == KnotPart::In ? k.in : k.out;
 }
@@ -197,11 +208,48 @@ bool Controller::apply(const std::string& label, Op&& op) {
     post(r.error().message, Severity::Error);
     return false;
   }
-  history_.record(label, before, doc_, r->curvesTouched);
+  finishEdit(label, before, *r);
+  return true;
+}
+
+void Controller::finishEdit(const std::string& label, const core::Document& before, const core::EditReport& r) {
+  history_.record(label, before, doc_, r.curvesTouched);
   changedAll();
-  report(r->degradations);
+  report(r.degradations);
   pruneSelection();
-  if (r->degradations.empty()) post(label);
+  if (r.degradations.empty()) post(label);
+}
+
+bool Controller::editEachCurve(const std::string& what, const std::string& to, const std::vector<std::int64_t>& ids,
+                               const CurveEdit& change) {
+  if (drag_ || ids.empty()) return false;
+  const core::Document before = doc_;
+  core::EditReport all;
+  std::vector<std::string> refused;
+  std::vector<std::int64_t> changed;
+  for (std::int64_t id : ids) {
+    // Each edit leaves the document as it was when it fails (core/edit.hpp), so the others still apply.
+    core::Result<core::EditReport> r = change(doc_, id);
+    if (!r) {
+      refused.push_back("Curve " + std::to_string(id) + ": " + r.error().message);
+      continue;
+    }
+    changed.push_back(id);
+    all.degradations.insert(all.degradations.end(), r->degradations.begin(), r->degradations.end());
+    all.modesChanged.insert(all.modesChanged.end(), r->modesChanged.begin(), r->modesChanged.end());
+    all.created.insert(all.created.end(), r->created.begin(), r->created.end());
+    all.curvesTouched.insert(all.curvesTouched.end(), r->curvesTouched.begin(), r->curvesTouched.end());
+  }
+  if (changed.empty()) {
+    for (std::string& why : refused) post(std::move(why), Severity::Error);
+    return false;
+  }
+  std::string label = what + " of ";
+  label +=
+      changed.size() == 1 ? "curve " + std::to_string(changed.front()) : std::to_string(changed.size()) + " curves";
+  if (!to.empty()) label += " to " + to;
+  finishEdit(label, before, all);
+  for (std::string& why : refused) post(std::move(why), Severity::Warning);
   return true;
 }
 
@@ -996,14 +1044,46 @@ bool Controller::setInterval(std::int64_t knot, double delta) {
 }
 
 bool Controller::setCurveKind(std::int64_t curve, core::CurveKind kind) {
-  if (drag_) return false;
-  return apply(kind == core::CurveKind::Interpolate ? "Interpolate" : "Edit handles",
-               [&](core::Document& d) { return core::setKind(d, curve, kind); });
+  return setCurvesKind({curve}, kind);
 }
 
 bool Controller::setInterpolation(std::int64_t curve, const core::InterpolationSettings& settings) {
-  if (drag_) return false;
-  return apply("Interpolation settings", [&](core::Document& d) { return core::setInterpolation(d, curve, settings); });
+  return editEachCurve("Set interpolation", "", {curve},
+                       [&](core::Document& d, std::int64_t id) { return core::setInterpolation(d, id, settings); });
+}
+
+bool Controller::setCurvesKind(const std::vector<std::int64_t>& curves, core::CurveKind kind) {
+  return editEachCurve("Set kind", core::name(kind), curves,
+                       [&](core::Document& d, std::int64_t id) { return core::setKind(d, id, kind); });
+}
+
+std::vector<std::int64_t> Controller::interpolatedTargets() const {
+  std::vector<std::int64_t> ids;
+  for (std::int64_t id : targetCurves())
+    if (const auto at = core::findCurve(doc_, id); at && doc_.curves[*at].kind == core::CurveKind::Interpolate)
+      ids.push_back(id);
+  return ids;
+}
+
+bool Controller::setParameterization(core::Parameterization p) {
+  return editEachCurve("Set parameterization", core::name(p), interpolatedTargets(),
+                       [&](core::Document& d, std::int64_t id) {
+                         core::InterpolationSettings s = d.curves[*core::findCurve(d, id)].interpolation;
+                         s.parameterization = p;
+                         return core::setInterpolation(d, id, s);
+                       });
+}
+
+bool Controller::setEndCondition(int end, core::EndCondition e) {
+  return editEachCurve(end == 0 ? "Set start condition" : "Set end condition", core::name(e), interpolatedTargets(),
+                       [&](core::Document& d, std::int64_t id) {
+                         const core::Curve& c = d.curves[*core::findCurve(d, id)];
+                         core::InterpolationSettings s = c.interpolation;
+                         s.end[end] = e;
+                         std::optional<Vec2>& tangent = end == 0 ? s.startTangent : s.endTangent;
+                         if (e == core::EndCondition::Clamped && !tangent) tangent = ownEndTangent(c, end);
+                         return core::setInterpolation(d, id, s);
+                       });
 }
 
 }  // namespace continuum::app

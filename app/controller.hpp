@@ -121,6 +121,14 @@ class Controller {
   bool setCurveKind(std::int64_t curve, core::CurveKind kind);
   bool setClosed(std::int64_t curve, bool closed);
   bool setInterpolation(std::int64_t curve, const core::InterpolationSettings& settings);
+  /// The Curve menu's settings, each ONE undo entry for all the curves it changes, labelled with their count
+  /// ("Set parameterization of 3 curves to chordal"): the kind of `curves`; the parameterization, or the
+  /// condition at one end (0 start, 1 end), of the target curves that interpolate (a clamped end without a
+  /// tangent gets the curve's own there). A curve that refuses the change keeps its settings and is named in
+  /// a warning; the others change. False when none changed (or a drag is on).
+  bool setCurvesKind(const std::vector<std::int64_t>& curves, core::CurveKind kind);
+  bool setParameterization(core::Parameterization p);
+  bool setEndCondition(int end, core::EndCondition e);
   /// The curves curve-wide actions act on: those of the selected knots, else every curve (ids, in order).
   std::vector<std::int64_t> targetCurves() const;
   /// The modes that could not hold in recent edits, by knot (the last report of each knot that still
@@ -190,6 +198,15 @@ class Controller {
   /// Runs an operation on the document as one undo entry labelled `label`; posts its error or degradations.
   template <class Op>
   bool apply(const std::string& label, Op&& op);
+  /// Records an edit that changed doc_ from `before` as one undo entry and posts what it did.
+  void finishEdit(const std::string& label, const core::Document& before, const core::EditReport& report);
+  using CurveEdit = std::function<core::Result<core::EditReport>(core::Document&, std::int64_t curve)>;
+  /// One undo entry, labelled "<what> of curve 7 [to <to>]" or "<what> of 3 curves [to <to>]": `change`
+  /// applied to each curve of `ids` in turn; one that fails is left out (and named in a warning).
+  bool editEachCurve(const std::string& what, const std::string& to, const std::vector<std::int64_t>& ids,
+                     const CurveEdit& change);
+  /// The target curves (targetCurves) of kind interpolate.
+  std::vector<std::int64_t> interpolatedTargets() const;
   /// One undo entry: `change` applied to each curve of `ids` (none: nothing recorded).
   bool editCurves(const std::string& label, const std::vector<std::int64_t>& ids,
                   const std::function<void(core::Curve&)>& change);

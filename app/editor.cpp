@@ -129,6 +129,7 @@ void Editor::buildFrame() {
   drawNameDialog();
   drawFileBrowser();
   drawUnsavedQuestion();
+  dropSaveAsWhenClosed();
   takeControllerStatus();
 
   // The canvas's scene last, so that what the panels, menus and dialogs did this frame shows in it.

@@ -78,6 +78,11 @@ class Editor {
   /// are unsaved changes. A file that cannot be opened changes nothing and says why.
   /// `asCopy` (a bundled example): Save asks for a name, as for an import, so the original stays as it is.
   void requestOpen(const std::string& path, bool asCopy = false);
+  /// Files dropped on the window (GLFW's drop callback): the first is opened as requestOpen does (asking
+  /// first about unsaved changes; a file that cannot be opened changes nothing and says why); the others are
+  /// not opened, and the message says how many were left. While a dialog is open nothing is opened (a
+  /// warning asks to close it first). None: nothing.
+  void dropFiles(const std::vector<std::string>& paths);
   /// Ctrl+N: an empty untitled document (asks first when there are unsaved changes).
   void requestNew();
   /// Writes the canvas as `continuum render DOC --editor-style` draws it at the canvas's size and view
@@ -175,6 +180,13 @@ class Editor {
   std::optional<std::string> refusedTarget(const std::string& path, bool document) const;
   void requestOpenDialog();
   void drawUnsavedQuestion();
+  struct PendingAction;
+  /// Quits, starts the new document or opens the file the unsaved-changes question asked about.
+  void proceed(const PendingAction& action);
+  /// Save as's dialog or browser saving to `path`: then the action waiting for it (afterSaveAs_) goes on.
+  bool saveAsTo(const std::string& path);
+  /// Forgets afterSaveAs_ once no Save as is open any more (it closed without saving).
+  void dropSaveAsWhenClosed();
   void openNow(const std::string& path, bool asCopy);
   void newNow();
   void requestExport();
@@ -245,6 +257,7 @@ class Editor {
   /// The file-name dialog of Save as or Export PNG, and its field's text.
   enum class NameDialog { None, SaveAs, Export } nameDialog_ = NameDialog::None;
   bool nameDialogOpened_ = false;
+  int nameDialogSerial_ = 0;  ///< Counts the dialog's openings (its field's ImGui id).
   std::string nameField_;
   std::string replaceAsked_;  ///< The existing file the dialog asked about replacing (asked again: replaced).
   std::string importedFrom_;  ///< The file an imported document came from (never saved over).
@@ -256,6 +269,8 @@ class Editor {
     bool asCopy = false;
   };
   std::optional<PendingAction> pending_;
+  /// The action of a question answered "Save as…" (a document without a file): done once Save as saves.
+  std::optional<PendingAction> afterSaveAs_;
   bool pendingOpened_ = false;
   std::unique_ptr<FileBrowser> browser_;
   enum class BrowserPurpose { Open, SaveAs, Export } browserPurpose_ = BrowserPurpose::Open;

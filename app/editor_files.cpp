@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <utility>
 
 #include <imgui.h>
 
@@ -128,6 +129,21 @@ void Editor::save() {
   saveTo(path_);
 }
 
+bool Editor::saveAsTo(const std::string& path) {
+  if (!saveTo(path)) return false;
+  // The unsaved-changes question answered "Save as…": now that the document is saved, what it asked about.
+  if (std::optional<PendingAction> after = std::exchange(afterSaveAs_, std::nullopt)) proceed(*after);
+  return true;
+}
+
+void Editor::dropSaveAsWhenClosed() {
+  // A Save as asked for by the unsaved-changes question that ended without saving (cancelled, or refused and
+  // then closed): the pending action is dropped, and the document stays as it is, unsaved.
+  const bool saveAsOpen =
+      nameDialog_ == NameDialog::SaveAs || (browser_->isOpen() && browserPurpose_ == BrowserPurpose::SaveAs);
+  if (afterSaveAs_ && !saveAsOpen) afterSaveAs_.reset();
+}
+
 void Editor::requestSaveAs() {
   nameDialog_ = NameDialog::SaveAs;
   // An import is offered beside its input, as a document: "points.json" -> "points.continuum.json".
@@ -140,12 +156,14 @@ void Editor::requestSaveAs() {
   }
   nameField_ = suggestion;
   nameDialogOpened_ = false;
+  ++nameDialogSerial_;
 }
 
 void Editor::requestExport() {
   nameDialog_ = NameDialog::Export;
   nameField_ = replaceExtension(path_.empty() ? std::string("untitled") : path_, ".png");
   nameDialogOpened_ = false;
+  ++nameDialogSerial_;
 }
 
 bool Editor::exportPng(const std::string& path) {
@@ -192,7 +210,11 @@ void Editor::drawNameDialog() {
   nameField_.copy(buffer, n);
   buffer[n] = '\0';
   ImGui::SetNextItemWidth(480.0f * metrics_.scale);
+  // A new id each time the dialog opens: ImGui keeps a field's cursor and selection for its id, and the field
+  // must start with its suggestion selected (typing replaces it), the second time as the first.
+  ImGui::PushID(nameDialogSerial_);
   bool entered = ImGui::InputText("##path", buffer, sizeof buffer, ImGuiInputTextFlags_EnterReturnsTrue);
+  ImGui::PopID();
   // Enter with the field no longer active (it lets go of the keyboard on Enter) answers the question too.
   entered = entered || (!ImGui::IsItemActive() && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter), false));
   nameField_ = buffer;
@@ -216,7 +238,7 @@ void Editor::drawNameDialog() {
     } else if (!replacing && exists(nameField_) && !(saveAs && samePath(nameField_, path_))) {
       replaceAsked_ = nameField_;
     } else {
-      close = saveAs ? saveTo(nameField_) : exportPng(nameField_);
+      close = saveAs ? saveAsTo(nameField_) : exportPng(nameField_);
     }
   } else if (browse) {
     browserPurpose_ = saveAs ? BrowserPurpose::SaveAs : BrowserPurpose::Export;
@@ -246,7 +268,7 @@ void Editor::drawFileBrowser() {
       requestOpen(*chosen);
       break;
     case BrowserPurpose::SaveAs:
-      saveTo(*chosen);
+      saveAsTo(*chosen);
       break;
     case BrowserPurpose::Export:
       exportPng(*chosen);
@@ -287,6 +309,29 @@ void Editor::requestOpen(const std::string& path, bool asCopy) {
     pendingOpened_ = false;
   } else {
     openNow(path, asCopy);
+  }
+}
+
+void Editor::dropFiles(const std::vector<std::string>& paths) {
+  if (paths.empty()) return;
+  // A drop while a dialog is open would close it (ImGui keeps one popup per level) and lose what it was
+  // doing: the dialog is finished first.
+  if (pending_ || nameDialog_ != NameDialog::None || browser_->isOpen()) {
+    post("Close the open dialog first, then drop the file again", Severity::Warning);
+    return;
+  }
+  requestOpen(paths.front());
+  if (paths.size() == 1) return;
+  // One document at a time: the first file dropped is opened, the others are left alone and the message
+  // says so (after what the open said, or before the unsaved-changes question).
+  const std::size_t others = paths.size() - 1;
+  std::string ignored = others == 1 ? std::string("1 other file") : std::to_string(others) + " other files";
+  ignored += " dropped with it not opened (one document at a time)";
+  if (pending_) {
+    post("Dropped " + std::to_string(paths.size()) + " files: only " + fileName(paths.front()) + " opens; " + ignored,
+         Severity::Warning);
+  } else {
+    post(message_.text + "; " + ignored, std::max(message_.severity, Severity::Warning));
   }
 }
 
@@ -335,18 +380,20 @@ void Editor::drawUnsavedQuestion() {
   const char* verb = action.kind == PendingAction::Kind::Quit  ? "quit"
                      : action.kind == PendingAction::Kind::New ? "start a new document"
                                                                : "open";
-  bool close = false, proceed = false;
+  bool close = false, goOn = false;
   if (ImGui::Button(hasFile ? (std::string("Save and ") + verb).c_str() : "Save as\u2026")) {
     close = true;
     if (hasFile) {
-      proceed = saveTo(path_);
+      goOn = saveTo(path_);
     } else {
+      // The action waits for the Save as dialog: it goes on once that has saved (saveAsTo).
       requestSaveAs();
+      afterSaveAs_ = action;
     }
   }
   ImGui::SameLine();
   if (ImGui::Button(action.kind == PendingAction::Kind::Quit ? "Quit without saving" : "Discard changes"))
-    close = proceed = true;
+    close = goOn = true;
   ImGui::SameLine();
   if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) close = true;
   if (close) {
@@ -354,7 +401,10 @@ void Editor::drawUnsavedQuestion() {
     ImGui::CloseCurrentPopup();
   }
   ImGui::EndPopup();
-  if (!proceed) return;
+  if (goOn) proceed(action);
+}
+
+void Editor::proceed(const PendingAction& action) {
   switch (action.kind) {
     case PendingAction::Kind::Quit:
       quit_ = true;

@@ -224,51 +224,23 @@ void Editor::drawMenus() {
       for (core::CurveKind kind : {core::CurveKind::Handles, core::CurveKind::Interpolate}) {
         const char* label = kind == core::CurveKind::Handles ? "Handles (edit knots and handles)"
                                                              : "Interpolate (C\u00b2 through the knots)";
-        if (ImGui::MenuItem(label, nullptr, first && first->kind == kind))
-          for (std::int64_t id : targets) c.setCurveKind(id, kind);
+        if (ImGui::MenuItem(label, nullptr, first && first->kind == kind)) c.setCurvesKind(targets, kind);
       }
       ImGui::EndMenu();
     }
     const bool interpolated = first && first->kind == core::CurveKind::Interpolate;
     if (ImGui::BeginMenu("Parameterization", interpolated)) {
       for (core::Parameterization p : kParameterizations) {
-        if (ImGui::MenuItem(core::name(p), nullptr, first->interpolation.parameterization == p)) {
-          for (std::int64_t id : targets) {
-            const auto at = core::findCurve(doc, id);
-            if (!at || doc.curves[static_cast<std::size_t>(*at)].kind != core::CurveKind::Interpolate) continue;
-            core::InterpolationSettings s = doc.curves[static_cast<std::size_t>(*at)].interpolation;
-            s.parameterization = p;
-            c.setInterpolation(id, s);
-          }
-        }
+        if (ImGui::MenuItem(core::name(p), nullptr, first->interpolation.parameterization == p))
+          c.setParameterization(p);
       }
       ImGui::EndMenu();
     }
     for (int end = 0; end < 2; ++end) {
       if (ImGui::BeginMenu(end == 0 ? "Start condition" : "End condition", interpolated && !first->closed)) {
         for (core::EndCondition e : kEndConditions) {
-          if (ImGui::MenuItem(core::name(e), nullptr, first->interpolation.end[end] == e)) {
-            for (std::int64_t id : targets) {
-              const auto at = core::findCurve(doc, id);
-              if (!at) continue;
-              const core::Curve& curve = doc.curves[static_cast<std::size_t>(*at)];
-              if (curve.kind != core::CurveKind::Interpolate) continue;
-              core::InterpolationSettings s = curve.interpolation;
-              s.end[end] = e;
-              // A clamped end needs a tangent: the curve's own there, until the inspector sets another.
-              std::optional<core::Vec2>& tangent = end == 0 ? s.startTangent : s.endTangent;
-              if (e == core::EndCondition::Clamped && !tangent && curve.knots.size() >= 2) {
-                const core::BezierSpline2 spline = core::toSpline(curve);
-                if (!spline.segments.empty()) {
-                  const core::Bezier2& seg = end == 0 ? spline.segments.front() : spline.segments.back();
-                  const double dt = end == 0 ? spline.knots[1] - spline.knots[0]
-                                             : spline.knots.back() - spline.knots[spline.knots.size() - 2];
-                  tangent = end == 0 ? 3.0 * (seg.p[1] - seg.p[0]) / dt : 3.0 * (seg.p[3] - seg.p[2]) / dt;
-                }
-              }
-              c.setInterpolation(id, s);
-            }
-          }
+          // A clamped end without a tangent gets the curve's own there, until the inspector sets another.
+          if (ImGui::MenuItem(core::name(e), nullptr, first->interpolation.end[end] == e)) c.setEndCondition(end, e);
         }
         ImGui::EndMenu();
       }

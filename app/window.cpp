@@ -6,6 +6,7 @@
 #include <ctime>
 #include <iostream>
 #include <memory>
+#include <string>
 #include <vector>
 
 #define GLFW_INCLUDE_NONE
@@ -60,10 +61,9 @@ void installCallbacks(GLFWwindow* window) {
   glfwSetWindowFocusCallback(window, [](GLFWwindow* w, int) { markActive(w); });
   glfwSetWindowRefreshCallback(window, [](GLFWwindow* w) { markActive(w); });
   glfwSetFramebufferSizeCallback(window, [](GLFWwindow* w, int, int) { markActive(w); });
-  // A file dropped on the window opens (the first, when several are dropped), asking first about unsaved
-  // changes.
+  // Files dropped on the window: Editor::dropFiles opens the first, asking first about unsaved changes.
   glfwSetDropCallback(window, [](GLFWwindow* w, int count, const char** paths) {
-    if (count > 0 && inputOf(w).editor) inputOf(w).editor->requestOpen(paths[0]);
+    if (count > 0 && inputOf(w).editor) inputOf(w).editor->dropFiles(std::vector<std::string>(paths, paths + count));
     markActive(w);
   });
 }

@@ -21,8 +21,9 @@ constexpr const char* kReplayUsage =
     "Runs the gestures of the event script EVENTS through the editor offscreen, one frame per event, and\n"
     "writes the document as the editor left it to OUT. DOC is any input the editor opens ('-' = stdin).\n"
     "  --shots DIR   where {\"shot\": NAME} events write the window as an RGB PNG (created if missing)\n"
-    "The editor's status messages go to stderr, one per line. Exit codes: 0 success, 2 usage or input\n"
-    "error (nothing written), 1 environment failure.\n";
+    "The editor's status messages go to stderr, one per line. Once the editor quits (Ctrl+Q) the events\n"
+    "after it are not run (stderr says how many). Exit codes: 0 success, 2 usage or input error (nothing\n"
+    "written), 1 environment failure.\n";
 
 /// The shortest frame time a `wait` gives (seconds).
 constexpr float kShortestWait = 1e-9f;
@@ -158,6 +159,14 @@ int replay(const std::vector<std::string>& args, std::istream& in, std::ostream&
       const std::string path = (std::filesystem::path(*shots) / e.text).string();
       if (auto written = render::writePng(window.read(), path); !written)
         return verb.fail("event " + std::to_string(i) + ": " + written.error().message, 1);
+    }
+    // The editor has quit (Ctrl+Q with nothing unsaved, or the question answered): as in the window, nothing
+    // after that reaches it. The document is written as it left it.
+    if (editor.quitRequested()) {
+      if (const std::size_t left = script->events.size() - i - 1; left > 0)
+        err << "replay: the editor quit at event " << i << "; the " << left
+            << (left == 1 ? " event after it was not run\n" : " events after it were not run\n");
+      break;
     }
   }
   if (auto saved = core::saveDocument(editor.document(), *output); !saved) return verb.fail(saved.error().message, 1);

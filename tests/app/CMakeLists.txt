@@ -27,7 +27,7 @@ if(CONTINUUM_BUILD_BENCHMARKS)
 endif()
 
 # One ctest entry: its main() probes for an offscreen context and exits 77 (skipped) without one.
-add_executable(app_offscreen_tests offscreen_tests.cpp overlay_panel_pass_tests.cpp)
+add_executable(app_offscreen_tests offscreen_tests.cpp overlay_panel_pass_tests.cpp editor_actions_tests.cpp)
 target_link_libraries(app_offscreen_tests PRIVATE continuum_editor continuum_test_support continuum_warnings)
 target_compile_definitions(app_offscreen_tests PRIVATE ${CONTINUUM_APP_TEST_DEFINITIONS})
 add_dependencies(app_offscreen_tests continuum)

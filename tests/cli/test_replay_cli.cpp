@@ -217,6 +217,33 @@ TEST_F(ReplayTest, ARefusedGestureIsNotAnError) {
   EXPECT_FALSE(r.err.empty());
 }
 
+TEST_F(ReplayTest, NothingAfterTheEditorQuitsIsRun) {
+  // Ctrl+Q with nothing unsaved quits at once: the drag of knot 11 (pixel (500, 250)) and the shot after it
+  // are not run, the document is written as it was, stderr counts the events left, and it is no error.
+  ProcessResult r = replay(script(R"({"key": "Ctrl+Q"}, {"down": [500.5, 250.5]}, {"move": [540.5, 230.5]},
+      {"up": [540.5, 230.5]}, {"shot": "after.png"})"),
+                           {"--shots", path("shots")});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  json doc = written();
+  EXPECT_EQ(knotOf(doc, 11)["p"], json::array({1, 0.5})) << r.err;
+  EXPECT_NE(r.err.find("replay: the editor quit at event 0; the 4 events after it were not run"), std::string::npos)
+      << r.err;
+  EXPECT_FALSE(std::filesystem::exists(path("shots/after.png")));
+  // With unsaved changes Ctrl+Q only asks: the question cancelled (Escape), the editor runs on and the drag
+  // moves the knot (a frame after the question closes: the canvas gets the mouse back then); a quit as the last
+  // event leaves nothing to count.
+  r = replay(script(R"({"key": "Ctrl+A"}, {"key": "Shift+C"}, {"key": "Escape"}, {"key": "Ctrl+Q"}, {"wait": 0.1},
+      {"key": "Escape"}, {"wait": 0.1}, {"down": [500.5, 250.5]}, {"move": [540.5, 230.5]}, {"up": [540.5, 230.5]})"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  doc = written();
+  EXPECT_NEAR(knotOf(doc, 11)["p"][0].get<double>(), worldX(540.5), 1e-12) << r.err;
+  EXPECT_EQ(r.err.find("not run"), std::string::npos) << r.err;
+  r = replay(script(R"({"down": [500.5, 250.5]}, {"up": [500.5, 250.5]}, {"key": "Ctrl+Q"})"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(r.err.find("not run"), std::string::npos) << r.err;
+}
+
 TEST_F(ReplayTest, ModesSetByKeysHoldInTheWrittenDocumentByTheClassifier) {
   // Ctrl+A then Shift+G (G²), then a drag of knot 11: every interior joint of curve 1 measures G ≥ 2, or
   // the editor said why not.
