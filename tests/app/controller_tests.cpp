@@ -453,6 +453,51 @@ TEST_F(ControllerTest, AClampedEndTangentOfAnInterpolateCurveIsADraggableHandle)
   EXPECT_EQ(c.document().curves[0], d.curves[0]);
 }
 
+// The Curve menu's settings on several curves: one undo entry for all, naming how many curves changed; a
+// setting only interpolate curves have leaves a handles curve alone (and out of the count).
+TEST_F(ControllerTest, CurveSettingsOnSeveralCurvesAreOneUndoStep) {
+  core::Document d = wave();
+  for (std::int64_t id : {2, 3}) {
+    core::Curve curve = d.curves[0];
+    curve.id = id;
+    for (core::Knot& k : curve.knots) {
+      k.id += 10 * id;
+      k.p.y += id;
+    }
+    d.curves.push_back(curve);
+  }
+  c.setDocument(d);
+  ASSERT_TRUE(c.setCurvesKind({2, 3}, core::CurveKind::Interpolate));
+  EXPECT_EQ(c.history().size(), 1u);
+  EXPECT_EQ(c.history().undoLabel(), "Set kind of 2 curves to interpolate");
+  const core::Document interpolated = c.document();
+  c.select({10, 30, 40});  // Knots of all three curves: curve 1 is a handles curve.
+  ASSERT_TRUE(c.setParameterization(core::Parameterization::Centripetal));
+  EXPECT_EQ(c.history().size(), 2u);
+  EXPECT_EQ(c.history().undoLabel(), "Set parameterization of 2 curves to centripetal");
+  EXPECT_EQ(c.document().curves[0], interpolated.curves[0]);
+  for (int i : {1, 2}) {
+    EXPECT_EQ(c.document().curves[i].interpolation.parameterization, core::Parameterization::Centripetal);
+    EXPECT_NE(c.document().curves[i].knots, interpolated.curves[i].knots);  // Re-derived: the handles moved.
+  }
+  ASSERT_TRUE(c.setEndCondition(1, core::EndCondition::Bessel));
+  EXPECT_EQ(c.history().undoLabel(), "Set end condition of 2 curves to bessel");
+  // Two undos: both curves as they were, bit for bit.
+  c.undo();
+  c.undo();
+  EXPECT_TRUE(sameBits(c.document(), interpolated));
+  EXPECT_EQ(c.history().position(), 1u);
+  // One curve: named by its id.
+  c.select({30});
+  ASSERT_TRUE(c.setParameterization(core::Parameterization::Foley));
+  EXPECT_EQ(c.history().undoLabel(), "Set parameterization of curve 2 to foley");
+  // Only handles curves targeted: nothing to change, nothing recorded.
+  c.select({10});
+  const std::size_t entries = c.history().size();
+  EXPECT_FALSE(c.setParameterization(core::Parameterization::Affine));
+  EXPECT_EQ(c.history().size(), entries);
+}
+
 TEST_F(ControllerTest, ARightClickOnAKnotSelectsItAndAsksForTheModeMenu) {
   c.pointerDown(view, screenOf(knotById(13).p), Button::Right, {}, 1.0);
   EXPECT_EQ(c.selection(), (std::set<std::int64_t>{13}));
