@@ -414,7 +414,11 @@ PlotMapping plotMapping(const PlotSeries& series, PlotAxis axis, KappaRange rang
   return m;
 }
 
-KappaRange sharedRange(const std::vector<KappaRange>& ranges) {
+KappaRange sharedRange(const std::vector<KappaRange>& ranges, std::optional<KappaRange> whole) {
+  if (whole) {
+    const KappaRange shared = sharedRange(ranges);
+    return KappaRange{std::min(shared.lo, whole->lo), std::max(shared.hi, whole->hi)};
+  }
   if (ranges.empty()) return KappaRange{};
   if (ranges.size() == 1) return ranges.front();
   std::vector<KappaRange> bySpan = ranges;
@@ -763,7 +767,9 @@ PlotResult drawCurvaturePlot(const char* id, const PlotSeries& series, PlotState
     if (other.series && !other.series->empty() && !other.series->flat(quantity))
       ranges.push_back(other.series->range(quantity));
   if (ranges.empty()) ranges.push_back(series.range(quantity));
-  const KappaRange range = hold ? *state.lastRange : sharedRange(ranges);
+  const std::optional<KappaRange> followed =
+      series.flat(quantity) ? std::nullopt : std::optional<KappaRange>(series.range(quantity));
+  const KappaRange range = hold ? *state.lastRange : sharedRange(ranges, followed);
   state.lastRange = range;
   state.lastRangeCurve = series.curveId();
   state.lastRangeQuantity = quantity;

@@ -378,9 +378,10 @@ struct PlotCurve {
 /// that one wild curve must not flatten the others. The tamer half of the curves (ceil(n / 2) by the span
 /// hi - lo, the least first) set a core range (the union of theirs); the shared range goes no further than
 /// kPlotWildSpans times the core's span beyond it on either side, and what lies beyond that runs off the plot
-/// (marked clipped). One range is itself; none gives [-1, 1].
+/// (marked clipped). One range is itself; none gives [-1, 1]. `whole` (the followed curve's range, the one the
+/// cursor and the joints' labels belong to) is always inside the result: only the other curves run off.
 inline constexpr double kPlotWildSpans = 0.5;
-KappaRange sharedRange(const std::vector<KappaRange>& ranges);
+KappaRange sharedRange(const std::vector<KappaRange>& ranges, std::optional<KappaRange> whole = std::nullopt);
 
 struct PlotInput {
   /// Where the canvas points on this curve (the editor's hit test: segment and u), drawn as the cursor when the

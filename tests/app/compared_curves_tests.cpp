@@ -144,6 +144,9 @@ TEST(SharedRange, OneWildCurveDoesNotFlattenTheOthers) {
   // Of two, the tamer one sets the core.
   EXPECT_EQ(sharedRange({{0.0, 1.0}, {0.0, 100.0}}), (KappaRange{0.0, 1.5}));
   EXPECT_EQ(sharedRange({{-2.0, 3.0}}), (KappaRange{-2.0, 3.0}));
+  // The followed curve is never cut: the wild one of these is what the cursor follows.
+  EXPECT_EQ(sharedRange({{0.0, 1.0}, {0.0, 100.0}}, KappaRange{0.0, 100.0}), (KappaRange{0.0, 100.0}));
+  EXPECT_EQ(sharedRange({{0.0, 1.0}, {0.0, 100.0}}, KappaRange{-1.0, 0.5}), (KappaRange{-1.0, 1.5}));
   EXPECT_EQ(sharedRange({}), KappaRange{});
 }
 
@@ -185,8 +188,11 @@ TEST(CurvaturePlotWidget, TwoCurvesShareOneRangeAndTheClickIsOnTheFollowedOne) {
     ImGui::Render();
   }
   ASSERT_TRUE(state.lastRange);
-  EXPECT_EQ(*state.lastRange, sharedRange({series.kappaRange(), compared.others()[0].series->kappaRange()}));
-  EXPECT_LT(state.lastRange->hi, 1.2);  // Neither runs off it: radius 1's κ ≈ 1 is its top.
+  EXPECT_EQ(*state.lastRange,
+            sharedRange({series.kappaRange(), compared.others()[0].series->kappaRange()}, series.kappaRange()));
+  // Neither runs off it (the followed curve never does): radius 1's κ ≈ 1 is its top.
+  EXPECT_GE(state.lastRange->hi, 1.0 - 1e-9);
+  EXPECT_LT(state.lastRange->hi, 1.2);
   EXPECT_TRUE(results.back().clicked);
   ASSERT_TRUE(results.back().hovered);
   EXPECT_EQ(series.abscissa(PlotAxis::T, *results.back().hovered), 2.0);
