@@ -443,6 +443,10 @@ void Controller::beginDrag(const render::View& view, Vec2 screen, const Hit& hit
   drag_ = std::move(drag);
 }
 
+void Controller::pointerLeft() {
+  if (!drag_) hover_ = Hit{};
+}
+
 void Controller::pointerMove(const render::View& view, Vec2 screen, KeyMods mods, bool freeHandle) {
   if (penPress_) {
     penPointer_ = snapped(view, view.toWorld(screen));

@@ -90,6 +90,9 @@ class Controller {
   /// A move with or without a button down. `freeHandle` is the backtick held (Alt's alternative).
   void pointerMove(const render::View& view, core::Vec2 screen, KeyMods mods, bool freeHandle = false);
   void pointerUp(const render::View& view, core::Vec2 screen, Button button, KeyMods mods);
+  /// The pointer left the canvas (over a panel, a menu, or out of the window): nothing is hovered any more.
+  /// A drag goes on (it follows the pointer wherever it goes).
+  void pointerLeft();
   /// A key press by name (KeyCodes::names): the editing keys of the help overlay. False when not an editing
   /// key (the caller may use it for something else).
   bool keyPressed(const render::View& view, std::string_view key, KeyMods mods);

@@ -207,6 +207,8 @@ void Editor::handleCanvasInput() {
     controller_.pointerMove(view_, mouse, mods, freeHandle);
   } else if (!pointerCaptured_ && !panning_ && overCanvas && (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f)) {
     controller_.pointerMove(view_, mouse, mods, freeHandle);  // Hover.
+  } else if (!pointerCaptured_ && !overCanvas) {
+    controller_.pointerLeft();  // No hover ring left behind on a knot the pointer has left for a panel.
   }
   if (!panning_ && !pointerCaptured_ && overCanvas && ImGui::IsMouseClicked(ImGuiMouseButton_Right))
     controller_.pointerDown(view_, mouse, Button::Right, mods, time_);

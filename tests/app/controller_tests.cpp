@@ -109,6 +109,21 @@ TEST_F(ControllerTest, DraggingAKnotPutsItExactlyUnderThePointerAndCarriesItsHan
   EXPECT_TRUE(c.dirty());
 }
 
+TEST_F(ControllerTest, LeavingTheCanvasClearsTheHoverButNotADrag) {
+  const Vec2 at = screenOf(knotById(12).p);
+  c.pointerMove(view, at, {});
+  EXPECT_EQ(c.hoveredKnot(), std::optional<std::int64_t>(12));
+  c.pointerLeft();
+  EXPECT_EQ(c.hoveredKnot(), std::nullopt) << "the hover ring stayed on a knot the pointer left";
+  // During a drag the knot goes on following the pointer after it crossed a panel.
+  press(at);
+  c.pointerMove(view, at + Vec2{40.0, 0.0}, {});
+  c.pointerLeft();
+  c.pointerMove(view, at + Vec2{60.0, 10.0}, {});
+  c.pointerUp(view, at + Vec2{60.0, 10.0}, Button::Left, {});
+  EXPECT_EQ(knotById(12).p, view.toWorld(at + Vec2{60.0, 10.0}));
+}
+
 TEST_F(ControllerTest, UndoRestoresTheDocumentBitForBitAndRedoReappliesIt) {
   const core::Document original = c.document();
   drag(screenOf(knotById(13).p), {500.5, 100.5});
