@@ -552,7 +552,8 @@ PartEmitter::PartEmitter(const SceneOptions& options, const std::optional<SceneV
     const double y1 = std::min(area.y + area.height, cellArea->y + cellArea->height);
     area = {x0, y0, std::max(0.0, x1 - x0), std::max(0.0, y1 - y0)};
   }
-  knotCells_ = std::make_unique<CellSet>(area, glyphCellPx(kKnotGlyphSizePx * options.uiScale * ratio_));
+  for (auto& cells : knotCells_)
+    cells = std::make_unique<CellSet>(area, glyphCellPx(kKnotGlyphSizePx * options.uiScale * ratio_));
   dotCells_ = std::make_unique<CellSet>(area, glyphCellPx(kHandleDotSizePx * options.uiScale * ratio_));
   lineCells_ = std::make_unique<CellSet>(area, 1.0);
 }
@@ -687,12 +688,14 @@ bool PartEmitter::keepKnotGlyph(const render::Glyph& g) {
   const double r = render::glyphReach(0.5 * g.sizePx * ratio_, ratio_);
   if (p.x < clip_.x - r || p.x > clip_.x + clip_.width + r || p.y < clip_.y - r || p.y > clip_.y + clip_.height + r)
     return false;
-  // Selected and hovered knots are always drawn; of the others, one per cell.
+  // Selected and hovered knots are always drawn; of the others, one per cell and mode.
+  const auto shape = static_cast<std::size_t>(g.shape);
+  CellSet& cells = *knotCells_[shape < std::size(knotCells_) ? shape : 0];
   if (g.selected || g.hovered) {
-    knotCells_->insert(p);
+    cells.insert(p);
     return true;
   }
-  return knotCells_->insert(p);
+  return cells.insert(p);
 }
 
 bool PartEmitter::handleShown(const core::Knot& k, Vec2 handle) const {

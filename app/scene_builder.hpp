@@ -70,9 +70,9 @@ struct SceneOptions {
   ///    that small, only the teeth of the greatest and of the least curvature among them are kept (the
   ///    longest on either side), and of the ticks the longest; the tip envelope then runs through the
   ///    teeth kept;
-  ///  - of the knot glyphs whose centres fall in one cell of kGlyphCellFraction of the glyph's size (a
-  ///    square on a grid through the pixel origin, at least a pixel) only the first is kept (selected and
-  ///    hovered ones are always kept); the same for handle dots in cells of their size; of handle lines
+  ///  - of the knot glyphs of one mode whose centres fall in one cell of kGlyphCellFraction of the glyph's
+  ///    size (a square on a grid through the pixel origin, at least a pixel) only the first is kept (selected
+  ///    and hovered ones are always kept); the same for handle dots in cells of their size; of handle lines
   ///    shorter than a pixel, one per pixel;
   ///  - a handle that lies within the knot glyph's radius of its knot (kKnotGlyphSizePx / 2 times the UI
   ///    scale) is not drawn, neither its dot nor its half of the handle line, unless the knot is selected:
@@ -82,12 +82,14 @@ struct SceneOptions {
   std::optional<SceneView> view;
 };
 
-/// Glyphs of a kind closer than this fraction of their size overlap by more than half: of those whose centres
-/// fall in one cell of that side only the first is drawn. The crowd still shows as a crowd of glyphs, of
-/// their mode's shape and colour, and each glyph kept is drawn where its knot is; drawing every one of 10⁴
-/// knots 2 px apart would shade each pixel there many times over for a picture that shows the same (docs/
-/// performance.md, "Editor frame time").
-inline constexpr double kGlyphCellFraction = 0.5;
+/// Glyphs merge in square cells of this fraction of their size: of the glyphs of one shape (one knot mode, or
+/// handle dots) whose centres fall in one cell only the first is drawn. Two centres in one cell are less than
+/// half the glyph's size apart (the cell's diagonal, 0.35 √2 = 0.495), so glyphs that overlap by less than
+/// half are never merged, and a knot never hides a knot of another mode. The crowd still shows as a crowd of
+/// glyphs, of its modes' shapes and colours, and each glyph kept is drawn where its knot is; drawing every one
+/// of 10⁴ knots 2 px apart would shade each pixel there many times over for a picture that shows the same
+/// (docs/performance.md, "Editor frame time").
+inline constexpr double kGlyphCellFraction = 0.35;
 
 /// Base points of teeth (and joints of ticks) within this many pixels of the first of a group count as one
 /// place on screen.
@@ -210,6 +212,7 @@ class PartEmitter {
 
  private:
   class CellSet;
+  static constexpr int kKnotShapes = 5;  ///< render::GlyphShape Square ... Ring: one cell set each.
   /// Whether the handle at `handle` of knot `k` is drawn (its dot and its half of the handle line): through a
   /// view, not when it lies within the knot glyph's radius of the knot, unless the knot is selected.
   bool handleShown(const core::Knot& k, core::Vec2 handle) const;
@@ -218,7 +221,7 @@ class PartEmitter {
   std::optional<render::PixelMap> map_;
   render::ScreenRect clip_;
   double ratio_ = 1.0;
-  std::unique_ptr<CellSet> knotCells_, dotCells_, lineCells_;
+  std::unique_ptr<CellSet> knotCells_[kKnotShapes], dotCells_, lineCells_;
 };
 
 /// Builds scenes of one document, in two steps for a caller whose view depends on what is drawn (render's

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <map>
 #include <numbers>
 #include <set>
 #include <string>
@@ -83,14 +84,12 @@ render::SceneGeometry geometryOf(const render::Scene& scene, const render::View&
   return g;
 }
 
-/// Glyphs of `merged` are glyphs of `all`, and every glyph of `all` has one of its kind (a knot glyph of any
-/// mode, or a handle dot: each kind merges in its own cells) in `merged` within a merging cell's diagonal
-/// (`cellPx`, the larger cell, times √2).
+/// Glyphs of `merged` are glyphs of `all`, and every glyph of `all` has one of its shape (a knot mode, or a
+/// handle dot: each merges in its own cells) in `merged` within a merging cell's diagonal (`cellPx`, the
+/// larger cell, times √2), which is less than half the knot glyph's size.
 void expectMergedGlyphs(const render::SceneGeometry& merged, const render::SceneGeometry& all, double cellPx,
                         const std::string& what) {
-  const auto kind = [](const render::GlyphInstance& g) {
-    return (g.flags & 0xffu) == static_cast<std::uint32_t>(render::GlyphShape::HandleDot);
-  };
+  const auto kind = [](const render::GlyphInstance& g) { return g.flags & 0xffu; };
   for (const render::GlyphInstance& u : merged.glyphs) {
     EXPECT_TRUE(std::any_of(all.glyphs.begin(), all.glyphs.end(),
                             [&](const render::GlyphInstance& v) {
@@ -230,6 +229,40 @@ TEST(SceneThroughAView, AtNormalDensityDrawsTheSameGeometryAsTheWholeScene) {
   }
 }
 
+// Glyph merging never hides a mode and never merges glyphs that overlap by less than half: three knots on a
+// diagonal at 100 px per unit, a G¹ one 7.5 px (5.3 px along each axis) from a C⁰ one, another C⁰ one 7.5 px
+// further (two of one mode, clear of each other), and two C¹ ones at one place 1 px beside the last (one mode,
+// one place: one of the two is drawn).
+TEST(SceneThroughAView, GlyphMergingKeepsEveryModeAndGlyphsClearOfEachOther) {
+  core::Curve c;
+  c.id = 1;
+  const double d = 0.075 / std::sqrt(2.0);
+  const std::vector<std::pair<Vec2, core::KnotMode>> knots = {{{0, 0}, core::KnotMode::C0},
+                                                              {{d, d}, core::KnotMode::G1},
+                                                              {{2 * d, 2 * d}, core::KnotMode::C0},
+                                                              {{2 * d + 0.01, 2 * d}, core::KnotMode::C1},
+                                                              {{2 * d + 0.01, 2 * d}, core::KnotMode::C1}};
+  for (std::size_t i = 0; i < knots.size(); ++i) {
+    core::Knot k;
+    k.id = static_cast<std::int64_t>(10 + i);
+    k.p = k.in = k.out = knots[i].first;
+    k.t = static_cast<double>(i);
+    k.mode = knots[i].second;
+    c.knots.push_back(k);
+  }
+  const core::Document doc = documentOf({c});
+  app::SceneOptions o;
+  o.knots = true;
+  // 100 px per unit, the knots near the middle of a 200 px canvas, off the pixel grid's cell corners.
+  o.view = app::SceneView{render::View(ScreenRect{0, 0, 200, 200}, Vec2{0.0013, 0.0017}, 100.0), 1.0};
+  const render::Scene scene = app::buildScene(doc, o);
+  std::map<render::GlyphShape, int> shapes;
+  for (const auto& g : scene.glyphs) ++shapes[g.shape];
+  EXPECT_EQ(shapes[render::GlyphShape::Square], 2) << "two C⁰ knots 7.5 px apart";
+  EXPECT_EQ(shapes[render::GlyphShape::Diamond], 1) << "the G¹ knot between them";
+  EXPECT_EQ(shapes[render::GlyphShape::Circle], 1) << "of two C¹ knots at one place";
+}
+
 TEST(SceneThroughAView, LeavesOutWhatIsOffTheCanvas) {
   // Two circles far apart; the view shows the first.
   const core::Document doc = documentOf({circle(12, {0, 0}, 1.0, 1), circle(12, {100, 0}, 1.0, 100)});
@@ -288,7 +321,7 @@ TEST(SceneThroughAView, ADenseCombCostsPixelsNotSegments) {
   ASSERT_EQ(teethOf(whole), 17u * DenseCircle::kSegments);
 
   // About one tooth and tick per kSegmentSpacingPx (3 px) of the circle (~690 px), an envelope point per
-  // pixel, and a glyph of each kind per cell of half its size (5.5 px for a knot, 3 px for a handle dot),
+  // pixel, and a glyph of each kind per cell of 0.35 its size (3.85 px for a knot, 2.1 px for a handle dot),
   // not 1.7 million teeth and 100,000 knots.
   const double L = c.lengthPx, spacing = render::kSegmentSpacingPx;
   SCOPED_TRACE("circle of " + std::to_string(L) + " px");
@@ -300,7 +333,7 @@ TEST(SceneThroughAView, ADenseCombCostsPixelsNotSegments) {
   for (const auto& g : scene.glyphs) (g.shape == render::GlyphShape::HandleDot ? dots : knots)++;
   // A curve of length L passes through at most about 2 L / c cells of side c (each step to the next cell moves
   // one column or row of them) and at least L / (c √2).
-  const double knotCell = 0.5 * app::kKnotGlyphSizePx, dotCell = 0.5 * 6.0;
+  const double knotCell = app::kGlyphCellFraction * app::kKnotGlyphSizePx, dotCell = app::kGlyphCellFraction * 6.0;
   EXPECT_GE(static_cast<double>(knots), L / (knotCell * std::sqrt(2.0)));
   EXPECT_LE(static_cast<double>(knots), 2.0 * L / knotCell + 4.0);
   EXPECT_LE(static_cast<double>(dots), 2.0 * L / dotCell + 4.0);
