@@ -200,6 +200,8 @@ class Editor {
   void drawCaption(ImDrawList& list) const;
   void drawKnotInspector();
   void drawCurveSettings();
+  /// The parameterizations overlay's table (Curve tab, while Ctrl+5 is on for an interpolate curve).
+  void drawParameterizationTable();
   void drawContinuity();
   void drawCurveList();
   void fitSelection();

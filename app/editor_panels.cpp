@@ -13,6 +13,7 @@
 
 #include "app/editor.hpp"
 #include "app/editor_widgets.hpp"
+#include "app/overlay_scene.hpp"
 #include "app/scene_builder.hpp"
 #include "core/continuity.hpp"
 #include "core/edit.hpp"
@@ -173,6 +174,7 @@ void Editor::drawSidePanel() {
       }
       if (ImGui::BeginTabItem("Curve", nullptr, tabFlags(PanelTab::Curve))) {
         drawCurveSettings();
+        drawParameterizationTable();
         ImGui::Separator();
         drawCurveList();
         ImGui::EndTabItem();
@@ -424,6 +426,48 @@ void Editor::drawCurveSettings() {
     }
   }
   ImGui::PopID();
+}
+
+void Editor::drawParameterizationTable() {
+  const core::Document& doc = controller_.document();
+  const core::OverlaySettings& o = doc.overlays;
+  if (!o.parameterizations || !o.curve) return;
+  const auto at = core::findCurve(doc, *o.curve);
+  if (!at) return;
+  const core::Curve& curve = doc.curves[static_cast<std::size_t>(*at)];
+  if (curve.kind != core::CurveKind::Interpolate) return;
+  ImGui::Separator();
+  ImGui::Text("Parameterizations of curve %" PRId64 " (Ctrl+5)", curve.id);
+  constexpr ImGuiTableFlags kTable =
+      ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingFixedFit;
+  // Two columns, so that the knots have the panel's width: the colour, then the name over the knots.
+  if (!ImGui::BeginTable("parameterizations", 2, kTable)) return;
+  ImGui::TableSetupColumn("##colour");
+  ImGui::TableSetupColumn("knots t\u2080 \u2026 t\u2099", ImGuiTableColumnFlags_WidthStretch);
+  const float swatch = ImGui::GetTextLineHeight();
+  for (const ParameterizationRow& row : parameterizationRows(curve)) {
+    ImGui::PushID(static_cast<int>(row.parameterization));
+    ImGui::TableNextRow();
+    ImGui::TableNextColumn();
+    const ImVec4 colour(row.colour.r, row.colour.g, row.colour.b, row.colour.a);
+    ImGui::ColorButton("##swatch", colour,
+                       ImGuiColorEditFlags_NoTooltip | ImGuiColorEditFlags_NoPicker | ImGuiColorEditFlags_NoDragDrop,
+                       ImVec2(swatch, swatch));
+    ImGui::TableNextColumn();
+    ImGui::TextUnformatted(row.own ? (std::string(core::name(row.parameterization)) + " (the curve)").c_str()
+                                   : core::name(row.parameterization));
+    if (!row.error.empty()) {
+      ImGui::TextDisabled("%s", row.error.c_str());
+    } else {
+      // As many numbers as fit the column, about 7 characters each.
+      const float each = ImGui::CalcTextSize("0.000, ").x;
+      const auto fit = static_cast<std::size_t>(std::max(2.0f, ImGui::GetContentRegionAvail().x / each));
+      ImGui::TextUnformatted(knotSequenceText(row.knots, fit).c_str());
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", knotSequenceFullText(row.knots).c_str());
+    }
+    ImGui::PopID();
+  }
+  ImGui::EndTable();
 }
 
 void Editor::drawCurveList() {

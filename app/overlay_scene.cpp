@@ -2,12 +2,15 @@
 
 #include <algorithm>
 #include <bit>
+#include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include <glm/geometric.hpp>
 
 #include "core/edit.hpp"
+#include "core/parameterization.hpp"
 
 namespace continuum::app {
 
@@ -354,6 +357,61 @@ void appendOverlays(const core::Document& doc, const SceneOptions& options, cons
   if (r.construction) paintConstruction(painter, *r.construction);
   if (r.cursor && o.decasteljau) paintDeCasteljau(painter, summaryOf(doc.curves[*r.curve]).spline, *r.cursor);
   if (r.cursor && o.particle) paintParticle(painter, *r.cursor, r.velocityScale, r.accelerationScale);
+}
+
+std::vector<ParameterizationRow> parameterizationRows(const core::Curve& curve) {
+  std::vector<Vec2> points;
+  points.reserve(curve.knots.size());
+  for (const core::Knot& k : curve.knots) points.push_back(k.p);
+  std::vector<ParameterizationRow> rows;
+  rows.reserve(5);
+  for (int p = 0; p < 5; ++p) {
+    ParameterizationRow& row = rows.emplace_back();
+    row.parameterization = static_cast<core::Parameterization>(p);
+    row.own = row.parameterization == curve.interpolation.parameterization;
+    row.colour = row.own ? render::parseHexColour(curve.style.color.c_str()) : overlay_colours::kParameterization[p];
+    if (points.size() < 2) {
+      row.error = "fewer than two knots";
+      continue;
+    }
+    core::Result<std::vector<double>> knots =
+        core::parameterize<2>(std::span<const Vec2>(points), row.parameterization, curve.closed);
+    if (knots) {
+      row.knots = std::move(*knots);
+    } else {
+      row.error = knots.error().message;
+    }
+  }
+  return rows;
+}
+
+std::string knotSequenceText(const std::vector<double>& knots, std::size_t maxShown) {
+  maxShown = std::max<std::size_t>(maxShown, 2);
+  const bool elided = knots.size() > maxShown;
+  const std::size_t head = elided ? (maxShown + 1) / 2 : knots.size();
+  const std::size_t tail = elided ? maxShown / 2 : 0;
+  std::string out;
+  const auto append = [&out](double v) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.4g", v);
+    if (!out.empty()) out += ", ";
+    out += buffer;
+  };
+  for (std::size_t i = 0; i < head; ++i) append(knots[i]);
+  if (elided) out += ", \u2026";
+  for (std::size_t i = knots.size() - tail; i < knots.size(); ++i) append(knots[i]);
+  return out;
+}
+
+std::string knotSequenceFullText(const std::vector<double>& knots) {
+  std::string out;
+  for (double v : knots) {
+    char buffer[32];
+    const auto r = std::to_chars(buffer, buffer + sizeof buffer, v);
+    if (!out.empty()) out += ", ";
+    out.append(buffer, r.ptr);
+  }
+  return out;
 }
 
 }  // namespace continuum::app

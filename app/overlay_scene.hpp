@@ -15,6 +15,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "app/scene_builder.hpp"
 #include "core/document.hpp"
@@ -81,5 +83,24 @@ OverlayReadout overlayReadout(const core::Document& doc);
 /// sides; none is needed.
 void appendOverlays(const core::Document& doc, const SceneOptions& options, const std::optional<SceneView>& view,
                     render::Scene& scene);
+
+/// One row of the parameterizations overlay's table: a parameterization of the overlay's interpolate curve,
+/// its colour and its knot sequence t_0 ... (with t_close last when closed), from core::parameterize, the
+/// call the overlay's curves are interpolated with.
+struct ParameterizationRow {
+  core::Parameterization parameterization = core::Parameterization::Uniform;
+  bool own = false;           ///< The curve's own parameterization: the curve itself, in its style colour.
+  render::Rgba colour;        ///< The overlay's colour, or the curve's style colour on its own row.
+  std::vector<double> knots;  ///< Empty when `error` says why there are none.
+  std::string error;          ///< Why this parameterization gives no knots (e.g. coincident points).
+};
+/// Five rows in core::Parameterization's order. O(5 n).
+std::vector<ParameterizationRow> parameterizationRows(const core::Curve& curve);
+
+/// A knot sequence as the table shows it: each number with 4 significant digits, separated by ", "; beyond
+/// `maxShown` numbers (at least 2), the first and last halves of them with " … " between.
+std::string knotSequenceText(const std::vector<double>& knots, std::size_t maxShown);
+/// The full sequence in shortest round-trip numbers (the tooltip's text).
+std::string knotSequenceFullText(const std::vector<double>& knots);
 
 }  // namespace continuum::app

@@ -14,7 +14,7 @@ set(CONTINUUM_APP_TEST_DEFINITIONS
 
 add_executable(app_unit_tests editor_unit_tests.cpp controller_tests.cpp curvature_plot_tests.cpp compared_curves_tests.cpp scene_builder_tests.cpp
                               scene_cache_tests.cpp file_browser_tests.cpp recent_files_tests.cpp
-                              overlay_scene_tests.cpp)
+                              overlay_scene_tests.cpp parameterization_table_tests.cpp)
 target_link_libraries(app_unit_tests PRIVATE continuum_editor GTest::gtest_main continuum_warnings)
 target_include_directories(app_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)  # temp_dir.hpp, scoped_env.hpp
 target_compile_definitions(app_unit_tests PRIVATE CONTINUUM_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/assets/examples")
