@@ -191,6 +191,7 @@ void ComparedCurves::update(const core::Document& doc, std::int64_t followed, in
     const int place = static_cast<int>(overlayCurve - doc.curves.data()) + 1;
     for (const Alternative& a : alternatives_) {
       if (entries.size() >= kMaxComparedCurves + 1) break;
+      if (!o.parameterizationShown[static_cast<std::size_t>(a.parameterization)]) continue;
       bool stored = false;  // Drawn already as a curve of the document.
       for (const core::Curve& c : doc.curves)
         stored |= c.id != overlayCurve->id && c.kind == core::CurveKind::Interpolate &&

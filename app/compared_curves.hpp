@@ -37,9 +37,9 @@ render::Rgb curveColour(const std::string& hex);
 class ComparedCurves {
  public:
   /// Follows `doc`: `followed` (a curve of doc, by id) is the plot's own series, the others are every other
-  /// curve with a segment and the parameterizations overlay's alternatives of doc.overlays.curve (one that
-  /// equals a curve of the document, the same knot positions and settings but for the parameterization, is
-  /// that curve and not plotted twice). Their series are sampled for `widthPx` (PlotSeries::update).
+  /// curve with a segment and the parameterizations overlay's alternatives of doc.overlays.curve that it shows (one
+  /// that equals a curve of the document, the same knot positions and settings but for the parameterization, is that
+  /// curve and not plotted twice). Their series are sampled for `widthPx` (PlotSeries::update).
   void update(const core::Document& doc, std::int64_t followed, int widthPx);
   /// What the plot draws beside its series, in order; the series point into this object (valid until the next
   /// update).

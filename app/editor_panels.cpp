@@ -440,20 +440,32 @@ void Editor::drawParameterizationTable() {
   ImGui::Text("Parameterizations of curve %" PRId64 " (Ctrl+5)", curve.id);
   constexpr ImGuiTableFlags kTable =
       ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingFixedFit;
-  // Two columns, so that the knots have the panel's width: the colour, then the name over the knots.
+  // Two columns, so that the knots have the panel's width: whether it is drawn, then its colour and name over
+  // its knots.
   if (!ImGui::BeginTable("parameterizations", 2, kTable)) return;
-  ImGui::TableSetupColumn("##colour");
+  ImGui::TableSetupColumn("##shown");
   ImGui::TableSetupColumn("knots t\u2080 \u2026 t\u2099", ImGuiTableColumnFlags_WidthStretch);
+  ImGui::TableHeadersRow();
   const float swatch = ImGui::GetTextLineHeight();
   for (const ParameterizationRow& row : parameterizationRows(curve)) {
-    ImGui::PushID(static_cast<int>(row.parameterization));
+    const auto index = static_cast<std::size_t>(row.parameterization);
+    ImGui::PushID(static_cast<int>(index));
     ImGui::TableNextRow();
+    ImGui::TableNextColumn();
+    // The curve's own is the curve: always drawn.
+    bool shown = row.own || o.parameterizationShown[index];
+    ImGui::BeginDisabled(row.own);
+    if (ImGui::Checkbox("##shown", &shown))
+      setOverlay([&](core::OverlaySettings& s) { s.parameterizationShown[index] = shown; });
+    ImGui::EndDisabled();
+    if (!row.own && ImGui::IsItemHovered())
+      ImGui::SetTooltip("%s %s", shown ? "Hide" : "Show", core::name(row.parameterization));
     ImGui::TableNextColumn();
     const ImVec4 colour(row.colour.r, row.colour.g, row.colour.b, row.colour.a);
     ImGui::ColorButton("##swatch", colour,
                        ImGuiColorEditFlags_NoTooltip | ImGuiColorEditFlags_NoPicker | ImGuiColorEditFlags_NoDragDrop,
                        ImVec2(swatch, swatch));
-    ImGui::TableNextColumn();
+    ImGui::SameLine();
     ImGui::TextUnformatted(row.own ? (std::string(core::name(row.parameterization)) + " (the curve)").c_str()
                                    : core::name(row.parameterization));
     if (!row.error.empty()) {

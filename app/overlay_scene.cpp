@@ -1,6 +1,7 @@
 #include "app/overlay_scene.hpp"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <charconv>
 #include <cmath>
@@ -295,11 +296,13 @@ class AlternativeCurves {
   std::vector<Alternative> alternatives_;
 };
 
-/// The strokes of an interpolate curve under every parameterization but its own, before the curves.
-void paintParameterizations(OverlayPainter& painter, const core::Curve& curve) {
+/// The strokes of an interpolate curve under every parameterization but its own that is `shown`, before the
+/// curves.
+void paintParameterizations(OverlayPainter& painter, const core::Curve& curve, const std::array<bool, 5>& shown) {
   thread_local AlternativeCurves cache;
   std::vector<render::CurveStroke> strokes;
   for (const AlternativeCurves::Alternative& a : cache.of(curve)) {
+    if (!shown[static_cast<std::size_t>(a.parameterization)]) continue;
     render::CurveStroke& stroke = strokes.emplace_back();
     stroke.widthPx = kParameterizationWidthPx * painter.width();
     stroke.colour = overlay_colours::kParameterization[a.parameterization];
@@ -352,7 +355,7 @@ void appendOverlays(const core::Document& doc, const SceneOptions& options, cons
   OverlayPainter painter(options, view, scene);
   const std::optional<std::size_t> ci = curveIndex(doc, o.curve);
   if (ci && o.parameterizations && doc.curves[*ci].kind == core::CurveKind::Interpolate)
-    paintParameterizations(painter, doc.curves[*ci]);
+    paintParameterizations(painter, doc.curves[*ci], o.parameterizationShown);
   const OverlayReadout r = overlayReadout(doc);
   if (r.construction) paintConstruction(painter, *r.construction);
   if (r.cursor && o.decasteljau) paintDeCasteljau(painter, summaryOf(doc.curves[*r.curve]).spline, *r.cursor);

@@ -78,9 +78,9 @@ OverlayReadout overlayReadout(const core::Document& doc);
 
 /// Appends the overlays the document turns on to `scene`: arrows and the A-frame lines to scene.ticks (over
 /// the curves), circles, de Casteljau polygons and triangles to scene.polylines, the particle, centres and
-/// marked points to scene.glyphs (over everything), the other parameterizations' strokes to the front of
-/// scene.curves (under the curves). `view` gives arrow heads their size in pixels and circles their number of
-/// sides; none is needed.
+/// marked points to scene.glyphs (over everything), the other parameterizations' strokes (those that
+/// overlays.parameterizationShown keeps) to the front of scene.curves (under the curves). `view` gives arrow heads
+/// their size in pixels and circles their number of sides; none is needed.
 void appendOverlays(const core::Document& doc, const SceneOptions& options, const std::optional<SceneView>& view,
                     render::Scene& scene);
 

@@ -3,6 +3,7 @@
 // Must never include GL, GLFW, glad or ImGui headers.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -109,7 +110,10 @@ struct OverlaySettings {
   bool hodograph = false;    ///< The hodograph of that segment in an inset.
   std::optional<std::int64_t> construction;  ///< The knot whose joint constructions are drawn.
   bool parameterizations = false;            ///< An interpolate curve under the other four parameterizations too.
-  bool influence = false;                    ///< Segments tinted by how far a drag moved them.
+  /// Which of them are drawn while `parameterizations` is on, indexed by core::Parameterization (the curve's
+  /// own is the curve itself, drawn whatever its flag says). Written only while on and not all true.
+  std::array<bool, 5> parameterizationShown = {true, true, true, true, true};
+  bool influence = false;  ///< Segments tinted by how far a drag moved them.
   OverlayPlots plots;
   std::optional<double> velocityScale;      ///< World units per (world units per unit t), > 0; none = auto.
   std::optional<double> accelerationScale;  ///< The same per unit t²; none = auto.

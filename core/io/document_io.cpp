@@ -403,6 +403,28 @@ std::optional<double> readOverlayScale(const json& object, const char* key) {
   return x;
 }
 
+/// `parameterizations`: true or false (every one shown), or a list of names: on, with those shown.
+void readParameterizations(const json& value, OverlaySettings& o) {
+  const std::string what = "overlays: parameterizations";
+  if (value.is_boolean()) {
+    o.parameterizations = value.get<bool>();
+    return;
+  }
+  if (!value.is_array()) fail(what + " must be true, false or a list of names (got " + describe(value) + ")");
+  o.parameterizations = true;
+  o.parameterizationShown.fill(false);
+  for (const json& item : value) {
+    if (!item.is_string()) fail(what + ": a name must be a string (got " + describe(item) + ")");
+    const std::string s = item.get<std::string>();
+    const auto p = parseParameterization(s);
+    if (!p)
+      fail(what + ": unknown parameterization \"" + excerpt(s) + "\" (expected " + kExpectedParameterizations + ")");
+    bool& shown = o.parameterizationShown[static_cast<std::size_t>(*p)];
+    if (shown) fail(what + ": \"" + excerpt(s) + "\" is listed twice");
+    shown = true;
+  }
+}
+
 OverlaySettings readOverlays(const json& value) {
   requireObject(value, "overlays");
   OverlaySettings o;
@@ -415,7 +437,7 @@ OverlaySettings readOverlays(const json& value) {
   flag(value, "decasteljau", "overlays: ", o.decasteljau);
   flag(value, "hodograph", "overlays: ", o.hodograph);
   o.construction = readOverlayId(value, "construction");
-  flag(value, "parameterizations", "overlays: ", o.parameterizations);
+  if (const json* v = member(value, "parameterizations")) readParameterizations(*v, o);
   flag(value, "influence", "overlays: ", o.influence);
   if (const json* plots = member(value, "plots")) {
     requireObject(*plots, "overlays: plots");
@@ -486,6 +508,21 @@ std::string scaleText(const std::optional<double>& s) {
   return s ? formatNumber(*s) : std::string("\"auto\"");
 }
 
+/// true or false, or while on with some hidden the list of those shown (in core::Parameterization's order).
+std::string parameterizationsText(const OverlaySettings& o) {
+  const bool all =
+      std::all_of(o.parameterizationShown.begin(), o.parameterizationShown.end(), [](bool b) { return b; });
+  if (!o.parameterizations || all) return boolean(o.parameterizations);
+  std::string out(1, '[');
+  for (std::size_t p = 0; p < o.parameterizationShown.size(); ++p) {
+    if (!o.parameterizationShown[p]) continue;
+    if (out.size() > 1) out += ", ";
+    out += quote(name(static_cast<Parameterization>(p)));
+  }
+  out += ']';
+  return out;
+}
+
 /// The overlays on one line, every field written (ids only when set); nothing when they are the defaults.
 std::string writeOverlays(const OverlaySettings& o) {
   if (o == OverlaySettings{}) return {};
@@ -494,7 +531,7 @@ std::string writeOverlays(const OverlaySettings& o) {
   out += "\"t\": " + formatNumber(o.t) + ", \"particle\": " + boolean(o.particle) +
          ", \"decasteljau\": " + boolean(o.decasteljau) + ", \"hodograph\": " + boolean(o.hodograph) + ", ";
   if (o.construction) out += "\"construction\": " + std::to_string(*o.construction) + ", ";
-  out += "\"parameterizations\": " + boolean(o.parameterizations) + ", \"influence\": " + boolean(o.influence) +
+  out += "\"parameterizations\": " + parameterizationsText(o) + ", \"influence\": " + boolean(o.influence) +
          ", \"plots\": {\"speed\": " + boolean(o.plots.speed) + ", \"curvature\": " + boolean(o.plots.curvature) +
          ", \"arc_length\": " + boolean(o.plots.arcLength) + "}, \"velocity_scale\": " + scaleText(o.velocityScale) +
          ", \"acceleration_scale\": " + scaleText(o.accelerationScale) + "},\n";

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "app/overlay_scene.hpp"
+#include "core/edit.hpp"
 
 namespace continuum {
 namespace {
@@ -81,6 +82,27 @@ TEST(ParameterizationTable, CoincidentPointsExplainWhyAMetricGivesNoKnots) {
   expectKnots(rows[0].knots, {0.0, 1.0, 2.0, 3.0});  // MATH.md §6: uniform does not look at the points.
   EXPECT_TRUE(rows[1].knots.empty());
   EXPECT_NE(rows[1].error.find("coincide"), std::string::npos) << rows[1].error;
+}
+
+TEST(ParameterizationTable, HiddenParameterizationsAreNotDrawn) {
+  core::Document doc;
+  doc.curves.push_back(fourPoints(core::Parameterization::Chordal));
+  ASSERT_TRUE(core::deriveInterpolation(doc.curves[0]));
+  doc.overlays.curve = 1;
+  doc.overlays.parameterizations = true;
+  doc.overlays.parameterizationShown = {false, true, true, false, true};  // uniform and foley hidden
+  app::SceneOptions options;
+  options.editorStyle = true;
+  render::Scene scene;
+  app::appendOverlays(doc, options, std::nullopt, scene);
+  // Chordal is the curve's own (not an overlay stroke, whatever its flag): centripetal and affine remain.
+  ASSERT_EQ(scene.curves.size(), 2u);
+  EXPECT_EQ(scene.curves[0].colour, app::overlay_colours::kParameterization[2]);
+  EXPECT_EQ(scene.curves[1].colour, app::overlay_colours::kParameterization[4]);
+  doc.overlays.parameterizationShown = {};
+  render::Scene none;
+  app::appendOverlays(doc, options, std::nullopt, none);
+  EXPECT_TRUE(none.curves.empty());
 }
 
 TEST(ParameterizationTable, LongSequencesAreElidedInTheMiddle) {

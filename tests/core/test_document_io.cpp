@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cerrno>
 #include <csignal>
@@ -359,6 +360,61 @@ TEST(DocumentIoOverlays, WrongTypesAndValuesAreRefusedByName) {
     } else {
       EXPECT_EQ(got, message);
     }
+  }
+}
+
+TEST(DocumentIoOverlays, ParameterizationsMayBeAListOfThoseShown) {
+  // A list means on, with those shown; aliases read as their names; written back in the enum's order.
+  const auto d = parseDocument(
+      docWith(kThreeKnots, "", R"("overlays": {"parameterizations": ["foley", "nielson", "uniform"]}, )"));
+  ASSERT_TRUE(d.ok()) << d.error().message;
+  EXPECT_TRUE(d->overlays.parameterizations);
+  const std::array<bool, 5> shown = {true, false, false, true, true};  // uniform, foley, affine
+  EXPECT_EQ(d->overlays.parameterizationShown, shown);
+  const auto text = serializeDocument(*d);
+  ASSERT_TRUE(text.ok()) << text.error().message;
+  EXPECT_CONTAINS(*text, R"("parameterizations": ["uniform", "foley", "affine"], "influence")");
+  const auto back = parseDocument(*text);
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  EXPECT_EQ(*back, *d);
+  // An empty list: on, none but the curve itself.
+  const auto none = parseDocument(docWith(kThreeKnots, "", R"("overlays": {"parameterizations": []}, )"));
+  ASSERT_TRUE(none.ok()) << none.error().message;
+  EXPECT_TRUE(none->overlays.parameterizations);
+  EXPECT_EQ(none->overlays.parameterizationShown, (std::array<bool, 5>{}));
+  EXPECT_CONTAINS(*serializeDocument(*none), R"("parameterizations": [], )");
+  EXPECT_EQ(*parseDocument(*serializeDocument(*none)), *none);
+  // Every one listed is the same as true, and is written as true; true and false show every one.
+  const auto all = parseDocument(
+      docWith(kThreeKnots, "",
+              R"("overlays": {"parameterizations": ["affine", "foley", "centripetal", "chordal", "uniform"]}, )"));
+  ASSERT_TRUE(all.ok()) << all.error().message;
+  OverlaySettings on;
+  on.parameterizations = true;
+  EXPECT_EQ(all->overlays, on);
+  EXPECT_CONTAINS(*serializeDocument(*all), R"("parameterizations": true, )");
+  for (const char* b : {"true", "false"}) {
+    const auto plain =
+        parseDocument(docWith(kThreeKnots, "", std::string(R"("overlays": {"parameterizations": )") + b + "}, "));
+    ASSERT_TRUE(plain.ok()) << plain.error().message;
+    EXPECT_EQ(plain->overlays.parameterizations, std::string(b) == "true");
+    EXPECT_EQ(plain->overlays.parameterizationShown, (std::array<bool, 5>{true, true, true, true, true}));
+  }
+}
+
+TEST(DocumentIoOverlays, AnUnknownParameterizationIsRefusedByName) {
+  const std::pair<std::string, std::string> cases[] = {
+      {R"("overlays": {"parameterizations": ["chordal", "foly"]})",
+       R"(overlays: parameterizations: unknown parameterization "foly" (expected uniform, chordal, centripetal, foley or affine))"},
+      {R"("overlays": {"parameterizations": [3]})", "overlays: parameterizations: a name must be a string (got 3)"},
+      {R"("overlays": {"parameterizations": "chordal"})",
+       R"(overlays: parameterizations must be true, false or a list of names (got "chordal"))"},
+      {R"("overlays": {"parameterizations": ["foley", "foley"]})",
+       R"(overlays: parameterizations: "foley" is listed twice)"},
+  };
+  for (const auto& [top, message] : cases) {
+    SCOPED_TRACE(top);
+    EXPECT_EQ(refusal(docWith(kThreeKnots, "", top + ", ")), message);
   }
 }
 
