@@ -438,6 +438,8 @@ void Editor::drawParameterizationTable() {
   if (curve.kind != core::CurveKind::Interpolate) return;
   ImGui::Separator();
   ImGui::Text("Parameterizations of curve %" PRId64 " (Ctrl+5)", curve.id);
+  bool combs = o.parameterizationCombs;
+  if (ImGui::Checkbox("combs", &combs)) setOverlay([&](core::OverlaySettings& s) { s.parameterizationCombs = combs; });
   constexpr ImGuiTableFlags kTable =
       ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingFixedFit;
   // Two columns, so that the knots have the panel's width: whether it is drawn, then its colour and name over

@@ -94,7 +94,7 @@ const CurveSummary::Value& summaryOf(const core::Curve& curve) {
 class OverlayPainter {
  public:
   OverlayPainter(const SceneOptions& options, const std::optional<SceneView>& view, render::Scene& scene)
-      : ui_(options.uiScale), width_(options.widthScale()), view_(view), scene_(scene) {}
+      : options_(options), ui_(options.uiScale), width_(options.widthScale()), view_(view), scene_(scene) {}
 
   /// World units per screen pixel; none without a view.
   std::optional<double> worldPerPx() const {
@@ -164,10 +164,13 @@ class OverlayPainter {
   }
 
   render::Scene& scene() { return scene_; }
+  const SceneOptions& options() const { return options_; }
+  const std::optional<SceneView>& view() const { return view_; }
   float ui() const { return ui_; }
   float width() const { return width_; }
 
  private:
+  const SceneOptions& options_;
   float ui_, width_;
   const std::optional<SceneView>& view_;
   render::Scene& scene_;
@@ -241,6 +244,7 @@ class AlternativeCurves {
     int parameterization = 0;
     bool closed = false;
     std::vector<Vec2> bezier;  ///< 3 segments + 1 points, as render::CurveStroke::bezier.
+    core::Curve curve;         ///< The curve re-interpolated, for its comb.
   };
 
   const std::vector<Alternative>& of(const core::Curve& curve) {
@@ -280,6 +284,7 @@ class AlternativeCurves {
       Alternative& a = alternatives_.emplace_back();
       a.parameterization = p;
       a.closed = other.closed;
+      a.curve = other;
       a.bezier.reserve(3 * s.segments.size() + 1);
       for (const core::Bezier2& b : s.segments) {
         if (a.bezier.empty()) a.bezier.push_back(b.p[0]);
@@ -296,11 +301,19 @@ class AlternativeCurves {
   std::vector<Alternative> alternatives_;
 };
 
+/// A comb colour: the parameterization's, halfway to white.
+render::Rgba lighter(render::Rgba c) {
+  return {0.5f * (c.r + 1.0f), 0.5f * (c.g + 1.0f), 0.5f * (c.b + 1.0f), 0.9f};
+}
+
 /// The strokes of an interpolate curve under every parameterization but its own that is `shown`, before the
-/// curves.
-void paintParameterizations(OverlayPainter& painter, const core::Curve& curve, const std::array<bool, 5>& shown) {
+/// curves; with `combs` their combs too, through SceneBuilder's comb code at one scale for all: the curve's
+/// own comb's (its locked scale, else the automatic one of the curve itself), so that their teeth compare.
+void paintParameterizations(OverlayPainter& painter, const core::Curve& curve, const std::array<bool, 5>& shown,
+                            bool combs) {
   thread_local AlternativeCurves cache;
   std::vector<render::CurveStroke> strokes;
+  std::optional<SceneOptions> combOptions;
   for (const AlternativeCurves::Alternative& a : cache.of(curve)) {
     if (!shown[static_cast<std::size_t>(a.parameterization)]) continue;
     render::CurveStroke& stroke = strokes.emplace_back();
@@ -308,6 +321,24 @@ void paintParameterizations(OverlayPainter& painter, const core::Curve& curve, c
     stroke.colour = overlay_colours::kParameterization[a.parameterization];
     stroke.closed = a.closed;
     stroke.bezier = a.bezier;
+    if (!combs) continue;
+    if (!combOptions) {
+      combOptions = painter.options();
+      combOptions->comb = true;
+      const CurveComb own = curveComb(curve, *combOptions);
+      if (!own.on) combs = false;
+      combOptions->combScale = own.scale;
+      if (!combs) continue;
+    }
+    const CurveComb comb = curveComb(a.curve, *combOptions);
+    if (!comb.on) continue;
+    PartEmitter emitter(*combOptions, painter.view());
+    CurvePart part;
+    emitter.comb(a.curve, comb, 0, comb.segments.size(), part);
+    const render::Rgba colour = lighter(overlay_colours::kParameterization[a.parameterization]);
+    part.teeth.colour = part.ticks.colour = colour;
+    for (render::Polyline& line : part.polylines) line.colour = colour;
+    PartEmitter::append(std::move(part), painter.scene());
   }
   std::vector<render::CurveStroke>& curves = painter.scene().curves;
   curves.insert(curves.begin(), std::make_move_iterator(strokes.begin()), std::make_move_iterator(strokes.end()));
@@ -355,7 +386,7 @@ void appendOverlays(const core::Document& doc, const SceneOptions& options, cons
   OverlayPainter painter(options, view, scene);
   const std::optional<std::size_t> ci = curveIndex(doc, o.curve);
   if (ci && o.parameterizations && doc.curves[*ci].kind == core::CurveKind::Interpolate)
-    paintParameterizations(painter, doc.curves[*ci], o.parameterizationShown);
+    paintParameterizations(painter, doc.curves[*ci], o.parameterizationShown, o.parameterizationCombs);
   const OverlayReadout r = overlayReadout(doc);
   if (r.construction) paintConstruction(painter, *r.construction);
   if (r.cursor && o.decasteljau) paintDeCasteljau(painter, summaryOf(doc.curves[*r.curve]).spline, *r.cursor);

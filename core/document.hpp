@@ -113,7 +113,8 @@ struct OverlaySettings {
   /// Which of them are drawn while `parameterizations` is on, indexed by core::Parameterization (the curve's
   /// own is the curve itself, drawn whatever its flag says). Written only while on and not all true.
   std::array<bool, 5> parameterizationShown = {true, true, true, true, true};
-  bool influence = false;  ///< Segments tinted by how far a drag moved them.
+  bool parameterizationCombs = false;  ///< Each of those shown with its curvature comb, in its colour.
+  bool influence = false;              ///< Segments tinted by how far a drag moved them.
   OverlayPlots plots;
   std::optional<double> velocityScale;      ///< World units per (world units per unit t), > 0; none = auto.
   std::optional<double> accelerationScale;  ///< The same per unit t²; none = auto.

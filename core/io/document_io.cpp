@@ -438,6 +438,7 @@ OverlaySettings readOverlays(const json& value) {
   flag(value, "hodograph", "overlays: ", o.hodograph);
   o.construction = readOverlayId(value, "construction");
   if (const json* v = member(value, "parameterizations")) readParameterizations(*v, o);
+  flag(value, "parameterization_combs", "overlays: ", o.parameterizationCombs);
   flag(value, "influence", "overlays: ", o.influence);
   if (const json* plots = member(value, "plots")) {
     requireObject(*plots, "overlays: plots");
@@ -523,7 +524,8 @@ std::string parameterizationsText(const OverlaySettings& o) {
   return out;
 }
 
-/// The overlays on one line, every field written (ids only when set); nothing when they are the defaults.
+/// The overlays on one line, every field written (ids only when set, parameterization_combs only when on); nothing when
+/// they are the defaults.
 std::string writeOverlays(const OverlaySettings& o) {
   if (o == OverlaySettings{}) return {};
   std::string out = " \"overlays\": {";
@@ -531,9 +533,11 @@ std::string writeOverlays(const OverlaySettings& o) {
   out += "\"t\": " + formatNumber(o.t) + ", \"particle\": " + boolean(o.particle) +
          ", \"decasteljau\": " + boolean(o.decasteljau) + ", \"hodograph\": " + boolean(o.hodograph) + ", ";
   if (o.construction) out += "\"construction\": " + std::to_string(*o.construction) + ", ";
-  out += "\"parameterizations\": " + parameterizationsText(o) + ", \"influence\": " + boolean(o.influence) +
-         ", \"plots\": {\"speed\": " + boolean(o.plots.speed) + ", \"curvature\": " + boolean(o.plots.curvature) +
-         ", \"arc_length\": " + boolean(o.plots.arcLength) + "}, \"velocity_scale\": " + scaleText(o.velocityScale) +
+  out += "\"parameterizations\": " + parameterizationsText(o) + ", ";
+  if (o.parameterizationCombs) out += "\"parameterization_combs\": true, ";
+  out += "\"influence\": " + boolean(o.influence) + ", \"plots\": {\"speed\": " + boolean(o.plots.speed) +
+         ", \"curvature\": " + boolean(o.plots.curvature) + ", \"arc_length\": " + boolean(o.plots.arcLength) +
+         "}, \"velocity_scale\": " + scaleText(o.velocityScale) +
          ", \"acceleration_scale\": " + scaleText(o.accelerationScale) + "},\n";
   return out;
 }

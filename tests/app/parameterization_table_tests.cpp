@@ -105,6 +105,46 @@ TEST(ParameterizationTable, HiddenParameterizationsAreNotDrawn) {
   EXPECT_TRUE(none.curves.empty());
 }
 
+TEST(ParameterizationTable, CombsInTheirColoursAtTheCurvesScale) {
+  core::Document doc;
+  doc.curves.push_back(fourPoints(core::Parameterization::Chordal));
+  doc.curves[0].comb.scale = 0.5;  // Locked: every comb at 0.5 units² per unit of curvature.
+  ASSERT_TRUE(core::deriveInterpolation(doc.curves[0]));
+  doc.overlays.curve = 1;
+  doc.overlays.parameterizations = true;
+  doc.overlays.parameterizationShown = {true, true, false, false, false};  // uniform only (chordal is the curve)
+  app::SceneOptions options;
+  options.editorStyle = true;
+  render::Scene off;
+  app::appendOverlays(doc, options, std::nullopt, off);
+  EXPECT_TRUE(off.combTeeth.empty());
+  doc.overlays.parameterizationCombs = true;
+  render::Scene scene;
+  app::appendOverlays(doc, options, std::nullopt, scene);
+  ASSERT_EQ(scene.combTeeth.size(), 1u);
+  const render::SegmentSet& teeth = scene.combTeeth[0];
+  const render::Rgba red = app::overlay_colours::kParameterization[0];
+  EXPECT_FLOAT_EQ(teeth.colour.r, 0.5f * (red.r + 1.0f));
+  EXPECT_FLOAT_EQ(teeth.colour.g, 0.5f * (red.g + 1.0f));
+  EXPECT_FLOAT_EQ(teeth.colour.b, 0.5f * (red.b + 1.0f));
+  // The teeth at knot 1 are 0.5 κ long, κ of the uniform curve there by the Bezier formula (MATH.md §7):
+  // κ(0) = 2/3 |(b1 − b0) × (b2 − b1)| / |b1 − b0|³ on the segment that starts there.
+  core::Curve uniform = doc.curves[0];
+  uniform.interpolation.parameterization = core::Parameterization::Uniform;
+  ASSERT_TRUE(core::deriveInterpolation(uniform));
+  const Vec2 b0 = uniform.knots[1].p, b1 = uniform.knots[1].out, b2 = uniform.knots[2].in;
+  const Vec2 d1 = b1 - b0, d2 = b2 - b1;
+  const double kappa = 2.0 / 3.0 * std::abs(d1.x * d2.y - d1.y * d2.x) / std::pow(std::hypot(d1.x, d1.y), 3);
+  ASSERT_GT(kappa, 0.0);
+  int atKnot = 0;
+  for (std::size_t i = 0; i < teeth.a.size(); ++i) {
+    if (std::hypot(teeth.a[i].x - b0.x, teeth.a[i].y - b0.y) > 1e-12) continue;
+    ++atKnot;
+    EXPECT_NEAR(std::hypot(teeth.b[i].x - teeth.a[i].x, teeth.b[i].y - teeth.a[i].y), 0.5 * kappa, 1e-9);
+  }
+  EXPECT_EQ(atKnot, 2);  // The end of segment 0 and the start of segment 1 (C²: the same κ).
+}
+
 TEST(ParameterizationTable, LongSequencesAreElidedInTheMiddle) {
   EXPECT_EQ(app::knotSequenceText({0.0, 1.0, 2.0, 3.0}, 8), "0, 1, 2, 3");
   EXPECT_EQ(app::knotSequenceText({0.0, 1.7320508075688772, 3.7320508075688772}, 8), "0, 1.732, 3.732");

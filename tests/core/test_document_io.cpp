@@ -402,6 +402,21 @@ TEST(DocumentIoOverlays, ParameterizationsMayBeAListOfThoseShown) {
   }
 }
 
+TEST(DocumentIoOverlays, ParameterizationCombsAreWrittenOnlyWhenOn) {
+  const auto d = parseDocument(
+      docWith(kThreeKnots, "", R"("overlays": {"parameterizations": ["foley"], "parameterization_combs": true}, )"));
+  ASSERT_TRUE(d.ok()) << d.error().message;
+  EXPECT_TRUE(d->overlays.parameterizationCombs);
+  const auto text = serializeDocument(*d);
+  EXPECT_CONTAINS(*text, R"("parameterizations": ["foley"], "parameterization_combs": true, "influence": false)");
+  EXPECT_EQ(*parseDocument(*text), *d);
+  Document plain = *d;
+  plain.overlays.parameterizationCombs = false;
+  EXPECT_EQ(serializeDocument(plain)->find("parameterization_combs"), std::string::npos);
+  EXPECT_EQ(refusal(docWith(kThreeKnots, "", R"("overlays": {"parameterization_combs": "yes"}, )")),
+            R"(overlays: parameterization_combs must be true or false (got "yes"))");
+}
+
 TEST(DocumentIoOverlays, AnUnknownParameterizationIsRefusedByName) {
   const std::pair<std::string, std::string> cases[] = {
       {R"("overlays": {"parameterizations": ["chordal", "foly"]})",
