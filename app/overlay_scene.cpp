@@ -1,13 +1,17 @@
 #include "app/overlay_scene.hpp"
 
 #include <algorithm>
+#include <array>
 #include <bit>
+#include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include <glm/geometric.hpp>
 
 #include "core/edit.hpp"
+#include "core/parameterization.hpp"
 
 namespace continuum::app {
 
@@ -90,7 +94,7 @@ const CurveSummary::Value& summaryOf(const core::Curve& curve) {
 class OverlayPainter {
  public:
   OverlayPainter(const SceneOptions& options, const std::optional<SceneView>& view, render::Scene& scene)
-      : ui_(options.uiScale), width_(options.widthScale()), view_(view), scene_(scene) {}
+      : options_(options), ui_(options.uiScale), width_(options.widthScale()), view_(view), scene_(scene) {}
 
   /// World units per screen pixel; none without a view.
   std::optional<double> worldPerPx() const {
@@ -160,10 +164,13 @@ class OverlayPainter {
   }
 
   render::Scene& scene() { return scene_; }
+  const SceneOptions& options() const { return options_; }
+  const std::optional<SceneView>& view() const { return view_; }
   float ui() const { return ui_; }
   float width() const { return width_; }
 
  private:
+  const SceneOptions& options_;
   float ui_, width_;
   const std::optional<SceneView>& view_;
   render::Scene& scene_;
@@ -237,6 +244,7 @@ class AlternativeCurves {
     int parameterization = 0;
     bool closed = false;
     std::vector<Vec2> bezier;  ///< 3 segments + 1 points, as render::CurveStroke::bezier.
+    core::Curve curve;         ///< The curve re-interpolated, for its comb.
   };
 
   const std::vector<Alternative>& of(const core::Curve& curve) {
@@ -276,6 +284,7 @@ class AlternativeCurves {
       Alternative& a = alternatives_.emplace_back();
       a.parameterization = p;
       a.closed = other.closed;
+      a.curve = other;
       a.bezier.reserve(3 * s.segments.size() + 1);
       for (const core::Bezier2& b : s.segments) {
         if (a.bezier.empty()) a.bezier.push_back(b.p[0]);
@@ -292,16 +301,44 @@ class AlternativeCurves {
   std::vector<Alternative> alternatives_;
 };
 
-/// The strokes of an interpolate curve under every parameterization but its own, before the curves.
-void paintParameterizations(OverlayPainter& painter, const core::Curve& curve) {
+/// A comb colour: the parameterization's, halfway to white.
+render::Rgba lighter(render::Rgba c) {
+  return {0.5f * (c.r + 1.0f), 0.5f * (c.g + 1.0f), 0.5f * (c.b + 1.0f), 0.9f};
+}
+
+/// The strokes of an interpolate curve under every parameterization but its own that is `shown`, before the
+/// curves; with `combs` their combs too, through SceneBuilder's comb code at one scale for all: the curve's
+/// own comb's (its locked scale, else the automatic one of the curve itself), so that their teeth compare.
+void paintParameterizations(OverlayPainter& painter, const core::Curve& curve, const std::array<bool, 5>& shown,
+                            bool combs) {
   thread_local AlternativeCurves cache;
   std::vector<render::CurveStroke> strokes;
+  std::optional<SceneOptions> combOptions;
   for (const AlternativeCurves::Alternative& a : cache.of(curve)) {
+    if (!shown[static_cast<std::size_t>(a.parameterization)]) continue;
     render::CurveStroke& stroke = strokes.emplace_back();
     stroke.widthPx = kParameterizationWidthPx * painter.width();
     stroke.colour = overlay_colours::kParameterization[a.parameterization];
     stroke.closed = a.closed;
     stroke.bezier = a.bezier;
+    if (!combs) continue;
+    if (!combOptions) {
+      combOptions = painter.options();
+      combOptions->comb = true;
+      const CurveComb own = curveComb(curve, *combOptions);
+      if (!own.on) combs = false;
+      combOptions->combScale = own.scale;
+      if (!combs) continue;
+    }
+    const CurveComb comb = curveComb(a.curve, *combOptions);
+    if (!comb.on) continue;
+    PartEmitter emitter(*combOptions, painter.view());
+    CurvePart part;
+    emitter.comb(a.curve, comb, 0, comb.segments.size(), part);
+    const render::Rgba colour = lighter(overlay_colours::kParameterization[a.parameterization]);
+    part.teeth.colour = part.ticks.colour = colour;
+    for (render::Polyline& line : part.polylines) line.colour = colour;
+    PartEmitter::append(std::move(part), painter.scene());
   }
   std::vector<render::CurveStroke>& curves = painter.scene().curves;
   curves.insert(curves.begin(), std::make_move_iterator(strokes.begin()), std::make_move_iterator(strokes.end()));
@@ -349,11 +386,66 @@ void appendOverlays(const core::Document& doc, const SceneOptions& options, cons
   OverlayPainter painter(options, view, scene);
   const std::optional<std::size_t> ci = curveIndex(doc, o.curve);
   if (ci && o.parameterizations && doc.curves[*ci].kind == core::CurveKind::Interpolate)
-    paintParameterizations(painter, doc.curves[*ci]);
+    paintParameterizations(painter, doc.curves[*ci], o.parameterizationShown, o.parameterizationCombs);
   const OverlayReadout r = overlayReadout(doc);
   if (r.construction) paintConstruction(painter, *r.construction);
   if (r.cursor && o.decasteljau) paintDeCasteljau(painter, summaryOf(doc.curves[*r.curve]).spline, *r.cursor);
   if (r.cursor && o.particle) paintParticle(painter, *r.cursor, r.velocityScale, r.accelerationScale);
+}
+
+std::vector<ParameterizationRow> parameterizationRows(const core::Curve& curve) {
+  std::vector<Vec2> points;
+  points.reserve(curve.knots.size());
+  for (const core::Knot& k : curve.knots) points.push_back(k.p);
+  std::vector<ParameterizationRow> rows;
+  rows.reserve(5);
+  for (int p = 0; p < 5; ++p) {
+    ParameterizationRow& row = rows.emplace_back();
+    row.parameterization = static_cast<core::Parameterization>(p);
+    row.own = row.parameterization == curve.interpolation.parameterization;
+    row.colour = row.own ? render::parseHexColour(curve.style.color.c_str()) : overlay_colours::kParameterization[p];
+    if (points.size() < 2) {
+      row.error = "fewer than two knots";
+      continue;
+    }
+    core::Result<std::vector<double>> knots =
+        core::parameterize<2>(std::span<const Vec2>(points), row.parameterization, curve.closed);
+    if (knots) {
+      row.knots = std::move(*knots);
+    } else {
+      row.error = knots.error().message;
+    }
+  }
+  return rows;
+}
+
+std::string knotSequenceText(const std::vector<double>& knots, std::size_t maxShown) {
+  maxShown = std::max<std::size_t>(maxShown, 2);
+  const bool elided = knots.size() > maxShown;
+  const std::size_t head = elided ? (maxShown + 1) / 2 : knots.size();
+  const std::size_t tail = elided ? maxShown / 2 : 0;
+  std::string out;
+  const auto append = [&out](double v) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.4g", v);
+    if (!out.empty()) out += ", ";
+    out += buffer;
+  };
+  for (std::size_t i = 0; i < head; ++i) append(knots[i]);
+  if (elided) out += ", \u2026";
+  for (std::size_t i = knots.size() - tail; i < knots.size(); ++i) append(knots[i]);
+  return out;
+}
+
+std::string knotSequenceFullText(const std::vector<double>& knots) {
+  std::string out;
+  for (double v : knots) {
+    char buffer[32];
+    const auto r = std::to_chars(buffer, buffer + sizeof buffer, v);
+    if (!out.empty()) out += ", ";
+    out.append(buffer, r.ptr);
+  }
+  return out;
 }
 
 }  // namespace continuum::app

@@ -403,6 +403,28 @@ std::optional<double> readOverlayScale(const json& object, const char* key) {
   return x;
 }
 
+/// `parameterizations`: true or false (every one shown), or a list of names: on, with those shown.
+void readParameterizations(const json& value, OverlaySettings& o) {
+  const std::string what = "overlays: parameterizations";
+  if (value.is_boolean()) {
+    o.parameterizations = value.get<bool>();
+    return;
+  }
+  if (!value.is_array()) fail(what + " must be true, false or a list of names (got " + describe(value) + ")");
+  o.parameterizations = true;
+  o.parameterizationShown.fill(false);
+  for (const json& item : value) {
+    if (!item.is_string()) fail(what + ": a name must be a string (got " + describe(item) + ")");
+    const std::string s = item.get<std::string>();
+    const auto p = parseParameterization(s);
+    if (!p)
+      fail(what + ": unknown parameterization \"" + excerpt(s) + "\" (expected " + kExpectedParameterizations + ")");
+    bool& shown = o.parameterizationShown[static_cast<std::size_t>(*p)];
+    if (shown) fail(what + ": \"" + excerpt(s) + "\" is listed twice");
+    shown = true;
+  }
+}
+
 OverlaySettings readOverlays(const json& value) {
   requireObject(value, "overlays");
   OverlaySettings o;
@@ -415,7 +437,8 @@ OverlaySettings readOverlays(const json& value) {
   flag(value, "decasteljau", "overlays: ", o.decasteljau);
   flag(value, "hodograph", "overlays: ", o.hodograph);
   o.construction = readOverlayId(value, "construction");
-  flag(value, "parameterizations", "overlays: ", o.parameterizations);
+  if (const json* v = member(value, "parameterizations")) readParameterizations(*v, o);
+  flag(value, "parameterization_combs", "overlays: ", o.parameterizationCombs);
   flag(value, "influence", "overlays: ", o.influence);
   if (const json* plots = member(value, "plots")) {
     requireObject(*plots, "overlays: plots");
@@ -486,7 +509,23 @@ std::string scaleText(const std::optional<double>& s) {
   return s ? formatNumber(*s) : std::string("\"auto\"");
 }
 
-/// The overlays on one line, every field written (ids only when set); nothing when they are the defaults.
+/// true or false, or while on with some hidden the list of those shown (in core::Parameterization's order).
+std::string parameterizationsText(const OverlaySettings& o) {
+  const bool all =
+      std::all_of(o.parameterizationShown.begin(), o.parameterizationShown.end(), [](bool b) { return b; });
+  if (!o.parameterizations || all) return boolean(o.parameterizations);
+  std::string out(1, '[');
+  for (std::size_t p = 0; p < o.parameterizationShown.size(); ++p) {
+    if (!o.parameterizationShown[p]) continue;
+    if (out.size() > 1) out += ", ";
+    out += quote(name(static_cast<Parameterization>(p)));
+  }
+  out += ']';
+  return out;
+}
+
+/// The overlays on one line, every field written (ids only when set, parameterization_combs only when on); nothing when
+/// they are the defaults.
 std::string writeOverlays(const OverlaySettings& o) {
   if (o == OverlaySettings{}) return {};
   std::string out = " \"overlays\": {";
@@ -494,9 +533,11 @@ std::string writeOverlays(const OverlaySettings& o) {
   out += "\"t\": " + formatNumber(o.t) + ", \"particle\": " + boolean(o.particle) +
          ", \"decasteljau\": " + boolean(o.decasteljau) + ", \"hodograph\": " + boolean(o.hodograph) + ", ";
   if (o.construction) out += "\"construction\": " + std::to_string(*o.construction) + ", ";
-  out += "\"parameterizations\": " + boolean(o.parameterizations) + ", \"influence\": " + boolean(o.influence) +
-         ", \"plots\": {\"speed\": " + boolean(o.plots.speed) + ", \"curvature\": " + boolean(o.plots.curvature) +
-         ", \"arc_length\": " + boolean(o.plots.arcLength) + "}, \"velocity_scale\": " + scaleText(o.velocityScale) +
+  out += "\"parameterizations\": " + parameterizationsText(o) + ", ";
+  if (o.parameterizationCombs) out += "\"parameterization_combs\": true, ";
+  out += "\"influence\": " + boolean(o.influence) + ", \"plots\": {\"speed\": " + boolean(o.plots.speed) +
+         ", \"curvature\": " + boolean(o.plots.curvature) + ", \"arc_length\": " + boolean(o.plots.arcLength) +
+         "}, \"velocity_scale\": " + scaleText(o.velocityScale) +
          ", \"acceleration_scale\": " + scaleText(o.accelerationScale) + "},\n";
   return out;
 }
