@@ -626,7 +626,7 @@ void gridMesh(const Grid& grid, const PixelMap& map, const ScreenRect& clip, Str
 // ---- A whole scene ----
 
 double glyphReach(double radius, double pixelRatio) {
-  return 1.3 * radius + 7.0 * pixelRatio + 1.0;  // A selected or hovered glyph's quad in glyph.vert.glsl.
+  return 1.3 * radius + 14.0 * pixelRatio + 1.0;  // A selected or hovered triangle's quad in glyph.vert.glsl.
 }
 
 ScreenRect canvasClip(const PixelMap& map, int framebufferWidth, int framebufferHeight) {

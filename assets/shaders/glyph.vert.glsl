@@ -21,11 +21,16 @@ flat out uint vFlags;
 const vec2 kCorners[4] = vec2[4](vec2(-1.0, -1.0), vec2(1.0, -1.0), vec2(-1.0, 1.0), vec2(1.0, 1.0));
 
 void main() {
-  // The largest shape (the triangle) reaches 1.3 r; the outer halo of a selected or hovered glyph 7 px beyond
-  // it; 1 px of fringe. Other glyphs get no halo margin: most of a dense canvas's glyphs are neither, and the
-  // margin would make each of their quads several times the area the shape covers (fragments llvmpipe shades).
-  float halo = (aFlags & 768u) != 0u ? 7.0 * uPixelRatio : 0.0;
-  float extent = 1.3 * aRadius + halo + 1.0;
+  // How far the shape reaches from its centre along x or y (glyph.frag.glsl's shapes): the square 0.82 r, the
+  // diamond 1.2 r, the triangle 1.3 r (its circumradius), the circle, ring and handle dot r; the outer halo of a
+  // selected or hovered glyph 7 px beyond its edges, which at a polygon's sharp corner is up to 14 px beyond the
+  // corner (the triangle's apex: 7 px from both edges that meet at 60°); 1 px of fringe. Other glyphs get no halo margin, and each quad
+  // is as small as its shape: most of a dense canvas's glyphs are neither, and a looser quad would be several
+  // times the area the shape covers (fragments llvmpipe shades).
+  uint shape = aFlags & 255u;
+  float reach = shape == 0u ? 0.82 : (shape == 1u ? 1.2 : (shape == 3u ? 1.3 : 1.0));
+  float halo = (aFlags & 768u) != 0u ? 14.0 * uPixelRatio : 0.0;
+  float extent = reach * aRadius + halo + 1.0;
   vec2 corner = kCorners[gl_VertexID];
   vec2 position = aCentre + corner * extent;
   vLocal = vec2(corner.x, -corner.y) * extent;
