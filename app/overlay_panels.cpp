@@ -62,34 +62,57 @@ void constructionLines(std::int64_t knot, const core::JointConstruction& j, std:
                   "  (G\u00b2: equal)");
 }
 
-void drawNumbers(ImDrawList& list, const OverlayPanels& panels, const render::ScreenRect& c, float scale) {
-  // What a lecturer reads out (in presentation mode too), in the corner where it hides least of the figure.
-  const std::vector<std::string>& lines = panels.numbers;
-  if (lines.empty()) return;
-  const float pad = kPanelPadPx * scale;
-  float width = 0.0f;
-  for (const std::string& line : lines) width = std::max(width, ImGui::CalcTextSize(line.c_str()).x);
-  const float lineHeight = ImGui::GetTextLineHeightWithSpacing();
-  const float height = lineHeight * static_cast<float>(lines.size());
-  const float left = static_cast<float>(c.x) + 2 * pad, right = static_cast<float>(c.x + c.width) - 2 * pad - width;
+/// Where the numbers box's text starts (its top left), or none when every corner's box would overlap `avoid`
+/// (the hodograph inset). Of the corners that do not, the one that hides the least ink; ties go to the first of
+/// bottom left, top left, top right, bottom right. A box wider than the canvas starts at its left edge.
+std::optional<ImVec2> placeNumbers(const OverlayPanels& panels, const render::ScreenRect& c, float scale, float width,
+                                   float height, const std::optional<render::ScreenRect>& avoid) {
+  const float pad = kPanelPadPx * scale, lineHeight = ImGui::GetTextLineHeightWithSpacing();
+  const float left = static_cast<float>(c.x) + 2 * pad;
+  const float right = std::max(left, static_cast<float>(c.x + c.width) - 2 * pad - width);
   const float bottom = static_cast<float>(c.y + c.height) - height - 2 * pad;
-  const float top = static_cast<float>(c.y) + 2 * pad + lineHeight;
-  std::vector<ImVec2> corners{ImVec2(left, bottom), ImVec2(left, top), ImVec2(right, top)};
-  if (!panels.hodograph || !hodographInsetRect(c, scale)) corners.push_back(ImVec2(right, bottom));
-  ImVec2 at = corners.front();
-  double least = -1.0;
-  for (const ImVec2& corner : corners) {
+  const float top = std::min(bottom, static_cast<float>(c.y) + 2 * pad + lineHeight);
+  std::optional<ImVec2> at;
+  double least = 0.0;
+  for (const ImVec2& corner : {ImVec2(left, bottom), ImVec2(left, top), ImVec2(right, top), ImVec2(right, bottom)}) {
+    const float x0 = corner.x - pad, y0 = corner.y - pad, x1 = corner.x + width + pad, y1 = corner.y + height + pad;
+    if (avoid && x0 < avoid->x + avoid->width && x1 > avoid->x && y0 < avoid->y + avoid->height && y1 > avoid->y)
+      continue;
     double hidden = 0.0;
     for (const OverlayPanels::Ink& ink : panels.ink)
-      if (ink.at.x >= corner.x - pad && ink.at.x <= corner.x + width + pad && ink.at.y >= corner.y - pad &&
-          ink.at.y <= corner.y + height + pad)
-        hidden += ink.weight;
-    if (least < 0.0 || hidden < least) least = hidden, at = corner;
+      if (ink.at.x >= x0 && ink.at.x <= x1 && ink.at.y >= y0 && ink.at.y <= y1) hidden += ink.weight;
+    if (!at || hidden < least) least = hidden, at = corner;
   }
-  list.AddRectFilled(ImVec2(at.x - pad, at.y - pad), ImVec2(at.x + width + pad, at.y + height + pad),
+  return at;
+}
+
+/// The numbers box (what a lecturer reads out, in presentation mode too) in the corner where it hides least of
+/// the figure and not over the inset at `inset`. False when no corner leaves the inset clear: the box is then
+/// drawn at the best corner with a last line saying the inset has no room, and the caller leaves it out.
+bool drawNumbers(ImDrawList& list, const OverlayPanels& panels, const render::ScreenRect& c, float scale,
+                 const std::optional<render::ScreenRect>& inset) {
+  std::vector<std::string> lines = panels.numbers;
+  if (lines.empty()) return true;
+  const float pad = kPanelPadPx * scale, lineHeight = ImGui::GetTextLineHeightWithSpacing();
+  const auto size = [&](float& width, float& height) {
+    width = 0.0f;
+    for (const std::string& line : lines) width = std::max(width, ImGui::CalcTextSize(line.c_str()).x);
+    height = lineHeight * static_cast<float>(lines.size());
+  };
+  float width = 0.0f, height = 0.0f;
+  size(width, height);
+  std::optional<ImVec2> at = placeNumbers(panels, c, scale, width, height, inset);
+  const bool insetClear = at.has_value();
+  if (!at) {
+    lines.push_back("(the hodograph inset has no room beside these numbers)");
+    size(width, height);
+    at = placeNumbers(panels, c, scale, width, height, std::nullopt);
+  }
+  list.AddRectFilled(ImVec2(at->x - pad, at->y - pad), ImVec2(at->x + width + pad, at->y + height + pad),
                      toImU32(colours::kCanvas, kNumbersFillAlpha));
   for (std::size_t i = 0; i < lines.size(); ++i)
-    list.AddText(ImVec2(at.x, at.y + lineHeight * static_cast<float>(i)), toImU32(colours::kText), lines[i].c_str());
+    list.AddText(ImVec2(at->x, at->y + lineHeight * static_cast<float>(i)), toImU32(colours::kText), lines[i].c_str());
+  return insetClear;
 }
 
 void drawInset(ImDrawList& list, const HodographInset& inset, const render::ScreenRect& canvas, float scale) {
@@ -103,10 +126,18 @@ void drawInset(ImDrawList& list, const HodographInset& inset, const render::Scre
   const ImVec2 hi(lo.x + side, lo.y + side);
   list.AddRectFilled(lo, hi, toImU32(colours::kCanvas, kInsetFillAlpha));
   list.AddRect(lo, hi, toImU32(colours::kPanelBorder));
+  list.PushClipRect(lo, hi, true);  // The title and the labels stay inside at any UI scale.
+  list.AddText(ImVec2(lo.x + pad, lo.y + 0.5f * pad), toImU32(colours::kText), "hodograph x\u2032(t)");
   // The scale: the origin and every polygon vertex inside, with a margin.
   double extent = 0.0;
   for (const core::Vec2& v : inset.polygon) extent = std::max({extent, std::abs(v.x), std::abs(v.y)});
-  if (!(extent > 0.0)) return;
+  if (!(extent > 0.0)) {  // A segment that does not move (all its control points at one place): x′ = 0.
+    const ImVec2 origin(0.5f * (lo.x + hi.x), 0.5f * (lo.y + hi.y));
+    list.AddCircleFilled(origin, 3.5f * scale, toImU32(render::Rgb{217, 26, 26}));
+    list.AddText(ImVec2(lo.x + pad, origin.y + 2 * pad), toImU32(colours::kText), "x\u2032 = 0");
+    list.PopClipRect();
+    return;
+  }
   const float half = 0.5f * side - 2 * pad;
   const ImVec2 origin(0.5f * (lo.x + hi.x), 0.5f * (lo.y + hi.y));
   auto at = [&](core::Vec2 v) {
@@ -134,7 +165,7 @@ void drawInset(ImDrawList& list, const HodographInset& inset, const render::Scre
   const ImVec2 tip = at(inset.velocity);
   list.AddLine(origin, tip, toImU32(render::Rgb{217, 26, 26}), 2.0f * scale);
   list.AddCircleFilled(tip, 3.5f * scale, toImU32(render::Rgb{217, 26, 26}));
-  list.AddText(ImVec2(lo.x + pad, lo.y + 0.5f * pad), toImU32(colours::kText), "hodograph x\u2032(t)");
+  list.PopClipRect();
 }
 
 }  // namespace
@@ -198,8 +229,10 @@ std::optional<render::ScreenRect> hodographInsetRect(const render::ScreenRect& c
 }
 
 void drawOverlayPanels(ImDrawList& list, const OverlayPanels& panels, const render::ScreenRect& canvas, float uiScale) {
-  drawNumbers(list, panels, canvas, uiScale);
-  if (panels.hodograph) drawInset(list, *panels.hodograph, canvas, uiScale);
+  const std::optional<render::ScreenRect> inset =
+      panels.hodograph ? hodographInsetRect(canvas, uiScale) : std::optional<render::ScreenRect>();
+  const bool insetClear = drawNumbers(list, panels, canvas, uiScale, inset);
+  if (panels.hodograph && insetClear) drawInset(list, *panels.hodograph, canvas, uiScale);
 }
 
 OverlayPanelPass::OverlayPanelPass() = default;

@@ -32,9 +32,11 @@ namespace continuum::app {
 /// The numbers box: its text starts 2 · kPanelPadPx from the canvas's left and bottom edges and its fill
 /// reaches kPanelPadPx beyond the text on every side; the canvas's colour at kNumbersFillAlpha, so that what
 /// lies under it shows faintly. It goes to the first corner of bottom left, top left, top right, bottom right
-/// (not where the hodograph inset is; the top ones a text line lower, under the editor's caption) that hides
-/// the least of the figure (OverlayPanels::ink): never the particle when a corner leaves it clear, then as few
-/// of the construction's points and of the curves' knots and handles as it can.
+/// (the top ones a text line lower, under the editor's caption) that hides the least of the figure
+/// (OverlayPanels::ink): never the particle when a corner leaves it clear, then as few of the construction's
+/// points and of the curves' knots and handles as it can. It never covers the hodograph inset: when every
+/// corner would (a high UI scale on a small canvas), the inset is left out and the box's last line says so.
+/// A box wider than the canvas is cut at its right edge.
 inline constexpr float kPanelPadPx = 6.0f;
 inline constexpr float kNumbersFillAlpha = 0.85f;
 /// The hodograph inset: a square kInsetSidePx on a side (at most kInsetMaxFraction of the canvas's shorter

@@ -227,6 +227,48 @@ TEST(RenderOverlayPanels, TheUiScaleSizesBothPanels) {
   checkPanels(*run.image, 1.5, 850, true, "particle and hodograph on, UI scale 1.5");
 }
 
+// At UI scale 2.5 on 1000x700 the two-line box (about 800 px wide) at the bottom left would run into the inset
+// (280 px, the 0.4 × 700 cap, from x = 700): it goes to the top left instead, and both are drawn whole.
+TEST(RenderOverlayPanels, TheNumbersBoxNeverCoversTheInset) {
+  const std::string on = writeOutputFile("panels_wide.continuum.json", lineDocument(-3.1, kPanelsOn));
+  std::vector<std::string> options = kLineView;
+  options.insert(options.end(), {"--ui-scale", "2.5"});
+  const RenderRun run = runRender("panels_wide", on, options);
+  ASSERT_TRUE(run.image) << describe(run);
+  const Image& image = *run.image;
+  const Expected e = expected(image.width, image.height, 2.5, 2);
+  const double lineHeight = 20.0 * 2.5 + 4.0 * 1.5 * 2.5;
+  const int top = static_cast<int>(2 * 6.0 * 2.5 + lineHeight);
+  const int atTop = blackIn(image, 30, top, 690, top + static_cast<int>(2 * lineHeight));
+  // Left of the particle (at x = 500, its outline dark too).
+  const int atBottom = blackIn(image, 30, static_cast<int>(e.boxTop), 450, image.height);
+  std::cout << "[panels] UI scale 2.5: inset outline " << outlineShare(image, e) << ", text pixels " << atTop
+            << " at the top left and " << atBottom << " at the bottom left\n";
+  EXPECT_GT(outlineShare(image, e), 0.9);
+  EXPECT_GT(atTop, 500);
+  EXPECT_EQ(atBottom, 0);
+}
+
+// A segment whose control points all coincide has x′ = 0: the inset says so (its title and "x′ = 0" in it),
+// rather than an empty frame.
+TEST(RenderOverlayPanels, TheInsetOfASegmentThatDoesNotMoveSaysXPrimeIsZero) {
+  const std::string doc = writeOutputFile("panels_still.continuum.json", R"({"format": "continuum-document",
+      "version": 1, "overlays": {"curve": 1, "t": 0.5, "hodograph": true}, "curves": [{"id": 1, "kind": "handles",
+      "knots": [{"id": 2, "p": [0, 0], "in": [0, 0], "out": [0, 0], "t": 0, "mode": "c0"},
+                {"id": 3, "p": [0, 0], "in": [0, 0], "out": [0, 0], "t": 1, "mode": "c0"}]}]})");
+  const RenderRun run = runRender("panels_still", doc, kLineView);
+  ASSERT_TRUE(run.image) << describe(run);
+  const Expected e = expected(run.image->width, run.image->height, 1.0, 0);
+  const int x0 = static_cast<int>(e.insetX), y0 = static_cast<int>(e.insetY), side = static_cast<int>(e.insetSide);
+  const int title = blackIn(*run.image, x0 + 2, y0 + 2, x0 + side - 2, y0 + 30);
+  const int below = blackIn(*run.image, x0 + 2, y0 + side / 2 + 4, x0 + side - 2, y0 + side - 2);
+  std::cout << "[panels] a still segment: " << title << " text pixels in the inset's title, " << below
+            << " under its origin\n";
+  EXPECT_GT(outlineShare(*run.image, e), 0.9);
+  EXPECT_GT(title, 100);
+  EXPECT_GT(below, 30);
+}
+
 TEST(RenderOverlayPanels, TheInsetArrowPointsAlongTheVelocity) {
   // y = x² as one cubic over t in [-1, 1] (control points (-1, 1), (-1/3, -1/3), (1/3, -1/3), (1, 1)):
   // x′(t) = (1, 2t), and the derivative's control points 3 (b_{i+1} - b_i) / 2 are (1, -2), (1, 0), (1, 2).
