@@ -145,14 +145,8 @@ void ComparedCurves::deriveAlternatives(const core::Curve& curve) {
   if (source_ && *source_ == s) return;  // O(n) comparisons; the solves only when the knots changed.
   source_ = std::move(s);
   alternatives_.clear();
-  for (int p = 0; p < 5; ++p) {
-    const auto parameterization = static_cast<core::Parameterization>(p);
-    if (parameterization == curve.interpolation.parameterization) continue;
-    core::Curve other = curve;
-    other.interpolation.parameterization = parameterization;
-    if (!core::deriveInterpolation(other)) continue;  // As the canvas: no curve under this metric.
-    alternatives_.push_back({parameterization, std::move(other)});
-  }
+  for (OtherParameterization& other : otherParameterizations(curve))  // As the canvas draws them.
+    alternatives_.push_back({other.parameterization, std::move(other.curve)});
 }
 
 void ComparedCurves::update(const core::Document& doc, std::int64_t followed, int widthPx) {

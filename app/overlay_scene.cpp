@@ -273,18 +273,13 @@ class AlternativeCurves {
     ts_.resize(curve.knots.size());
     for (std::size_t i = 0; i < curve.knots.size(); ++i) positions_[i] = curve.knots[i].p, ts_[i] = curve.knots[i].t;
     alternatives_.clear();
-    for (int p = 0; p < 5; ++p) {
-      const auto parameterization = static_cast<core::Parameterization>(p);
-      if (parameterization == curve.interpolation.parameterization) continue;
-      core::Curve other = curve;
-      other.interpolation.parameterization = parameterization;
-      if (!core::deriveInterpolation(other)) continue;  // e.g. coincident knots under this metric
-      const core::BezierSpline2 s = core::toSpline(other);
+    for (OtherParameterization& other : otherParameterizations(curve)) {
+      const core::BezierSpline2 s = core::toSpline(other.curve);
       if (s.segmentCount() == 0) continue;
       Alternative& a = alternatives_.emplace_back();
-      a.parameterization = p;
-      a.closed = other.closed;
-      a.curve = other;
+      a.parameterization = static_cast<int>(other.parameterization);
+      a.closed = other.curve.closed;
+      a.curve = std::move(other.curve);
       a.bezier.reserve(3 * s.segments.size() + 1);
       for (const core::Bezier2& b : s.segments) {
         if (a.bezier.empty()) a.bezier.push_back(b.p[0]);
@@ -391,6 +386,19 @@ void appendOverlays(const core::Document& doc, const SceneOptions& options, cons
   if (r.construction) paintConstruction(painter, *r.construction);
   if (r.cursor && o.decasteljau) paintDeCasteljau(painter, summaryOf(doc.curves[*r.curve]).spline, *r.cursor);
   if (r.cursor && o.particle) paintParticle(painter, *r.cursor, r.velocityScale, r.accelerationScale);
+}
+
+std::vector<OtherParameterization> otherParameterizations(const core::Curve& curve) {
+  std::vector<OtherParameterization> out;
+  for (int p = 0; p < 5; ++p) {
+    const auto parameterization = static_cast<core::Parameterization>(p);
+    if (parameterization == curve.interpolation.parameterization) continue;
+    core::Curve other = curve;
+    other.interpolation.parameterization = parameterization;
+    if (!core::deriveInterpolation(other)) continue;  // e.g. coincident knots under this metric
+    out.push_back({parameterization, std::move(other)});
+  }
+  return out;
 }
 
 std::vector<ParameterizationRow> parameterizationRows(const core::Curve& curve) {

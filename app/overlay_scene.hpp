@@ -87,6 +87,16 @@ void appendOverlays(const core::Document& doc, const SceneOptions& options, cons
 /// One row of the parameterizations overlay's table: a parameterization of the overlay's interpolate curve,
 /// its colour and its knot sequence t_0 ... (with t_close last when closed), from core::parameterize, the
 /// call the overlay's curves are interpolated with.
+/// An interpolate curve under another parameterization: the same curve with its handles derived again.
+struct OtherParameterization {
+  core::Parameterization parameterization = core::Parameterization::Uniform;
+  core::Curve curve;
+};
+/// `curve` under each parameterization but its own, in core::Parameterization's order; one under which it
+/// cannot be interpolated (coincident points under a metric that needs distances) is left out. Five O(n)
+/// solves: callers keep the result while the knots hold still.
+std::vector<OtherParameterization> otherParameterizations(const core::Curve& curve);
+
 struct ParameterizationRow {
   core::Parameterization parameterization = core::Parameterization::Uniform;
   bool own = false;           ///< The curve's own parameterization: the curve itself, in its style colour.
