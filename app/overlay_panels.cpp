@@ -62,56 +62,99 @@ void constructionLines(std::int64_t knot, const core::JointConstruction& j, std:
                   "  (G\u00b2: equal)");
 }
 
-/// Where the numbers box's text starts (its top left), or none when every corner's box would overlap `avoid`
-/// (the hodograph inset). Of the corners that do not, the one that hides the least ink; ties go to the first of
-/// bottom left, top left, top right, bottom right. A box wider than the canvas starts at its left edge.
-std::optional<ImVec2> placeNumbers(const OverlayPanels& panels, const render::ScreenRect& c, float scale, float width,
-                                   float height, const std::optional<render::ScreenRect>& avoid) {
+/// A numbers box: its lines and its text's size.
+struct NumbersBox {
+  std::vector<std::string> lines;
+  float width = 0.0f, height = 0.0f;
+  ImVec2 at;  ///< Where its text starts (top left), once placed.
+
+  void measure() {
+    width = 0.0f;
+    for (const std::string& line : lines) width = std::max(width, ImGui::CalcTextSize(line.c_str()).x);
+    height = ImGui::GetTextLineHeightWithSpacing() * static_cast<float>(lines.size());
+  }
+};
+
+/// Places `box` at the corner of `c` that hides the least ink and overlaps none of `avoid` (the hodograph
+/// inset, boxes placed before); ties go to the first of bottom left, top left, top right, bottom right (the
+/// top ones a text line lower, under the editor's caption). False when every corner overlaps one of them. A box
+/// wider than the canvas starts at its left edge.
+bool placeBox(NumbersBox& box, const OverlayPanels& panels, const render::ScreenRect& c, float scale,
+              const std::vector<render::ScreenRect>& avoid) {
   const float pad = kPanelPadPx * scale, lineHeight = ImGui::GetTextLineHeightWithSpacing();
   const float left = static_cast<float>(c.x) + 2 * pad;
-  const float right = std::max(left, static_cast<float>(c.x + c.width) - 2 * pad - width);
-  const float bottom = static_cast<float>(c.y + c.height) - height - 2 * pad;
+  const float right = std::max(left, static_cast<float>(c.x + c.width) - 2 * pad - box.width);
+  const float bottom = static_cast<float>(c.y + c.height) - box.height - 2 * pad;
   const float top = std::min(bottom, static_cast<float>(c.y) + 2 * pad + lineHeight);
-  std::optional<ImVec2> at;
+  bool placed = false;
   double least = 0.0;
   for (const ImVec2& corner : {ImVec2(left, bottom), ImVec2(left, top), ImVec2(right, top), ImVec2(right, bottom)}) {
-    const float x0 = corner.x - pad, y0 = corner.y - pad, x1 = corner.x + width + pad, y1 = corner.y + height + pad;
-    if (avoid && x0 < avoid->x + avoid->width && x1 > avoid->x && y0 < avoid->y + avoid->height && y1 > avoid->y)
-      continue;
+    const float x0 = corner.x - pad, y0 = corner.y - pad, x1 = corner.x + box.width + pad;
+    const float y1 = corner.y + box.height + pad;
+    const auto overlaps = [&](const render::ScreenRect& r) {
+      return x0 < r.x + r.width && x1 > r.x && y0 < r.y + r.height && y1 > r.y;
+    };
+    if (std::any_of(avoid.begin(), avoid.end(), overlaps)) continue;
     double hidden = 0.0;
     for (const OverlayPanels::Ink& ink : panels.ink)
       if (ink.at.x >= x0 && ink.at.x <= x1 && ink.at.y >= y0 && ink.at.y <= y1) hidden += ink.weight;
-    if (!at || hidden < least) least = hidden, at = corner;
+    if (!placed || hidden < least) least = hidden, box.at = corner, placed = true;
   }
-  return at;
+  return placed;
 }
 
-/// The numbers box (what a lecturer reads out, in presentation mode too) in the corner where it hides least of
-/// the figure and not over the inset at `inset`. False when no corner leaves the inset clear: the box is then
-/// drawn at the best corner with a last line saying the inset has no room, and the caller leaves it out.
+render::ScreenRect boxRect(const NumbersBox& box, float scale) {
+  const float pad = kPanelPadPx * scale;
+  return {box.at.x - pad, box.at.y - pad, box.width + 2 * pad, box.height + 2 * pad};
+}
+
+void drawBox(ImDrawList& list, const NumbersBox& box, float scale) {
+  const float pad = kPanelPadPx * scale, lineHeight = ImGui::GetTextLineHeightWithSpacing();
+  list.AddRectFilled(ImVec2(box.at.x - pad, box.at.y - pad),
+                     ImVec2(box.at.x + box.width + pad, box.at.y + box.height + pad),
+                     toImU32(colours::kCanvas, kNumbersFillAlpha));
+  for (std::size_t i = 0; i < box.lines.size(); ++i)
+    list.AddText(ImVec2(box.at.x, box.at.y + lineHeight * static_cast<float>(i)), toImU32(colours::kText),
+                 box.lines[i].c_str());
+}
+
+/// The numbers (what a lecturer reads out, in presentation mode too): the particle's box and the construction's
+/// box, each in the corner where it hides least of the figure, apart from each other and from the inset at
+/// `inset`; where they do not both find room, one box of both; where that does not leave the inset clear,
+/// that box at its best corner with a last line saying the inset has no room, and false (the caller leaves the
+/// inset out).
 bool drawNumbers(ImDrawList& list, const OverlayPanels& panels, const render::ScreenRect& c, float scale,
                  const std::optional<render::ScreenRect>& inset) {
-  std::vector<std::string> lines = panels.numbers;
-  if (lines.empty()) return true;
-  const float pad = kPanelPadPx * scale, lineHeight = ImGui::GetTextLineHeightWithSpacing();
-  const auto size = [&](float& width, float& height) {
-    width = 0.0f;
-    for (const std::string& line : lines) width = std::max(width, ImGui::CalcTextSize(line.c_str()).x);
-    height = lineHeight * static_cast<float>(lines.size());
+  std::vector<render::ScreenRect> avoid;
+  if (inset) avoid.push_back(*inset);
+  std::vector<NumbersBox> boxes;
+  for (const std::vector<std::string>* lines : {&panels.numbers, &panels.construction})
+    if (!lines->empty()) boxes.push_back({*lines});
+  if (boxes.empty()) return true;
+  for (NumbersBox& box : boxes) box.measure();
+  const auto placeAll = [&] {
+    std::vector<render::ScreenRect> taken = avoid;
+    for (NumbersBox& box : boxes) {
+      if (!placeBox(box, panels, c, scale, taken)) return false;
+      taken.push_back(boxRect(box, scale));
+    }
+    return true;
   };
-  float width = 0.0f, height = 0.0f;
-  size(width, height);
-  std::optional<ImVec2> at = placeNumbers(panels, c, scale, width, height, inset);
-  const bool insetClear = at.has_value();
-  if (!at) {
-    lines.push_back("(the hodograph inset has no room beside these numbers)");
-    size(width, height);
-    at = placeNumbers(panels, c, scale, width, height, std::nullopt);
+  bool insetClear = true;
+  if (!placeAll()) {
+    if (boxes.size() == 2) {  // One box of both.
+      boxes[0].lines.insert(boxes[0].lines.end(), boxes[1].lines.begin(), boxes[1].lines.end());
+      boxes.pop_back();
+      boxes[0].measure();
+    }
+    if (!placeAll()) {
+      insetClear = false;
+      boxes[0].lines.push_back("(the hodograph inset has no room beside these numbers)");
+      boxes[0].measure();
+      placeBox(boxes[0], panels, c, scale, {});
+    }
   }
-  list.AddRectFilled(ImVec2(at->x - pad, at->y - pad), ImVec2(at->x + width + pad, at->y + height + pad),
-                     toImU32(colours::kCanvas, kNumbersFillAlpha));
-  for (std::size_t i = 0; i < lines.size(); ++i)
-    list.AddText(ImVec2(at->x, at->y + lineHeight * static_cast<float>(i)), toImU32(colours::kText), lines[i].c_str());
+  for (const NumbersBox& box : boxes) drawBox(list, box, scale);
   return insetClear;
 }
 
@@ -176,13 +219,13 @@ OverlayPanels overlayPanels(const core::Document& doc, const render::View* view)
   if (!o.particle && !o.construction && !o.hodograph) return panels;
   const OverlayReadout r = overlayReadout(doc);
   if (o.particle && r.cursor) particleLines(r, panels.numbers);
-  if (o.construction && r.construction) constructionLines(*o.construction, *r.construction, panels.numbers);
+  if (o.construction && r.construction) constructionLines(*o.construction, *r.construction, panels.construction);
   if (o.hodograph && r.cursor) {
     const core::BezierSpline2 spline = core::toSpline(doc.curves[*r.curve]);
     HodographInset inset{core::hodographPolygon(spline, r.cursor->after.segment), r.cursor->after.velocity};
     if (!inset.polygon.empty()) panels.hodograph = std::move(inset);
   }
-  if (view && !panels.numbers.empty()) {
+  if (view && !(panels.numbers.empty() && panels.construction.empty())) {
     for (const core::Curve& curve : doc.curves) {
       const std::size_t n = curve.knots.size();
       for (std::size_t i = 0; i < n; ++i) {

@@ -1,5 +1,5 @@
-// The two canvas overlays drawn with ImGui over the scene (issue 13): the numbers box in a corner of the
-// canvas (the particle's ‖x′⁻‖, ‖x′⁺‖, their ratio, κ⁻, κ⁺ and the arrow scales; the joint construction's ratios)
+// The two canvas overlays drawn with ImGui over the scene (issue 13): the numbers in corners of the canvas
+// (the particle's ‖x′⁻‖, ‖x′⁺‖, their ratio, κ⁻, κ⁺ and the arrow scales; the joint construction's ratios)
 // and the hodograph inset at its bottom right. The editor draws them in its frame over its canvas, and
 // `render --editor-style` in one offscreen ImGui frame over its picture (OverlayPanelPass), through the same
 // drawOverlayPanels, so that an exported slide shows what the canvas shows.
@@ -58,7 +58,10 @@ struct HodographInset {
 
 /// What the two panels show for a document; both empty when its overlays ask for neither.
 struct OverlayPanels {
-  std::vector<std::string> numbers;         ///< The numbers box's lines, top first; empty: no box.
+  std::vector<std::string> numbers;  ///< The particle's numbers box, its lines top first; empty: no box.
+  /// The joint construction's numbers: a box of their own where a corner has room for it beside the
+  /// particle's (two smaller boxes find room where one tall one does not), else under the particle's lines.
+  std::vector<std::string> construction;
   std::optional<HodographInset> hodograph;  ///< None: no inset.
   /// What the numbers box should not hide, screen coordinates: points, each with a weight (how much hiding
   /// it costs). Empty without a view or a box (the box then goes to the bottom left).
@@ -67,7 +70,7 @@ struct OverlayPanels {
     double weight = 1.0;
   };
   std::vector<Ink> ink;
-  bool empty() const { return numbers.empty() && !hodograph; }
+  bool empty() const { return numbers.empty() && construction.empty() && !hodograph; }
 };
 
 /// The panels `doc.overlays` turns on: numbers for `particle` (when the cursor's curve has a segment) and for

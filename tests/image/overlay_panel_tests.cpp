@@ -269,6 +269,29 @@ TEST(RenderOverlayPanels, TheInsetOfASegmentThatDoesNotMoveSaysXPrimeIsZero) {
   EXPECT_GT(below, 30);
 }
 
+// The particle's numbers and the construction's are two boxes where the canvas has room for both apart: with
+// a figure in the middle of 1000x700, the particle's five lines at the bottom left and the construction's three
+// at the top left (one box of eight lines would have left the top empty).
+TEST(RenderOverlayPanels, TheParticlesAndTheConstructionsNumbersAreTwoBoxes) {
+  const std::string doc = writeOutputFile("panels_two.continuum.json", R"({"format": "continuum-document",
+      "version": 1, "overlays": {"curve": 1, "t": 1, "particle": true, "construction": 3,
+        "velocity_scale": 0.001, "acceleration_scale": 0.001},
+      "curves": [{"id": 1, "kind": "handles", "knots": [
+        {"id": 2, "p": [-2, 0], "in": [-2, 0], "out": [-1.5, 0.5], "t": 0, "mode": "c0"},
+        {"id": 3, "p": [0, 0.5], "in": [-0.5, 0.5], "out": [0.5, 0.5], "t": 1, "mode": "c1"},
+        {"id": 4, "p": [2, 0], "in": [1.5, 0.5], "out": [2, 0], "t": 2, "mode": "c0"}]}]})");
+  const RenderRun run = runRender("panels_two", doc, kLineView);
+  ASSERT_TRUE(run.image) << describe(run);
+  const Image& image = *run.image;
+  const int lineHeight = 26, top = 12 + lineHeight;  // UI scale 1: 20 px text and 6 px spacing.
+  const int atTop = blackIn(image, 12, top, 400, top + 3 * lineHeight);
+  const int atBottom = blackIn(image, 12, image.height - 12 - 5 * lineHeight, 400, image.height - 12);
+  std::cout << "[panels] particle and construction: " << atTop << " text pixels at the top left, " << atBottom
+            << " at the bottom left\n";
+  EXPECT_GT(atTop, 500);
+  EXPECT_GT(atBottom, 500);
+}
+
 TEST(RenderOverlayPanels, TheInsetArrowPointsAlongTheVelocity) {
   // y = x² as one cubic over t in [-1, 1] (control points (-1, 1), (-1/3, -1/3), (1/3, -1/3), (1, 1)):
   // x′(t) = (1, 2t), and the derivative's control points 3 (b_{i+1} - b_i) / 2 are (1, -2), (1, 0), (1, 2).
