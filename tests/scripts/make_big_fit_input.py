@@ -17,9 +17,9 @@ import sys
 
 
 def main() -> int:
-    if not 2 <= len(sys.argv) <= 4:
+    if not 2 <= len(sys.argv) <= 4 or sys.argv[1].startswith("-"):  # -h, --help, or an option it does not have
         print("usage: make_big_fit_input.py OUT.json [N] [spiral|sine]", file=sys.stderr)
-        return 2
+        return 0 if sys.argv[1:] in (["-h"], ["--help"]) else 2
     out = sys.argv[1]
     n = int(sys.argv[2]) if len(sys.argv) >= 3 else 10**6
     shape = sys.argv[3] if len(sys.argv) >= 4 else "spiral"

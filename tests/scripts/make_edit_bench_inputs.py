@@ -45,11 +45,16 @@ def write_spiral(path, n):
 
 
 def main() -> int:
-    if len(sys.argv) < 2:
-        print("usage: make_edit_bench_inputs.py OUTDIR [N ...]", file=sys.stderr)
-        return 2
+    usage = "usage: make_edit_bench_inputs.py OUTDIR [N ...]"
+    if len(sys.argv) < 2 or sys.argv[1].startswith("-"):  # -h, --help, or an option it does not have
+        print(usage, file=sys.stderr)
+        return 0 if sys.argv[1:2] in (["-h"], ["--help"]) else 2
     out = sys.argv[1]
-    sizes = [int(a) for a in sys.argv[2:]] or [10**4, 10**6]
+    try:
+        sizes = [int(a) for a in sys.argv[2:]] or [10**4, 10**6]
+    except ValueError:
+        print(usage + " (N: a whole number of points)", file=sys.stderr)
+        return 2
     os.makedirs(out, exist_ok=True)
     spiral = os.path.join(out, "edit-spiral-10000.json")
     write_spiral(spiral, 10**4)
