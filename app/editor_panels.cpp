@@ -344,7 +344,11 @@ void Editor::drawCurveSettings() {
   if (!at) return;
   const core::Curve curve = doc.curves[static_cast<std::size_t>(*at)];
   ImGui::PushID("curve settings");
-  ImGui::Text("Curve %" PRId64 "%s", curve.id, targets.size() > 1 ? " (and the others selected: menus)" : "");
+  // Several curves: this tab shows and sets the first; the Curve menu sets every one (one undo step).
+  const char* which = targets.size() <= 1     ? ""
+                      : c.selection().empty() ? " (the first; select a knot of another to see it)"
+                                              : " (of those selected; the Curve menu sets all of them)";
+  ImGui::TextWrapped("Curve %" PRId64 "%s", curve.id, which);
   bool closed = curve.closed;
   if (ImGui::Checkbox("closed (Alt+C)", &closed)) c.setClosed(curve.id, closed);
   int kind = curve.kind == core::CurveKind::Interpolate ? 1 : 0;
