@@ -236,8 +236,7 @@ void Editor::drawKnotInspector() {
     if (auto y = numberField("y##p", k.p.y, true, kPairWidth))
       c.movePoints({{k.id, core::KnotPart::Point, {k.p.x, *y}}}, "Set y");
     // Handles: as points, and as length and angle (degrees, counterclockwise from +x) about the knot.
-    const bool hasIn = curve->closed || index > 0;
-    const bool hasOut = curve->closed || index + 1 < curve->knots.size();
+    const bool hasIn = app::hasIn(*curve, index), hasOut = app::hasOut(*curve, index);
     for (int side = 0; side < 2; ++side) {
       const bool exists = side == 0 ? hasIn : hasOut;
       const core::KnotPart part = side == 0 ? core::KnotPart::In : core::KnotPart::Out;

@@ -33,23 +33,6 @@ ImVec2 screen(const render::View& view, Vec2 world) {
   return ImVec2(static_cast<float>(p.x), static_cast<float>(p.y));
 }
 
-bool hasIn(const core::Curve& c, std::size_t i) {
-  return c.closed || i > 0;
-}
-bool hasOut(const core::Curve& c, std::size_t i) {
-  return c.closed || i + 1 < c.knots.size();
-}
-
-void segmentOf(const core::Curve& c, std::size_t j, core::Bezier2& out) {
-  const core::Knot& a = c.knots[j];
-  const core::Knot& b = c.knots[(j + 1) % c.knots.size()];
-  out.p.resize(4);
-  out.p[0] = a.p;
-  out.p[1] = a.out;
-  out.p[2] = b.in;
-  out.p[3] = b.p;
-}
-
 /// The teeth of every segment of `curve` (density + 1 each) at the comb's scale: the curve's own, else the
 /// automatic one, which needs the largest curvature of all teeth, so they are computed at scale 1 and then
 /// scaled.

@@ -41,18 +41,6 @@ double glyphCellPx(double sizePx) {
   return std::max(1.0, kGlyphCellFraction * sizePx);
 }
 
-/// Segment j of a curve as core::toSpline makes it, without making the spline (whose segments each hold
-/// their own allocation).
-void segmentOf(const core::Curve& c, std::size_t j, core::Bezier2& out) {
-  const core::Knot& a = c.knots[j];
-  const core::Knot& b = c.knots[(j + 1) % c.knots.size()];
-  out.p.resize(4);
-  out.p[0] = a.p;
-  out.p[1] = a.out;
-  out.p[2] = b.in;
-  out.p[3] = b.p;
-}
-
 render::Polyline envelopeLine(float widthScale) {
   render::Polyline envelope;
   envelope.widthPx = kEnvelopeWidthPx * widthScale;
@@ -81,13 +69,6 @@ render::Glyph handleDot(Vec2 position, const SceneOptions& o) {
   dot.outline = rgb(90, 98, 110);
   dot.position = position;
   return dot;
-}
-
-bool hasIn(const core::Curve& c, std::size_t i) {
-  return c.closed || i > 0;
-}
-bool hasOut(const core::Curve& c, std::size_t i) {
-  return c.closed || i + 1 < c.knots.size();
 }
 
 // ---- Boxes ----
@@ -123,6 +104,23 @@ double distance2(Vec2 a, Vec2 b) {
 }
 
 }  // namespace
+
+bool hasIn(const core::Curve& c, std::size_t i) {
+  return c.closed || i > 0;
+}
+bool hasOut(const core::Curve& c, std::size_t i) {
+  return c.closed || i + 1 < c.knots.size();
+}
+
+void segmentOf(const core::Curve& c, std::size_t j, core::Bezier2& out) {
+  const core::Knot& a = c.knots[j];
+  const core::Knot& b = c.knots[(j + 1) % c.knots.size()];
+  out.p.resize(4);
+  out.p[0] = a.p;
+  out.p[1] = a.out;
+  out.p[2] = b.in;
+  out.p[3] = b.p;
+}
 
 ModeStyle modeStyle(core::KnotMode mode) {
   using render::GlyphShape;

@@ -99,6 +99,14 @@ inline constexpr int kTeethPerPixel = 8;
 
 // ---- The parts of a scene, shared by SceneBuilder (a whole document) and SceneCache (chunks of curves) ----
 
+/// Whether knot i of `c` has a used `in` (`out`) handle: every knot but an open curve's first (last), whose
+/// handle on that side belongs to no segment.
+bool hasIn(const core::Curve& c, std::size_t i);
+bool hasOut(const core::Curve& c, std::size_t i);
+/// Segment j of a curve (knot j to knot j + 1, wrapping) as core::toSpline makes it, into `out`, reusing its
+/// storage: what a loop over many segments calls instead of core::segmentOf, which allocates a new one.
+void segmentOf(const core::Curve& c, std::size_t j, core::Bezier2& out);
+
 /// One segment's comb curvature, compactly: the extremes at its teeth with the index of the first tooth
 /// that has each, and the curvature at its ends (what merging teeth needs without computing them).
 struct SegmentCurvature {
