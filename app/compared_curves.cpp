@@ -123,32 +123,6 @@ render::Rgb curveColour(const std::string& hex) {
   return toRgb(render::parseHexColour(hex.c_str()));
 }
 
-bool ComparedCurves::Source::operator==(const Source& o) const {
-  if (id != o.id || closed != o.closed || !(settings == o.settings) || positions.size() != o.positions.size())
-    return false;
-  for (std::size_t i = 0; i < positions.size(); ++i)
-    if (!sameBits(positions[i].x, o.positions[i].x) || !sameBits(positions[i].y, o.positions[i].y) ||
-        !sameBits(ts[i], o.ts[i]))
-      return false;
-  return true;
-}
-
-void ComparedCurves::deriveAlternatives(const core::Curve& curve) {
-  Source s;
-  s.id = curve.id;
-  s.closed = curve.closed;
-  s.settings = curve.interpolation;
-  for (const core::Knot& k : curve.knots) {
-    s.positions.push_back(k.p);
-    s.ts.push_back(k.t);
-  }
-  if (source_ && *source_ == s) return;  // O(n) comparisons; the solves only when the knots changed.
-  source_ = std::move(s);
-  alternatives_.clear();
-  for (OtherParameterization& other : otherParameterizations(curve))  // As the canvas draws them.
-    alternatives_.push_back({other.parameterization, std::move(other.curve)});
-}
-
 void ComparedCurves::update(const core::Document& doc, std::int64_t followed, int widthPx) {
   // The curves, the followed one first: (curve, place in the document, colour, key).
   struct Entry {
@@ -181,9 +155,10 @@ void ComparedCurves::update(const core::Document& doc, std::int64_t followed, in
     for (const core::Curve& c : doc.curves)
       if (c.id == *o.curve && c.kind == core::CurveKind::Interpolate && app::segmentCount(c) > 0) overlayCurve = &c;
   if (overlayCurve) {
-    deriveAlternatives(*overlayCurve);
     const int place = static_cast<int>(overlayCurve - doc.curves.data()) + 1;
-    for (const Alternative& a : alternatives_) {
+    // The canvas's own alternatives (one cache: derived once while the knots hold still).
+    for (const AlternativeCurve& alternative : alternativeCurves(*overlayCurve)) {
+      const OtherParameterization& a = alternative.other;
       if (entries.size() >= kMaxComparedCurves + 1) break;
       if (!o.parameterizationShown[static_cast<std::size_t>(a.parameterization)]) continue;
       bool stored = false;  // Drawn already as a curve of the document.
@@ -194,9 +169,6 @@ void ComparedCurves::update(const core::Document& doc, std::int64_t followed, in
       const int p = static_cast<int>(a.parameterization);
       entries.push_back({&a.curve, place, toRgb(overlay_colours::kParameterization[p]), {a.curve.id, p}});
     }
-  } else {
-    source_.reset();
-    alternatives_.clear();
   }
   std::vector<std::pair<const core::Curve*, int>> named;
   for (const Entry& e : entries) named.emplace_back(e.curve, e.place);

@@ -16,7 +16,6 @@
 #include <cstdint>
 #include <map>
 #include <memory>
-#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -46,26 +45,8 @@ class ComparedCurves {
   const std::vector<PlotCurve>& others() const { return others_; }
   /// The followed curve's name in the legend.
   const std::string& name() const { return name_; }
-  /// An alternative of the last update: its parameterization and its curve (core::deriveInterpolation).
-  struct Alternative {
-    core::Parameterization parameterization = core::Parameterization::Uniform;
-    core::Curve curve;
-  };
 
  private:
-  /// What the alternatives were derived from: the curve's knot positions and t, closed and its settings.
-  struct Source {
-    std::int64_t id = 0;
-    bool closed = false;
-    core::InterpolationSettings settings;
-    std::vector<core::Vec2> positions;
-    std::vector<double> ts;
-    bool operator==(const Source&) const;
-  };
-  void deriveAlternatives(const core::Curve& curve);
-
-  std::optional<Source> source_;
-  std::vector<Alternative> alternatives_;
   /// A series for each curve plotted: by curve id, and the alternative's parameterization (-1: the curve).
   std::map<std::pair<std::int64_t, int>, std::unique_ptr<PlotSeries>> series_;
   std::vector<PlotCurve> others_;

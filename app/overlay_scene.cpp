@@ -233,21 +233,11 @@ bool sameBits(double a, double b) {
   return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
 }
 
-/// The Bezier points of an interpolate curve under every parameterization but its own, kept for the last
-/// curve asked for (per thread: `render --jobs` builds scenes on several). What they depend on is compared
-/// with the curve each time (O(n), no solve): the knots' positions and t bit for bit, `closed` and the
-/// interpolation settings. While the parameter cursor plays the curve holds still, and the four or five
+/// alternativeCurves' cache. While the parameter cursor plays the curve holds still, and the four or five
 /// re-interpolations (O(n) solves each) are done once instead of every frame.
 class AlternativeCurves {
  public:
-  struct Alternative {
-    int parameterization = 0;
-    bool closed = false;
-    std::vector<Vec2> bezier;  ///< 3 segments + 1 points, as render::CurveStroke::bezier.
-    core::Curve curve;         ///< The curve re-interpolated, for its comb.
-  };
-
-  const std::vector<Alternative>& of(const core::Curve& curve) {
+  const std::vector<AlternativeCurve>& of(const core::Curve& curve) {
     if (!matches(curve)) recompute(curve);
     return alternatives_;
   }
@@ -276,10 +266,8 @@ class AlternativeCurves {
     for (OtherParameterization& other : otherParameterizations(curve)) {
       const core::BezierSpline2 s = core::toSpline(other.curve);
       if (s.segmentCount() == 0) continue;
-      Alternative& a = alternatives_.emplace_back();
-      a.parameterization = static_cast<int>(other.parameterization);
-      a.closed = other.curve.closed;
-      a.curve = std::move(other.curve);
+      AlternativeCurve& a = alternatives_.emplace_back();
+      a.other = std::move(other);
       a.bezier.reserve(3 * s.segments.size() + 1);
       for (const core::Bezier2& b : s.segments) {
         if (a.bezier.empty()) a.bezier.push_back(b.p[0]);
@@ -293,7 +281,7 @@ class AlternativeCurves {
   core::InterpolationSettings settings_;
   std::vector<Vec2> positions_;
   std::vector<double> ts_;
-  std::vector<Alternative> alternatives_;
+  std::vector<AlternativeCurve> alternatives_;
 };
 
 /// A comb colour: the parameterization's, halfway to white.
@@ -306,16 +294,17 @@ render::Rgba lighter(render::Rgba c) {
 /// own comb's (its locked scale, else the automatic one of the curve itself), so that their teeth compare.
 void paintParameterizations(OverlayPainter& painter, const core::Curve& curve, const std::array<bool, 5>& shown,
                             bool combs) {
-  thread_local AlternativeCurves cache;
   std::vector<render::CurveStroke> strokes;
   std::optional<SceneOptions> combOptions;
-  for (const AlternativeCurves::Alternative& a : cache.of(curve)) {
-    if (!shown[static_cast<std::size_t>(a.parameterization)]) continue;
+  for (const AlternativeCurve& alternative : alternativeCurves(curve)) {
+    const auto p = static_cast<std::size_t>(alternative.other.parameterization);
+    const core::Curve& other = alternative.other.curve;
+    if (!shown[p]) continue;
     render::CurveStroke& stroke = strokes.emplace_back();
     stroke.widthPx = kParameterizationWidthPx * painter.width();
-    stroke.colour = overlay_colours::kParameterization[a.parameterization];
-    stroke.closed = a.closed;
-    stroke.bezier = a.bezier;
+    stroke.colour = overlay_colours::kParameterization[p];
+    stroke.closed = other.closed;
+    stroke.bezier = alternative.bezier;
     if (!combs) continue;
     if (!combOptions) {
       combOptions = painter.options();
@@ -325,12 +314,12 @@ void paintParameterizations(OverlayPainter& painter, const core::Curve& curve, c
       combOptions->combScale = own.scale;
       if (!combs) continue;
     }
-    const CurveComb comb = curveComb(a.curve, *combOptions);
+    const CurveComb comb = curveComb(other, *combOptions);
     if (!comb.on) continue;
     PartEmitter emitter(*combOptions, painter.view());
     CurvePart part;
-    emitter.comb(a.curve, comb, 0, comb.segments.size(), part);
-    const render::Rgba colour = lighter(overlay_colours::kParameterization[a.parameterization]);
+    emitter.comb(other, comb, 0, comb.segments.size(), part);
+    const render::Rgba colour = lighter(overlay_colours::kParameterization[p]);
     part.teeth.colour = part.ticks.colour = colour;
     for (render::Polyline& line : part.polylines) line.colour = colour;
     PartEmitter::append(std::move(part), painter.scene());
@@ -399,6 +388,11 @@ std::vector<OtherParameterization> otherParameterizations(const core::Curve& cur
     out.push_back({parameterization, std::move(other)});
   }
   return out;
+}
+
+const std::vector<AlternativeCurve>& alternativeCurves(const core::Curve& curve) {
+  thread_local AlternativeCurves cache;
+  return cache.of(curve);
 }
 
 std::vector<ParameterizationRow> parameterizationRows(const core::Curve& curve) {

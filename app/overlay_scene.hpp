@@ -97,6 +97,18 @@ struct OtherParameterization {
 /// solves: callers keep the result while the knots hold still.
 std::vector<OtherParameterization> otherParameterizations(const core::Curve& curve);
 
+/// What the parameterizations overlay draws of an interpolate curve: otherParameterizations(curve) but those
+/// with no segment, each with its Bezier points (3 per segment + 1, as render::CurveStroke::bezier).
+struct AlternativeCurve {
+  OtherParameterization other;
+  std::vector<core::Vec2> bezier;
+};
+/// The same, kept for the last curve asked for (per thread: `render --jobs` builds scenes on several); the
+/// canvas's overlay and the plots of the editor ask for the same curve, so its alternatives are derived once.
+/// What they depend on is compared with the curve each time (O(n), no solve): the knots' positions and t bit
+/// for bit, `closed` and the interpolation settings. Valid until the next call on this thread.
+const std::vector<AlternativeCurve>& alternativeCurves(const core::Curve& curve);
+
 struct ParameterizationRow {
   core::Parameterization parameterization = core::Parameterization::Uniform;
   bool own = false;           ///< The curve's own parameterization: the curve itself, in its style colour.
